@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(manifold VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MANIFOLD_BUILD_TESTS "Build tests and benchmarks" ON)
+set(MANIFOLD_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+option(MANIFOLD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(MANIFOLD_SANITIZE)
+  add_compile_options(-fsanitize=${MANIFOLD_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${MANIFOLD_SANITIZE})
+endif()
+
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
+# manifold_module(NAME SOURCES ... DEPS ...): one library per src/ folder; it links only
+# what it may use (ARCHITECTURE.md), so a wrong include fails to build.
+function(manifold_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(manifold_${name} STATIC ${M_SOURCES})
+  add_library(manifold::${name} ALIAS manifold_${name})
+  target_include_directories(manifold_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(manifold_${name} PUBLIC ${M_DEPS})
+endfunction()
+
+# Modules, bottom to top. A folder without CMakeLists.txt is not built yet.
+foreach(module common geometry scan grid matching graph optimization slam mapping
+               usarsim sim io station)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
+    add_subdirectory(src/${module})
+  endif()
+endforeach()
+
+add_subdirectory(app)
+
+if(MANIFOLD_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests)
+endif()

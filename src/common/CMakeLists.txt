@@ -1,0 +1,1 @@
+manifold_module(common SOURCES ids.cpp result.cpp DEPS)

@@ -1,0 +1,37 @@
+include(GoogleTest)
+
+# Where the shared benchmark data lives; tests skip, saying why, when it is absent.
+set(MANIFOLD_DATASETS_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets" CACHE PATH "Public benchmark logs")
+set(MANIFOLD_USARSIM_SAMPLES_DIR "${PROJECT_SOURCE_DIR}/../shared/usarsim/samples" CACHE PATH "USARSim sample lines")
+
+# manifold_test(NAME SOURCES ... DEPS ...): one gtest executable, its cases listed by ctest.
+function(manifold_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    MANIFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MANIFOLD_DATASETS_DIR="${MANIFOLD_DATASETS_DIR}"
+    MANIFOLD_USARSIM_SAMPLES_DIR="${MANIFOLD_USARSIM_SAMPLES_DIR}"
+    MANIFOLD_BINARY="$<TARGET_FILE:manifold>")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# manifold_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark program (not a test).
+function(manifold_benchmark name)
+  cmake_parse_arguments(B "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_DEPS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE
+    MANIFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MANIFOLD_DATASETS_DIR="${MANIFOLD_DATASETS_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
+endfunction()
+
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${test_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+manifold_test(common_test SOURCES result_test.cpp DEPS manifold::common)
