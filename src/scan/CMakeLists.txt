@@ -1,0 +1,1 @@
+manifold_module(scan SOURCES laser_scan.cpp DEPS manifold::geometry)
