@@ -4,6 +4,7 @@
 // for the usual -90..+90 degree fan (CARMEN FLASER, USARSim RangeScanner).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "geometry/se2.h"
