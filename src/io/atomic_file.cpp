@@ -1,0 +1,92 @@
+#include "io/atomic_file.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace manifold::io {
+
+namespace {
+
+Error ErrnoError(const std::string& what, const std::string& path) {
+  return Error{what + ": " + std::strerror(errno), path};
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path, std::string temp_path, std::FILE* file)
+    : path_(std::move(path)), temp_path_(std::move(temp_path)), file_(file) {}
+
+AtomicFile::AtomicFile(AtomicFile&& o) noexcept
+    : path_(std::move(o.path_)), temp_path_(std::move(o.temp_path_)), file_(o.file_),
+      failed_(o.failed_) {
+  o.file_ = nullptr;
+}
+
+AtomicFile::~AtomicFile() {
+  if (file_ != nullptr) {
+    std::fclose(file_);
+    std::remove(temp_path_.c_str());
+  }
+}
+
+Result<AtomicFile> AtomicFile::Open(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path target(path);
+  if (target.has_parent_path()) {
+    std::filesystem::create_directories(target.parent_path(), ec);
+    if (ec) return Error{"cannot create directory: " + ec.message(), target.parent_path().string()};
+  }
+  std::string temp = path + ".tmp." + std::to_string(::getpid());
+  std::FILE* f = std::fopen(temp.c_str(), "wb");
+  if (f == nullptr) return ErrnoError("cannot open for writing", temp);
+  return AtomicFile(path, std::move(temp), f);
+}
+
+Status AtomicFile::Write(std::string_view data) {
+  if (file_ == nullptr) return Error{"write after commit", path_};
+  if (std::fwrite(data.data(), 1, data.size(), file_) != data.size()) {
+    failed_ = true;
+    return ErrnoError("write failed", temp_path_);
+  }
+  return OkStatus();
+}
+
+Status AtomicFile::Commit() {
+  if (file_ == nullptr) return Error{"commit twice", path_};
+  const bool flushed = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (failed_ || !flushed || !closed) {
+    std::remove(temp_path_.c_str());
+    return ErrnoError("cannot finish writing", temp_path_);
+  }
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    const Error e = ErrnoError("cannot rename " + temp_path_ + " into place", path_);
+    std::remove(temp_path_.c_str());
+    return e;
+  }
+  return OkStatus();
+}
+
+Status WriteFileAtomically(const std::string& path, std::string_view contents) {
+  auto file = AtomicFile::Open(path);
+  if (!file) return file.error();
+  if (auto s = file->Write(contents); !s) return s;
+  return file->Commit();
+}
+
+Result<std::string> ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return ErrnoError("cannot open", path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return ErrnoError("read failed", path);
+  return ss.str();
+}
+
+}  // namespace manifold::io

@@ -1,0 +1,59 @@
+#include "io/atomic_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace manifold::io {
+namespace {
+
+std::filesystem::path TempDir() {
+  auto d = std::filesystem::temp_directory_path() /
+           ("manifold_atomic_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+TEST(AtomicFile, WritesAndReplacesWholeFiles) {
+  const auto dir = TempDir();
+  const std::string path = (dir / "sub" / "a.txt").string();
+  ASSERT_TRUE(WriteFileAtomically(path, "first"));
+  ASSERT_TRUE(WriteFileAtomically(path, "second"));
+  auto back = ReadFile(path);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(*back, "second");
+  // No temporary file is left behind.
+  int files = 0;
+  for (auto& e : std::filesystem::directory_iterator(dir / "sub")) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AtomicFile, AbandonedWriteLeavesTheOldFile) {
+  const auto dir = TempDir();
+  const std::string path = (dir / "b.txt").string();
+  ASSERT_TRUE(WriteFileAtomically(path, "old"));
+  {
+    auto f = AtomicFile::Open(path);
+    ASSERT_TRUE(f.ok());
+    ASSERT_TRUE(f->Write("half-written"));
+  }  // destroyed without Commit
+  EXPECT_EQ(*ReadFile(path), "old");
+  int files = 0;
+  for (auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AtomicFile, ReportsUnwritableAndUnreadablePaths) {
+  auto r = WriteFileAtomically("/proc/no/such/dir/x", "x");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().Message().find("/proc/no/such/dir"), std::string::npos);
+  auto q = ReadFile("/definitely/not/here.txt");
+  ASSERT_FALSE(q.ok());
+  EXPECT_NE(q.error().where.find("/definitely/not/here.txt"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace manifold::io
