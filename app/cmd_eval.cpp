@@ -1,0 +1,222 @@
+// `manifold eval <what>`: accuracy of trajectories.
+//   eval relations --relations R --trajectory T [--max-time-diff 0.1] [--trajectory-time-offset S]
+//       Kümmerle et al. 2009 relation metric, in the metricEvaluator and Cartographer forms
+//       (slam/evaluation.h says exactly how each is defined).
+//   eval poses --trajectory T --reference R [--align] [--max-time-diff 0.1]
+//       ATE of T against reference poses, e.g. the GMapping-corrected poses of a gfs log.
+// A trajectory or reference is a TUM file, or a CARMEN log (.log, .clf, .gfs, .gz), whose
+// FLASER / ROBOTLASER1 laser poses at their ipc timestamps are then the trajectory.
+// More children (eval trajectory, eval map) are added to Children() below.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "command.h"
+#include "io/carmen_log.h"
+#include "io/relations.h"
+#include "io/tum.h"
+#include "slam/evaluation.h"
+
+namespace manifold::app {
+namespace {
+
+struct EvalChild {
+  std::string name;
+  std::string description;
+  std::function<void(CLI::App&)> add;
+  std::function<int()> run;
+  CLI::App* sub = nullptr;
+};
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Loads a trajectory: format "tum", "carmen" or "auto" (by the file name's ending).
+Result<std::vector<slam::TimedPose>> LoadTrajectory(const std::string& path,
+                                                    const std::string& format) {
+  const bool carmen = format == "carmen" ||
+                      (format == "auto" && (EndsWith(path, ".log") || EndsWith(path, ".clf") ||
+                                            EndsWith(path, ".gfs") || EndsWith(path, ".gz")));
+  std::vector<slam::TimedPose> out;
+  if (carmen) {
+    auto log = io::ReadCarmenLog(path);
+    if (!log.ok()) return log.error();
+    for (const auto& w : log->warnings) spdlog::warn("{}:{}: {}", path, w.line_no, w.what);
+    for (const auto& r : log->records) {
+      if (const auto* l = std::get_if<io::LaserRecord>(&r)) {
+        out.push_back({l->scan.timestamp_s, l->laser_pose});
+      }
+    }
+    if (out.empty()) return Error{"no FLASER or ROBOTLASER1 scans in the log", path};
+    return out;
+  }
+  auto tum = io::ReadTum(path);
+  if (!tum.ok()) return tum.error();
+  for (const auto& p : *tum) out.push_back({p.timestamp_s, p.pose});
+  if (out.empty()) return Error{"no poses in the trajectory", path};
+  return out;
+}
+
+void PrintRow(const char* label, const slam::MeanStd& a, const slam::MeanStd& b) {
+  std::printf("%-24s %12.5f +/- %-12.5f %12.5f +/- %-12.5f\n", label, a.mean, a.std, b.mean, b.std);
+}
+
+struct RelationsArgs {
+  std::string relations, trajectory, format = "auto";
+  double max_time_diff_s = 0.1;
+  double time_offset_s = 0.0;
+} relations_args;
+
+int RunRelations() {
+  const RelationsArgs& a = relations_args;
+  auto rels = io::ReadRelations(a.relations);
+  if (!rels.ok()) {
+    spdlog::error("cannot read relations: {}", rels.error().Message());
+    return kExitBadInput;
+  }
+  auto traj = LoadTrajectory(a.trajectory, a.format);
+  if (!traj.ok()) {
+    spdlog::error("cannot read trajectory: {}", traj.error().Message());
+    return kExitBadInput;
+  }
+  for (auto& p : *traj) p.timestamp_s += a.time_offset_s;
+  std::vector<slam::PoseRelation> relations;
+  for (const auto& r : *rels) relations.push_back({r.t1_s, r.t2_s, r.t1_T_t2});
+  const auto result = slam::EvaluateRelations(*traj, relations, {a.max_time_diff_s});
+  std::printf("relations  %s (%zu)\ntrajectory %s (%zu poses)\n", a.relations.c_str(),
+              relations.size(), a.trajectory.c_str(), traj->size());
+  std::printf("relations used %zu, skipped %zu (no pose within %.3f s)\n", result.used,
+              result.skipped, a.max_time_diff_s);
+  if (result.used == 0) {
+    spdlog::error("no relation matched the trajectory's timestamps (same time base?)");
+    return kExitFailure;
+  }
+  std::printf("%-24s %-30s %-30s\n", "error (mean +/- std)", "   metricEvaluator (Kummerle)",
+              "   Cartographer");
+  const auto& k = result.kummerle;
+  const auto& c = result.cartographer;
+  PrintRow("abs trans error (m)", k.trans_m, c.trans_m);
+  PrintRow("sqr trans error (m^2)", k.trans_sq_m2, c.trans_sq_m2);
+  PrintRow("abs rot error (deg)", k.rot_deg, c.rot_deg);
+  PrintRow("sqr rot error (deg^2)", k.rot_sq_deg2, c.rot_sq_deg2);
+  return kExitOk;
+}
+
+struct PosesArgs {
+  std::string trajectory, reference, format = "auto", reference_format = "auto";
+  double max_time_diff_s = 0.1;
+  double reference_time_offset_s = 0.0;
+  bool align = false;
+} poses_args;
+
+int RunPoses() {
+  const PosesArgs& a = poses_args;
+  auto est = LoadTrajectory(a.trajectory, a.format);
+  if (!est.ok()) {
+    spdlog::error("cannot read trajectory: {}", est.error().Message());
+    return kExitBadInput;
+  }
+  auto ref = LoadTrajectory(a.reference, a.reference_format);
+  if (!ref.ok()) {
+    spdlog::error("cannot read reference: {}", ref.error().Message());
+    return kExitBadInput;
+  }
+  for (auto& p : *ref) p.timestamp_s += a.reference_time_offset_s;
+  std::printf("trajectory %s (%zu poses)\nreference  %s (%zu poses)\n", a.trajectory.c_str(),
+              est->size(), a.reference.c_str(), ref->size());
+  const auto raw = slam::ComparePoses(*est, *ref, {a.max_time_diff_s, false});
+  std::printf("reference poses matched %zu, unmatched %zu (no pose within %.3f s)\n", raw.matched,
+              raw.unmatched, a.max_time_diff_s);
+  if (raw.matched == 0) {
+    spdlog::error("no reference pose matched the trajectory's timestamps (same time base?)");
+    return kExitFailure;
+  }
+  auto print = [](const char* label, const slam::PoseAgreement& r) {
+    std::printf("%-10s ATE RMSE %.5f m, mean %.5f m, max %.5f m; rotation RMSE %.5f deg\n", label,
+                r.ate_rmse_m, r.ate_mean_m, r.ate_max_m, r.rot_rmse_deg);
+  };
+  print("as given", raw);
+  if (a.align) {
+    const auto aligned = slam::ComparePoses(*est, *ref, {a.max_time_diff_s, true});
+    print("aligned", aligned);
+    const auto& t = aligned.reference_T_estimate;
+    std::printf("alignment reference_T_trajectory: x %.5f m, y %.5f m, yaw %.5f deg\n", t.x(),
+                t.y(), t.theta() * 180.0 / 3.14159265358979323846);
+  }
+  return kExitOk;
+}
+
+void AddFormat(CLI::App& sub, const std::string& flag, std::string& value) {
+  sub.add_option(flag, value, "tum, carmen or auto (by file name: .log .clf .gfs .gz = carmen)")
+      ->check(CLI::IsMember({"auto", "tum", "carmen"}))
+      ->capture_default_str();
+}
+
+std::vector<EvalChild>& Children() {
+  static std::vector<EvalChild> children = {
+      {"relations", "Relation-based error (Kummerle et al. 2009) of a trajectory",
+       [](CLI::App& sub) {
+         auto& a = relations_args;
+         sub.add_option("--relations", a.relations, "relations file: t1 t2 x y z roll pitch yaw")
+             ->required();
+         sub.add_option("--trajectory", a.trajectory, "TUM trajectory or CARMEN log")->required();
+         AddFormat(sub, "--trajectory-format", a.format);
+         sub.add_option("--max-time-diff", a.max_time_diff_s,
+                        "largest stamp difference (s) when matching a relation to a pose")
+             ->check(CLI::NonNegativeNumber)
+             ->capture_default_str();
+         sub.add_option("--trajectory-time-offset", a.time_offset_s,
+                        "seconds added to the trajectory stamps (e.g. 976052857.337 for the "
+                        "log-relative intel-corrected stamps)")
+             ->capture_default_str();
+       },
+       RunRelations},
+      {"poses", "Agreement (ATE) of a trajectory with reference poses",
+       [](CLI::App& sub) {
+         auto& a = poses_args;
+         sub.add_option("--trajectory", a.trajectory, "TUM trajectory or CARMEN log")->required();
+         sub.add_option("--reference", a.reference,
+                        "reference poses: TUM, or a CARMEN log (its FLASER laser poses)")
+             ->required();
+         AddFormat(sub, "--trajectory-format", a.format);
+         AddFormat(sub, "--reference-format", a.reference_format);
+         sub.add_option("--max-time-diff", a.max_time_diff_s,
+                        "largest stamp difference (s) when matching poses")
+             ->check(CLI::NonNegativeNumber)
+             ->capture_default_str();
+         sub.add_option("--reference-time-offset", a.reference_time_offset_s,
+                        "seconds added to the reference stamps before matching")
+             ->capture_default_str();
+         sub.add_flag("--align", a.align, "also report the ATE after a rigid SE(2) alignment");
+       },
+       RunPoses},
+  };
+  return children;
+}
+
+const bool kRegistered = RegisterCommand(
+    {"eval", "Evaluate trajectories: relations metric, agreement with reference poses",
+     [](CLI::App& eval) {
+       eval.require_subcommand(1);
+       for (auto& child : Children()) {
+         child.sub = eval.add_subcommand(child.name, child.description);
+         child.add(*child.sub);
+       }
+     },
+     [] {
+       for (const auto& child : Children()) {
+         if (child.sub != nullptr && child.sub->parsed()) return child.run();
+       }
+       return kExitBadInput;
+     },
+     60});
+
+}  // namespace
+}  // namespace manifold::app

@@ -1,0 +1,81 @@
+// `manifold replay LOG --out DIR [--config FILE]`: the SLAM on a recorded log, offline.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "command.h"
+#include "io/slam_config.h"
+#include "progress.h"
+#include "station/replay.h"
+
+namespace {
+
+struct Args {
+  std::string log;
+  std::string out;
+  std::string config;
+  std::string motion_prior;
+} args;
+
+void Add(CLI::App& sub) {
+  sub.add_option("LOG", args.log,
+                 "CARMEN log (FLASER/ROBOTLASER1/ODOM, plain or .gz) or manifold session.log")
+      ->required();
+  sub.add_option("--out", args.out, "output folder (created if missing)")->required();
+  sub.add_option("--config", args.config, "SLAM configuration YAML (default: built-in defaults, "
+                                          "as in config/slam.yaml)");
+  sub.add_option("--motion-prior", args.motion_prior,
+                 "override slam.motion_prior: none (the paper's way), constant_velocity, odometry")
+      ->check(CLI::IsMember({"none", "constant_velocity", "odometry"}));
+  sub.footer(
+      "Writes DIR/trajectory.tum (or trajectories/<robot>.tum for several robots), graph.g2o,\n"
+      "map.pgm + map.yaml (map_server), map.png and summary.yaml. Corrupt log lines are\n"
+      "reported with their line number and skipped.");
+}
+
+int Run() {
+  using namespace manifold;
+  station::ReplayOptions options;
+  if (!args.config.empty()) {
+    auto c = io::LoadSlamConfig(args.config);
+    if (!c) {
+      spdlog::error("{}", c.error().Message());
+      return app::kExitBadInput;
+    }
+    options.config = *c;
+  }
+  if (args.motion_prior == "odometry") options.config.slam.motion_prior = slam::MotionPrior::kOdometry;
+  if (args.motion_prior == "constant_velocity")
+    options.config.slam.motion_prior = slam::MotionPrior::kConstantVelocity;
+  if (args.motion_prior == "none") options.config.slam.motion_prior = slam::MotionPrior::kNone;
+
+  app::ProgressBar bar("replay");
+  options.progress = [&bar](double f) { bar.Update(f); };
+  auto result = station::Replay(args.log, args.out, options);
+  bar.Finish();
+  if (!result) {
+    spdlog::error("{}", result.error().Message());
+    return app::kExitBadInput;
+  }
+  const auto& s = *result;
+  for (const auto& w : s.warnings) spdlog::warn("{}: {}", args.log, w);
+  if (s.lines_skipped > s.warnings.size()) {
+    spdlog::warn("{} more lines skipped", s.lines_skipped - s.warnings.size());
+  }
+  std::printf(
+      "replayed %zu scans (%.1f s of data) in %.3f s (SLAM %.3f s): %.1fx real time\n"
+      "graph: %zu nodes, %zu links, %zu components; %zu relocalizations, %zu failed matches, "
+      "%zu lost, %zu correlative fallbacks, %zu old-node searches; %zu lines skipped\n"
+      "outputs in %s\n",
+      s.scans, s.data_duration_s, s.wall_time_s, s.slam_time_s, s.real_time_factor, s.nodes,
+      s.links, s.components, s.relocalizations, s.match_failures, s.lost, s.fallback_matches,
+      s.reloc_searches, s.lines_skipped,
+      args.out.c_str());
+  return app::kExitOk;
+}
+
+const bool kRegistered = manifold::app::RegisterCommand(
+    {"replay", "Run the SLAM offline on a CARMEN log or a session log", Add, Run, 20});
+
+}  // namespace

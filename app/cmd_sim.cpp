@@ -1,0 +1,123 @@
+// `manifold sim`: the USARSim-compatible simulator server (PROTOCOL.md Part 1) on a world file.
+// Loads the world (and optional sim config), serves until --duration sim seconds or SIGINT /
+// SIGTERM, then writes the truth files when --truth-out is given.
+#ifdef MANIFOLD_HAVE_SIM_SERVER
+
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "command.h"
+#include "io/atomic_file.h"
+#include "io/sim_config.h"
+#include "io/world_file.h"
+#include "sim/server/host_impl.h"
+#include "sim/server/server.h"
+
+namespace {
+
+using manifold::app::kExitBadInput;
+using manifold::app::kExitFailure;
+using manifold::app::kExitOk;
+namespace server = manifold::sim::server;
+
+struct SimArgs {
+  std::string world;
+  std::string config;
+  std::string bind = "127.0.0.1";
+  int port = 3000;
+  double time_scale = 1.0;
+  std::uint64_t seed = 1;
+  std::string truth_out;
+  double duration_s = 0.0;
+  std::string port_file;
+};
+
+SimArgs args;
+
+void Add(CLI::App& sub) {
+  sub.add_option("--world", args.world, "World file, e.g. maps/office/world.yaml")->required();
+  sub.add_option("--port", args.port, "TCP port (0 = pick a free one)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  sub.add_option("--bind", args.bind, "Address to listen on")->capture_default_str();
+  sub.add_option("--time-scale", args.time_scale, "Simulation seconds per wall second")
+      ->capture_default_str();
+  sub.add_option("--seed", args.seed, "Seed of the sensor noise")->capture_default_str();
+  sub.add_option("--truth-out", args.truth_out,
+                 "Write <robot>.tum and landmarks.csv (ground truth) here at the end");
+  sub.add_option("--duration", args.duration_s,
+                 "Stop after this many simulation seconds "
+                 "(0 = until SIGINT/SIGTERM)")
+      ->capture_default_str();
+  sub.add_option("--config", args.config, "Simulator options, e.g. config/sim.yaml");
+  sub.add_option("--port-file", args.port_file, "Write the bound port number to this file");
+}
+
+int Fail(int code, const std::string& message) {
+  std::fprintf(stderr, "manifold sim: %s\n", message.c_str());
+  return code;
+}
+
+int Run() {
+  if (!(args.time_scale > 0.0) || !std::isfinite(args.time_scale)) {
+    return Fail(kExitBadInput, "--time-scale must be a positive number");
+  }
+  if (!(args.duration_s >= 0.0) || !std::isfinite(args.duration_s)) {
+    return Fail(kExitBadInput, "--duration must be >= 0");
+  }
+  manifold::sim::SimOptions sim_options;
+  if (!args.config.empty()) {
+    auto loaded = manifold::io::LoadSimConfig(args.config);
+    if (!loaded.ok()) return Fail(kExitBadInput, loaded.error().Message());
+    sim_options = *loaded;
+  }
+  auto world = manifold::io::LoadWorld(args.world, &sim_options);
+  if (!world.ok()) return Fail(kExitBadInput, world.error().Message());
+  const std::string world_name = world->name;
+  const std::string example_tag =
+      world->start_poses.empty() ? std::string("Start1") : world->start_poses.front().tag;
+
+  server::ServerOptions options;
+  options.bind_address = args.bind;
+  options.port = static_cast<std::uint16_t>(args.port);
+  options.time_scale = args.time_scale;
+  options.physics_step_s = sim_options.physics_step_s;
+  options.duration_s = args.duration_s;
+  options.handle_signals = true;
+  options.truth_out_dir = args.truth_out;
+  server::HostOptions host_options;
+  host_options.time_limit_min = static_cast<std::int64_t>(std::ceil(args.duration_s / 60.0));
+  server::Server sim_server(
+      std::make_unique<server::SimHost>(std::move(*world), sim_options, args.seed, host_options),
+      options);
+  if (const auto listening = sim_server.Listen(); !listening.ok()) {
+    return Fail(kExitFailure, listening.error().Message());
+  }
+  std::printf(
+      "manifold sim: serving world '%s' on %s:%u (time-scale %g) — connect with a USARSim "
+      "client, e.g. INIT {ClassName USARBot.P2AT} {Name R1} {Start %s}\n",
+      world_name.c_str(), args.bind.c_str(), static_cast<unsigned>(sim_server.port()),
+      args.time_scale, example_tag.c_str());
+  std::fflush(stdout);
+  if (!args.port_file.empty()) {
+    const auto written =
+        manifold::io::WriteFileAtomically(args.port_file, std::to_string(sim_server.port()) + "\n");
+    if (!written.ok()) return Fail(kExitFailure, written.error().Message());
+  }
+  if (const auto ran = sim_server.Run(); !ran.ok())
+    return Fail(kExitFailure, ran.error().Message());
+  if (!args.truth_out.empty()) spdlog::info("sim: truth written to {}", args.truth_out);
+  return kExitOk;
+}
+
+const bool kRegistered = manifold::app::RegisterCommand(
+    {"sim", "Serve a world as a USARSim-compatible simulator", Add, Run, 30});
+
+}  // namespace
+
+#endif  // MANIFOLD_HAVE_SIM_SERVER

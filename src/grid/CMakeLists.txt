@@ -1,0 +1,2 @@
+manifold_module(grid SOURCES occupancy_grid.cpp ray_insertion.cpp distance_field.cpp
+                DEPS manifold::scan manifold::geometry)

@@ -1,0 +1,62 @@
+// Line-by-line reading of text files, plain or gzip-compressed, streaming. zlib's gzread reads
+// both (a file without the gzip magic is passed through unchanged), so callers never care
+// which they got. Lines are split on '\n' here (not with gzgets), so embedded NUL bytes and
+// very long lines are handled; a trailing '\r' is dropped.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/result.h"
+
+namespace manifold::io {
+
+class LineReader {
+ public:
+  // Lines longer than this stop the reader with an error (binary garbage without newlines).
+  static constexpr std::size_t kMaxLineBytes = 16u << 20;
+
+  // An error naming the path when the file cannot be opened.
+  static Result<LineReader> Open(const std::string& path);
+  LineReader(LineReader&& other) noexcept;
+  LineReader& operator=(LineReader&& other) noexcept;
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
+  ~LineReader();
+
+  // The next line without its line terminator, valid until the next call; nullopt at the
+  // end of the file or when reading failed (then error() says why).
+  std::optional<std::string_view> Next();
+  // 1-based number of the line last returned by Next() (0 before the first).
+  std::size_t line_no() const { return line_no_; }
+  // Set when reading stopped early: corrupt or truncated gzip data, an over-long line.
+  const std::optional<Error>& error() const { return error_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  LineReader(std::string path, void* file);
+  bool Fill();  // reads more bytes into buffer_; false at EOF or on error
+
+  std::string path_;
+  void* file_ = nullptr;   // gzFile, kept opaque so zlib.h stays out of this header
+  std::string buffer_;     // bytes read but not yet returned
+  std::size_t begin_ = 0;  // start of the unreturned part of buffer_
+  std::string line_;
+  std::size_t line_no_ = 0;
+  bool eof_ = false;
+  std::optional<Error> error_;
+};
+
+// Small helpers for the whitespace-separated text formats read in io/.
+// Splits on spaces and tabs; no empty tokens.
+std::vector<std::string_view> SplitFields(std::string_view line);
+// The whole token as a finite double (std::from_chars; a leading '+' is accepted, "nan",
+// "inf" and trailing garbage are not).
+std::optional<double> ParseDouble(std::string_view token);
+// The whole token as a non-negative integer.
+std::optional<long long> ParseCount(std::string_view token);
+
+}  // namespace manifold::io

@@ -1,0 +1,118 @@
+#include "io/slam_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "io/yaml_fields.h"
+
+namespace manifold::io {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Section SlamSection(slam::SlamOptions& s, std::string& prior) {
+  auto& m = s.matcher;
+  Section matcher{{{"max_iterations", &m.max_iterations, 1, 1000},
+                   {"initial_gate_m", &m.initial_gate_m, 0.0, 10.0, true},
+                   {"final_gate_m", &m.final_gate_m, 0.0, 10.0, true},
+                   {"gate_shrink", &m.gate_shrink, 0.0, 1.0, true},
+                   {"max_window_beams", &m.max_window_beams, 1, 1000},
+                   {"min_correspondences", &m.min_correspondences, 3, 100000},
+                   {"min_overlap_ratio", &m.min_overlap_ratio, 0.0, 1.0},
+                   {"max_correction_m", &m.max_correction_m, 0.0, 100.0, true},
+                   {"max_correction_rad", &m.max_correction_rad, 0.0, kPi, true},
+                   {"degenerate_eigen_ratio", &m.degenerate_eigen_ratio, 0.0, 1.0},
+                   {"min_degenerate_sigma_m", &m.min_degenerate_sigma_m, 0.0, 100.0},
+                   {"max_degenerate_sigma_m", &m.max_degenerate_sigma_m, 0.0, 100.0},
+                   {"range_sigma_m", &m.model.range_sigma_m, 0.0, 1.0, true},
+                   {"max_usable_range_m", &m.model.filter.max_usable_range_m, 0.0, 1000.0},
+                   {"min_range_m", &m.model.filter.min_range_m, 0.0, 100.0}},
+                  {}};
+  Section new_node{{{"distance_m", &s.new_node_distance_m, 0.0, 100.0, true},
+                    {"rotation_rad", &s.new_node_rotation_rad, 0.0, kPi, true},
+                    {"max_sigma_m", &s.new_node_max_sigma_m, 0.0, 100.0, true},
+                    {"max_sigma_rad", &s.new_node_max_sigma_rad, 0.0, kPi, true},
+                    {"min_overlap_ratio", &s.new_node_min_overlap_ratio, 0.0, 1.0}},
+                   {}};
+  Section reloc{{{"enabled", &s.relocalize},
+                 {"radius_m", &s.reloc_radius_m, 0.0, 100.0},
+                 {"max_candidates", &s.reloc_max_candidates, 0, 1000},
+                 {"min_overlap_ratio", &s.reloc_min_overlap_ratio, 0.0, 1.0}},
+                {}};
+  return Section{
+      {{"motion_prior", &prior, 0, 0, false, {"none", "constant_velocity", "odometry"}},
+       {"lost_after_failures", &s.lost_after_failures, 1, 100000}},
+      {{"matcher", matcher}, {"new_node", new_node}, {"relocalization", reloc}}};
+}
+
+Section MapSection(SlamConfig& c) {
+  return Section{{{"resolution_m", &c.map.resolution_m, 0.001, 10.0},
+                  {"max_range_m", &c.map.max_range_m, 0.0, 1000.0, true},
+                  {"margin_m", &c.map_margin_m, 0.0, 100.0},
+                  {"occupied_probability", &c.map.occupied_probability, 0.5, 1.0},
+                  {"free_probability", &c.map.free_probability, 0.0, 0.5}},
+                 {}};
+}
+
+slam::MotionPrior PriorFromName(const std::string& name) {
+  if (name == "odometry") return slam::MotionPrior::kOdometry;
+  if (name == "constant_velocity") return slam::MotionPrior::kConstantVelocity;
+  return slam::MotionPrior::kNone;
+}
+
+const char* PriorName(slam::MotionPrior p) {
+  switch (p) {
+    case slam::MotionPrior::kOdometry: return "odometry";
+    case slam::MotionPrior::kConstantVelocity: return "constant_velocity";
+    case slam::MotionPrior::kNone: return "none";
+  }
+  return "none";
+}
+
+}  // namespace
+
+SlamConfig DefaultSlamConfig() {
+  SlamConfig c;
+  // Real logs report "no return" at the sensor's maximum; the map uses echoes up to 30 m.
+  c.map.max_range_m = 30.0;
+  return c;
+}
+
+Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yaml_path);
+  } catch (const YAML::BadFile&) {
+    return Error{"cannot open file", yaml_path};
+  } catch (const YAML::Exception& e) {
+    return Error{std::string("YAML syntax error: ") + e.what(), yaml_path};
+  }
+  SlamConfig c = DefaultSlamConfig();
+  std::string prior = PriorName(c.slam.motion_prior);
+  const std::vector<std::pair<std::string, Section>> top{{"slam", SlamSection(c.slam, prior)},
+                                                          {"map", MapSection(c)}};
+  try {
+    if (root.IsNull()) return c;
+    if (!root.IsMap()) return Error{"expected a mapping with 'slam' and/or 'map'", yaml_path};
+    for (const auto& kv : root) {
+      const std::string key = kv.first.Scalar();
+      const std::string at = yaml_path + ": " + key;
+      const Section* section = nullptr;
+      for (const auto& [name, sec] : top) section = name == key ? &sec : section;
+      if (section == nullptr) return Error{"unknown key '" + key + "'", at};
+      if (Status s = ReadSection(kv.second, at, *section); !s) return s.error();
+    }
+  } catch (const YAML::Exception& e) {
+    return Error{e.what(), yaml_path};
+  }
+  c.slam.motion_prior = PriorFromName(prior);
+  if (c.slam.matcher.final_gate_m > c.slam.matcher.initial_gate_m) {
+    return Error{"final_gate_m must not exceed initial_gate_m", yaml_path + ": slam.matcher"};
+  }
+  if (c.map.free_probability >= c.map.occupied_probability) {
+    return Error{"free_probability must be below occupied_probability", yaml_path + ": map"};
+  }
+  return c;
+}
+
+}  // namespace manifold::io

@@ -1,0 +1,40 @@
+// Loads the SLAM configuration (config/slam.yaml) in one validating layer: the per-robot
+// pipeline (slam::SlamOptions, with the Weighted Scan Matcher's options) and the map
+// renderer's grid options. Unknown keys, wrong types and out-of-range values are errors that
+// name the file and the key ("config/slam.yaml: slam.matcher.max_iterations").
+//
+//   slam:
+//     motion_prior: none | constant_velocity | odometry
+//     new_node: {distance_m, rotation_rad, max_sigma_m, max_sigma_rad, min_overlap_ratio}
+//     relocalization: {enabled, radius_m, max_candidates, min_overlap_ratio}
+//     lost_after_failures: 8
+//     matcher: {max_iterations, initial_gate_m, final_gate_m, gate_shrink, max_window_beams,
+//               min_correspondences, min_overlap_ratio, max_correction_m, max_correction_rad,
+//               degenerate_eigen_ratio, min_degenerate_sigma_m, max_degenerate_sigma_m,
+//               range_sigma_m, max_usable_range_m, min_range_m}
+//   map: {resolution_m, max_range_m, margin_m, occupied_probability, free_probability}
+//
+// Every key is optional; absent keys keep the defaults of the structs.
+#pragma once
+
+#include <string>
+
+#include "common/result.h"
+#include "grid/occupancy_grid.h"
+#include "slam/robot_slam.h"
+
+namespace manifold::io {
+
+struct SlamConfig {
+  slam::SlamOptions slam;
+  grid::GridOptions map;
+  double map_margin_m = 1.0;
+};
+
+// The defaults of every struct, unchanged.
+SlamConfig DefaultSlamConfig();
+
+// Reads a file with `slam:` and/or `map:` sections over the defaults.
+Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path);
+
+}  // namespace manifold::io

@@ -1,0 +1,39 @@
+#include "mapping/render.h"
+
+#include <algorithm>
+
+#include "grid/ray_insertion.h"
+
+namespace manifold::mapping {
+
+grid::Bounds ScansBounds(std::span<const PosedScan> scans, const grid::GridOptions& options,
+                         double margin_m) {
+  bool any = false;
+  grid::Bounds b;
+  const auto add = [&](const grid::Bounds& r) {
+    b = any ? grid::Bounds{{std::min(b.min.x, r.min.x), std::min(b.min.y, r.min.y)},
+                           {std::max(b.max.x, r.max.x), std::max(b.max.y, r.max.y)}}
+            : r;
+    any = true;
+  };
+  for (const PosedScan& s : scans) {
+    if (s.scan != nullptr) {
+      add(grid::ScanBounds(*s.scan, s.world_T_robot, options));
+    } else {
+      add({s.world_T_robot.translation(), s.world_T_robot.translation()});
+    }
+  }
+  return {{b.min.x - margin_m, b.min.y - margin_m}, {b.max.x + margin_m, b.max.y + margin_m}};
+}
+
+grid::OccupancyGrid RenderGrid(std::span<const PosedScan> scans, const grid::GridOptions& options,
+                               double margin_m) {
+  grid::OccupancyGrid grid =
+      grid::OccupancyGrid::FromBounds(ScansBounds(scans, options, margin_m), options);
+  for (const PosedScan& s : scans) {
+    if (s.scan != nullptr) grid::InsertScan(grid, *s.scan, s.world_T_robot);
+  }
+  return grid;
+}
+
+}  // namespace manifold::mapping

@@ -1,0 +1,2 @@
+manifold_module(matching SOURCES prepared_scan.cpp weighted_scan_matcher.cpp correlative_matcher.cpp
+                DEPS manifold::scan manifold::geometry Eigen3::Eigen)

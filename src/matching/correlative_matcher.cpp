@@ -1,0 +1,103 @@
+#include "matching/correlative_matcher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace manifold::matching {
+namespace {
+
+using geometry::Point2;
+using geometry::SE2;
+
+// Smoothed occupancy lookup of the reference points: cell value exp(-d^2 / 2 sigma^2) of the
+// distance to the nearest point within a few cells.
+class LookupTable {
+ public:
+  LookupTable(const PreparedScan& ref, double resolution_m, double sigma_m, double margin_m)
+      : res_(resolution_m) {
+    double min_x = std::numeric_limits<double>::max(), min_y = min_x;
+    double max_x = std::numeric_limits<double>::lowest(), max_y = max_x;
+    for (const PreparedPoint& p : ref.points) {
+      min_x = std::min(min_x, p.p.x), max_x = std::max(max_x, p.p.x);
+      min_y = std::min(min_y, p.p.y), max_y = std::max(max_y, p.p.y);
+    }
+    origin_ = {min_x - margin_m, min_y - margin_m};
+    width_ = static_cast<int>((max_x - min_x + 2 * margin_m) / res_) + 1;
+    height_ = static_cast<int>((max_y - min_y + 2 * margin_m) / res_) + 1;
+    cells_.assign(static_cast<std::size_t>(width_) * height_, 0.0f);
+    const int reach = static_cast<int>(std::ceil(3.0 * sigma_m / res_));
+    for (const PreparedPoint& p : ref.points) Stamp(p.p, reach, sigma_m);
+  }
+
+  float At(const Point2& q) const {
+    const int cx = static_cast<int>((q.x - origin_.x) / res_ + 0.5);
+    const int cy = static_cast<int>((q.y - origin_.y) / res_ + 0.5);
+    if (q.x < origin_.x || q.y < origin_.y || cx >= width_ || cy >= height_) return 0.0f;
+    return cells_[static_cast<std::size_t>(cy) * width_ + cx];
+  }
+
+ private:
+  void Stamp(const Point2& p, int reach, double sigma_m) {
+    const int cx = static_cast<int>((p.x - origin_.x) / res_ + 0.5);
+    const int cy = static_cast<int>((p.y - origin_.y) / res_ + 0.5);
+    for (int y = std::max(0, cy - reach); y <= std::min(height_ - 1, cy + reach); ++y) {
+      for (int x = std::max(0, cx - reach); x <= std::min(width_ - 1, cx + reach); ++x) {
+        const Point2 c{origin_.x + x * res_, origin_.y + y * res_};
+        const float v =
+            static_cast<float>(std::exp(-(c - p).SquaredNorm() / (2.0 * sigma_m * sigma_m)));
+        float& cell = cells_[static_cast<std::size_t>(y) * width_ + x];
+        cell = std::max(cell, v);
+      }
+    }
+  }
+
+  double res_;
+  Point2 origin_;
+  int width_ = 0, height_ = 0;
+  std::vector<float> cells_;
+};
+
+}  // namespace
+
+CorrelativeMatcher::CorrelativeMatcher(const CorrelativeMatcherOptions& options)
+    : options_(options), refiner_(options.refine) {}
+
+SE2 CorrelativeMatcher::Search(const PreparedScan& reference, const PreparedScan& current,
+                               const SE2& initial_guess) const {
+  const CorrelativeMatcherOptions& o = options_;
+  if (reference.points.empty() || current.points.empty()) return initial_guess;
+  const LookupTable table(reference, o.resolution_m, o.smoothing_sigma_m, o.linear_window_m);
+  std::vector<Point2> rotated;
+  rotated.reserve(current.points.size() / std::max(1, o.point_stride) + 1);
+  const int nt = static_cast<int>(o.angular_window_rad / o.angular_step_rad);
+  const int nl = static_cast<int>(o.linear_window_m / o.resolution_m);
+  double best_score = -1.0;
+  SE2 best = initial_guess;
+  for (int it = -nt; it <= nt; ++it) {
+    const SE2 rot(0.0, 0.0, initial_guess.theta() + it * o.angular_step_rad);
+    rotated.clear();
+    for (std::size_t k = 0; k < current.points.size(); k += std::max(1, o.point_stride)) {
+      rotated.push_back(rot.Rotate(current.points[k].p));
+    }
+    for (int iy = -nl; iy <= nl; ++iy) {
+      for (int ix = -nl; ix <= nl; ++ix) {
+        const Point2 t{initial_guess.x() + ix * o.resolution_m,
+                       initial_guess.y() + iy * o.resolution_m};
+        double score = 0.0;
+        for (const Point2& p : rotated) score += table.At(p + t);
+        if (score > best_score) best_score = score, best = SE2(t.x, t.y, rot.theta());
+      }
+    }
+  }
+  return best;
+}
+
+MatchResult CorrelativeMatcher::Match(const PreparedScan& reference, const PreparedScan& current,
+                                      const SE2& initial_guess) const {
+  MatchResult r = refiner_.Match(reference, current, Search(reference, current, initial_guess));
+  return r;
+}
+
+}  // namespace manifold::matching

@@ -1,0 +1,239 @@
+#include "slam/robot_slam.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "geometry/covariance.h"
+
+namespace manifold::slam {
+
+using geometry::SE2;
+
+const char* ToString(ScanEvent e) {
+  switch (e) {
+    case ScanEvent::kFirstNode: return "first_node";
+    case ScanEvent::kTracked: return "tracked";
+    case ScanEvent::kNewNode: return "new_node";
+    case ScanEvent::kRelocalized: return "relocalized";
+    case ScanEvent::kMatchFailed: return "match_failed";
+    case ScanEvent::kLost: return "lost";
+  }
+  return "?";
+}
+
+RobotSlam::RobotSlam(RobotId robot, graph::Graph* graph, const SlamOptions& options,
+                     const SE2& world_T_start)
+    : robot_(robot), graph_(graph), options_(options), matcher_(options.matcher),
+      fallback_([&] {
+        matching::CorrelativeMatcherOptions c;
+        c.refine = options.matcher;
+        c.linear_window_m = options.correlative_window_m;
+        c.angular_window_rad = options.correlative_window_rad;
+        return c;
+      }()),
+      reloc_search_([&] {
+        matching::CorrelativeMatcherOptions c;
+        c.refine = options.matcher;
+        c.linear_window_m = options.reloc_old_window_m;
+        c.angular_window_rad = options.reloc_old_window_rad;
+        return c;
+      }()),
+      world_T_start_(world_T_start) {}
+
+SE2 RobotSlam::world_T_robot() const { return world_T_current_ * node_T_robot_; }
+
+SE2 RobotSlam::Predict(const std::optional<SE2>& odom) const {
+  switch (options_.motion_prior) {
+    case MotionPrior::kNone: return node_T_robot_;
+    case MotionPrior::kConstantVelocity: return node_T_robot_ * last_motion_;
+    case MotionPrior::kOdometry:
+      if (odom && last_odom_) return node_T_robot_ * Between(*last_odom_, *odom);
+      return node_T_robot_;
+  }
+  return node_T_robot_;
+}
+
+// Step 3's test: has the match against the current node grown too uncertain, too far, or too
+// weakly overlapping to keep extending it?
+bool RobotSlam::NeedsNewNode(const matching::MatchResult& m) const {
+  const SE2& d = m.reference_T_current;
+  if (d.translation().Norm() > options_.new_node_distance_m) return true;
+  if (std::abs(d.theta()) > options_.new_node_rotation_rad) return true;
+  if (m.quality.overlap_ratio < options_.new_node_min_overlap_ratio) return true;
+  const Eigen::Matrix2d cov_xy = m.covariance.topLeftCorner<2, 2>();
+  const double sigma_xy = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov_xy)
+                                        .eigenvalues()
+                                        .maxCoeff());
+  if (sigma_xy > options_.new_node_max_sigma_m) return true;
+  return std::sqrt(m.covariance(2, 2)) > options_.new_node_max_sigma_rad;
+}
+
+const matching::PreparedScan& RobotSlam::PreparedOf(NodeId id) {
+  return prepared_.at(id);
+}
+
+void RobotSlam::Record(double timestamp_s) {
+  trajectory_.push_back({timestamp_s, *current_, node_T_robot_});
+}
+
+ScanEvent RobotSlam::StartComponent(std::shared_ptr<const scan::LaserScan> scan,
+                                    const SE2& world_T_robot, ScanEvent event) {
+  graph::NewNode n{robot_, scan->timestamp_s, world_T_robot, scan, std::nullopt};
+  auto id = graph_->AddNode(n);
+  assert(id.ok());  // a node without component cannot be refused
+  prepared_.emplace(*id, matcher_.Prepare(*scan));
+  current_ = *id;
+  world_T_current_ = world_T_robot;
+  node_T_robot_ = SE2();
+  failures_ = 0;
+  ++stats_.nodes;
+  if (event == ScanEvent::kLost) ++stats_.lost;
+  return event;
+}
+
+ScanEvent RobotSlam::AddNodeHere(std::shared_ptr<const scan::LaserScan> scan,
+                                 matching::PreparedScan prepared, const matching::MatchResult& m) {
+  const SE2 world_T_node = world_T_current_ * m.reference_T_current;
+  graph::NewNode n{robot_, scan->timestamp_s, world_T_node, scan, std::nullopt};
+  auto id = graph_->AddLinkedNode(n, *current_, m.reference_T_current, m.covariance);
+  assert(id.ok());  // the current node exists: the graph cannot refuse it
+  prepared_.emplace(*id, std::move(prepared));
+  current_ = *id;
+  world_T_current_ = world_T_node;
+  node_T_robot_ = SE2();
+  ++stats_.nodes;
+  ++stats_.links;
+  return ScanEvent::kNewNode;
+}
+
+// Step 4: continue from an existing node of the own component when the robot is back near it.
+bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& world_T_robot,
+                              const matching::MatchResult& from_current) {
+  if (!options_.relocalize) return false;
+  const auto snapshot = graph_->Snapshot();
+  const graph::Node* here = snapshot->FindNode(*current_);
+  if (here == nullptr) return false;
+  const auto candidates = snapshot->NearestNodes(
+      here->component, world_T_robot.translation(),
+      std::max(options_.reloc_radius_m, options_.reloc_old_radius_m),
+      static_cast<std::size_t>(options_.reloc_max_candidates) * 4 + 1);
+  int tried = 0;
+  for (const graph::Node* c : candidates) {
+    if (c->id == *current_ || c->id.robot != robot_) continue;
+    const bool old = c->id.index + options_.reloc_old_node_gap < current_->index;
+    const double distance = (c->world_T_node.translation() - world_T_robot.translation()).Norm();
+    if (distance > (old ? options_.reloc_old_radius_m : options_.reloc_radius_m)) continue;
+    if (old) {
+      auto failed = reloc_failed_at_.find(c->id);
+      if (failed != reloc_failed_at_.end() &&
+          current_->index < failed->second + options_.reloc_retry_after_nodes) {
+        continue;
+      }
+    }
+    if (tried++ >= options_.reloc_max_candidates) break;
+    const SE2 guess = Between(c->world_T_node, world_T_robot);
+    if (old) ++stats_.reloc_searches;
+    const matching::MatchResult m = old ? reloc_search_.Match(PreparedOf(c->id), current, guess)
+                                        : matcher_.Match(PreparedOf(c->id), current, guess);
+    if (!m.ok() || m.quality.overlap_ratio < options_.reloc_min_overlap_ratio || NeedsNewNode(m)) {
+      if (old) reloc_failed_at_[c->id] = current_->index;
+      continue;
+    }
+    // Link current -> candidate through the robot: current_T_robot * (cand_T_robot)^-1.
+    const SE2 robot_T_cand = m.reference_T_current.Inverse();
+    const Eigen::Matrix3d cov = geometry::ComposeCovariance(
+        from_current.reference_T_current, from_current.covariance, robot_T_cand,
+        geometry::InverseCovariance(m.reference_T_current, m.covariance));
+    graph::Link link{*current_, c->id, from_current.reference_T_current * robot_T_cand, cov,
+                     graph::LinkKind::kReloc};
+    if (!graph_->AddLink(link)) continue;
+    current_ = c->id;
+    world_T_current_ = c->world_T_node;
+    node_T_robot_ = m.reference_T_current;
+    ++stats_.links;
+    ++stats_.relocalizations;
+    return true;
+  }
+  return false;
+}
+
+// Step 1: the scan against the current node; on failure, the last good scan becomes a node
+// and is tried instead, then the correlative search seeds WSM. *guess follows the node.
+matching::MatchResult RobotSlam::MatchCurrent(const matching::PreparedScan& prepared, SE2* guess) {
+  matching::MatchResult m = matcher_.Match(PreparedOf(*current_), prepared, *guess);
+  if (!m.ok() && last_good_) {
+    // The scan may have moved out of the node's reach: the last good scan becomes a node and
+    // the match is tried again from there.
+    LastGood good = std::move(*last_good_);
+    last_good_.reset();
+    AddNodeHere(good.scan, std::move(good.prepared), good.match);
+    *guess = Between(good.match.reference_T_current, *guess);
+    m = matcher_.Match(PreparedOf(*current_), prepared, *guess);
+  }
+  if (!m.ok() && options_.correlative_fallback) {
+    m = fallback_.Match(PreparedOf(*current_), prepared, *guess);
+    if (m.ok()) ++stats_.fallbacks;
+  }
+  return m;
+}
+
+// Steps 2-4 for a successful match against the current node.
+ScanEvent RobotSlam::Track(std::shared_ptr<const scan::LaserScan> scan,
+                           matching::PreparedScan prepared, const matching::MatchResult& m) {
+  failures_ = 0;
+  node_T_robot_ = m.reference_T_current;
+  if (!NeedsNewNode(m)) {
+    last_good_ = LastGood{std::move(scan), std::move(prepared), m};
+    return ScanEvent::kTracked;
+  }
+  last_good_.reset();
+  if (TryRelocalize(prepared, world_T_robot(), m)) return ScanEvent::kRelocalized;
+  return AddNodeHere(std::move(scan), std::move(prepared), m);
+}
+
+ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
+                             const std::optional<SE2>& odom) {
+  ++stats_.scans;
+  ScanEvent event;
+  if (!current_) {
+    event = StartComponent(scan, world_T_start_, ScanEvent::kFirstNode);
+  } else {
+    const SE2 before = world_T_robot();
+    SE2 guess = Predict(odom);
+    matching::PreparedScan prepared = matcher_.Prepare(*scan);
+    const matching::MatchResult m = MatchCurrent(prepared, &guess);
+    if (m.ok()) {
+      event = Track(scan, std::move(prepared), m);
+    } else {
+      ++stats_.failures;
+      node_T_robot_ = guess;
+      event = ScanEvent::kMatchFailed;
+      if (++failures_ >= options_.lost_after_failures) {
+        event = StartComponent(scan, world_T_robot(), ScanEvent::kLost);
+      }
+    }
+    last_motion_ = (event == ScanEvent::kRelocalized || event == ScanEvent::kLost)
+                       ? SE2()
+                       : Between(before, world_T_robot());
+  }
+  if (odom) last_odom_ = odom;
+  Record(scan->timestamp_s);
+  return event;
+}
+
+std::vector<std::pair<double, SE2>> WorldTrajectory(const std::vector<TrajectoryEntry>& trajectory,
+                                                    const graph::GraphData& data) {
+  std::vector<std::pair<double, SE2>> out;
+  out.reserve(trajectory.size());
+  for (const auto& e : trajectory) {
+    const graph::Node* n = data.FindNode(e.node);
+    if (n != nullptr) out.emplace_back(e.timestamp_s, n->world_T_node * e.node_T_robot);
+  }
+  return out;
+}
+
+}  // namespace manifold::slam

@@ -1,0 +1,118 @@
+#include "station/replay.h"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "graph/graph.h"
+#include "io/atomic_file.h"
+#include "slam/robot_slam.h"
+#include "station/outputs.h"
+#include "station/scan_source.h"
+
+namespace manifold::station {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+std::string Num(double v, int decimals = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string SummaryText(const ReplaySummary& s, const std::string& input) {
+  return FormatSummaryYaml({{"input", "\"" + input + "\""},
+                            {"robots", std::to_string(s.robots)},
+                            {"scans", std::to_string(s.scans)},
+                            {"nodes", std::to_string(s.nodes)},
+                            {"links", std::to_string(s.links)},
+                            {"components", std::to_string(s.components)},
+                            {"relocalizations", std::to_string(s.relocalizations)},
+                            {"match_failures", std::to_string(s.match_failures)},
+                            {"lost", std::to_string(s.lost)},
+                            {"fallback_matches", std::to_string(s.fallback_matches)},
+                            {"reloc_searches", std::to_string(s.reloc_searches)},
+                            {"lines_skipped", std::to_string(s.lines_skipped)},
+                            {"data_duration_s", Num(s.data_duration_s)},
+                            {"slam_time_s", Num(s.slam_time_s)},
+                            {"wall_time_s", Num(s.wall_time_s)},
+                            {"real_time_factor", Num(s.real_time_factor, 1)}});
+}
+
+}  // namespace
+
+Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out_dir,
+                             const ReplayOptions& options) {
+  const auto t0 = Clock::now();
+  auto source = OpenScanSource(log_path);
+  if (!source) return source.error();
+
+  graph::Graph graph;
+  std::map<std::string, std::unique_ptr<slam::RobotSlam>> robots;  // by name: deterministic
+  const auto t_slam = Clock::now();
+  std::size_t events = 0;
+  while (auto e = (*source)->Next()) {
+    auto& robot = robots[e->robot];
+    if (!robot) {
+      const RobotId id{static_cast<std::uint32_t>(robots.size() - 1)};
+      robot = std::make_unique<slam::RobotSlam>(id, &graph, options.config.slam,
+                                                e->world_T_start.value_or(geometry::SE2()));
+    }
+    robot->AddScan(e->scan, e->odom_T_robot);
+    if (options.progress && (++events % 64) == 0) options.progress((*source)->Progress());
+  }
+  const auto t_slam_end = Clock::now();
+  if (robots.empty()) return Error{"no laser scans to replay", log_path};
+
+  const auto snapshot = graph.Snapshot();
+  std::vector<RobotTrack> tracks;
+  ReplaySummary s;
+  for (const auto& [name, robot] : robots) {
+    RobotTrack track{name, {}};
+    for (const auto& [t, pose] : slam::WorldTrajectory(robot->trajectory(), *snapshot)) {
+      track.poses.push_back({t, pose});
+    }
+    tracks.push_back(std::move(track));
+    const slam::SlamStats& st = robot->stats();
+    s.relocalizations += st.relocalizations;
+    s.match_failures += st.failures;
+    s.lost += st.lost;
+    s.fallback_matches += st.fallbacks;
+    s.reloc_searches += st.reloc_searches;
+  }
+  const SourceStats& in = (*source)->stats();
+  s.robots = robots.size();
+  s.scans = in.scans;
+  s.nodes = snapshot->num_nodes();
+  s.links = snapshot->links().size();
+  s.components = snapshot->components().size();
+  s.lines_skipped = in.lines_skipped;
+  s.warnings = in.warnings;
+  s.data_duration_s = in.last_scan_time_s - in.first_scan_time_s;
+  s.slam_time_s = Seconds(t_slam, t_slam_end);
+
+  MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay"};
+  if (Status st = WriteMapAndGraph(out_dir, *snapshot, tracks, map); !st) return st.error();
+  for (const auto& track : tracks) {
+    const std::string path = tracks.size() == 1 ? out_dir + "/trajectory.tum"
+                                                : out_dir + "/trajectories/" + track.name + ".tum";
+    if (Status st = WriteTrajectory(path, track); !st) return st.error();
+  }
+  s.wall_time_s = Seconds(t0, Clock::now());
+  s.real_time_factor = s.wall_time_s > 0 ? s.data_duration_s / s.wall_time_s : 0.0;
+  if (Status st = io::WriteFileAtomically(out_dir + "/summary.yaml", SummaryText(s, log_path));
+      !st) {
+    return st.error();
+  }
+  if (options.progress) options.progress(1.0);
+  return s;
+}
+
+}  // namespace manifold::station

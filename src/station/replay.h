@@ -1,0 +1,37 @@
+// Offline replay (ARCHITECTURE.md, "Data flow"): feeds the per-robot SLAM pipeline from a
+// CARMEN log or a session log, in recorded order, as fast as the CPU allows, and writes the
+// output folder. Deterministic: the same input and config give bit-identical outputs.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "common/result.h"
+#include "io/slam_config.h"
+
+namespace manifold::station {
+
+struct ReplayOptions {
+  io::SlamConfig config = io::DefaultSlamConfig();
+  // Called now and then with the fraction of the input done (0..1); may be empty.
+  std::function<void(double fraction)> progress;
+};
+
+struct ReplaySummary {
+  std::size_t scans = 0, nodes = 0, links = 0, components = 0, robots = 0;
+  std::size_t relocalizations = 0, match_failures = 0, lost = 0, lines_skipped = 0;
+  std::size_t fallback_matches = 0, reloc_searches = 0;
+  double data_duration_s = 0.0;  // last scan time - first scan time
+  double slam_time_s = 0.0;      // wall time of the SLAM alone
+  double wall_time_s = 0.0;      // wall time including reading and writing the outputs
+  double real_time_factor = 0.0;  // data_duration_s / wall_time_s
+  std::vector<std::string> warnings;
+};
+
+// Runs the SLAM on `log_path` and writes out_dir/{trajectory.tum | trajectories/<robot>.tum,
+// graph.g2o, map.pgm, map.yaml, map.png, summary.yaml}. An unreadable input is an error
+// before anything is written.
+Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out_dir,
+                             const ReplayOptions& options);
+
+}  // namespace manifold::station

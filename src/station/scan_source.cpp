@@ -1,0 +1,175 @@
+#include "station/scan_source.h"
+
+#include <map>
+
+#include "io/carmen_log.h"
+#include "io/line_reader.h"
+#include "io/session_log.h"
+#include "usarsim/laser.h"
+#include "usarsim/messages.h"
+
+namespace manifold::station {
+
+namespace {
+
+constexpr std::size_t kMaxWarnings = 200;
+
+void Warn(SourceStats& stats, std::size_t line_no, const std::string& what) {
+  ++stats.lines_skipped;
+  if (stats.warnings.size() < kMaxWarnings) {
+    stats.warnings.push_back("line " + std::to_string(line_no) + ": " + what);
+  }
+}
+
+void CountScan(SourceStats& stats, double t) {
+  if (stats.scans == 0) stats.first_scan_time_s = t;
+  stats.last_scan_time_s = t;
+  ++stats.scans;
+}
+
+// A CARMEN log, read whole (the public logs are a few MB): one robot, laser records with the
+// odometry pose each carries.
+class CarmenSource final : public ScanSource {
+ public:
+  explicit CarmenSource(io::CarmenLog log) : log_(std::move(log)) {
+    for (const auto& w : log_.warnings) Warn(stats_, w.line_no, w.what);
+  }
+  std::optional<ScanEventIn> Next() override {
+    while (next_ < log_.records.size()) {
+      auto* laser = std::get_if<io::LaserRecord>(&log_.records[next_++]);
+      if (laser == nullptr) continue;
+      CountScan(stats_, laser->scan.timestamp_s);
+      ScanEventIn e{"robot", std::make_shared<const scan::LaserScan>(std::move(laser->scan)),
+                    laser->odom_pose, std::nullopt};
+      return e;
+    }
+    return std::nullopt;
+  }
+  double Progress() const override {
+    return log_.records.empty() ? 1.0 : static_cast<double>(next_) / log_.records.size();
+  }
+  const SourceStats& stats() const override { return stats_; }
+
+ private:
+  io::CarmenLog log_;
+  std::size_t next_ = 0;
+  SourceStats stats_;
+};
+
+// A session log: the protocol lines of every robot, decoded as the live station does.
+class SessionSource final : public ScanSource {
+ public:
+  SessionSource(io::SessionLogReader reader, std::size_t total_records)
+      : reader_(std::move(reader)), total_(total_records) {}
+
+  std::optional<ScanEventIn> Next() override {
+    while (auto rec = reader_.Next()) {
+      ++done_;
+      if (auto e = Handle(*rec)) return e;
+    }
+    for (std::size_t i = reported_warnings_; i < reader_.warnings().size(); ++i) {
+      Warn(stats_, reader_.warnings()[i].line_no, reader_.warnings()[i].what);
+    }
+    reported_warnings_ = reader_.warnings().size();
+    return std::nullopt;
+  }
+  double Progress() const override {
+    return total_ == 0 ? 1.0 : std::min(1.0, static_cast<double>(done_) / total_);
+  }
+  const SourceStats& stats() const override { return stats_; }
+
+ private:
+  struct Robot {
+    std::optional<geometry::SE2> world_T_start;
+    std::optional<geometry::SE2> odom;
+    usarsim::LaserScanOptions laser;
+    bool started = false;
+  };
+
+  std::optional<ScanEventIn> Handle(const io::SessionRecord& rec) {
+    auto decoded = usarsim::Decode(rec.line);
+    if (!decoded) {
+      Warn(stats_, done_, rec.robot + ": " + decoded.error().Message());
+      return std::nullopt;
+    }
+    Robot& robot = robots_[rec.robot];
+    const usarsim::Message& m = *decoded;
+    if (const auto* poses = std::get_if<usarsim::NfoStartPoses>(&m)) {
+      for (const auto& p : poses->poses) {
+        start_poses_[p.tag] = usarsim::WireToWorldSE2(usarsim::Pose3{p.location, p.rotation});
+      }
+    } else if (const auto* init = std::get_if<usarsim::Init>(&m)) {
+      if (init->start && start_poses_.count(*init->start)) {
+        robot.world_T_start = start_poses_[*init->start];
+      } else if (init->location) {
+        const usarsim::Vec3 rot = init->rotation.value_or(usarsim::Vec3{});
+        robot.world_T_start = usarsim::WireToWorldSE2(usarsim::Pose3{*init->location, rot});
+      }
+    } else if (const auto* odo = std::get_if<usarsim::OdometryReading>(&m)) {
+      robot.odom = usarsim::WireToWorldSE2(odo->x_m, odo->y_m, odo->theta_rad);
+    } else if (const auto* conf = std::get_if<usarsim::RangeScannerConf>(&m)) {
+      if (!conf->items.empty()) {
+        const geometry::SE2 mount = robot.laser.robot_T_laser;
+        robot.laser = usarsim::LaserOptionsFrom(conf->items.front());
+        robot.laser.robot_T_laser = mount;
+      }
+    } else if (const auto* laser = std::get_if<usarsim::RangeScannerReading>(&m)) {
+      auto scan = usarsim::ToLaserScan(*laser, robot.laser);
+      if (!scan) {
+        Warn(stats_, done_, rec.robot + ": " + scan.error().Message());
+        return std::nullopt;
+      }
+      CountScan(stats_, scan->timestamp_s);
+      ScanEventIn e{rec.robot, std::make_shared<const scan::LaserScan>(std::move(*scan)),
+                    robot.odom, robot.world_T_start};
+      return e;
+    }
+    return std::nullopt;
+  }
+
+  io::SessionLogReader reader_;
+  std::size_t total_ = 0;
+  std::size_t done_ = 0;
+  std::size_t reported_warnings_ = 0;
+  std::map<std::string, Robot> robots_;
+  std::map<std::string, geometry::SE2> start_poses_;
+  SourceStats stats_;
+};
+
+bool IsSessionLog(const std::string& path) {
+  auto lines = io::LineReader::Open(path);
+  if (!lines) return false;
+  auto first = lines->Next();
+  return first && first->rfind("# manifold-session", 0) == 0;
+}
+
+// Records in a session log, for the progress figure (one cheap pass over the lines).
+std::size_t CountLines(const std::string& path) {
+  auto lines = io::LineReader::Open(path);
+  std::size_t n = 0;
+  if (lines) {
+    while (lines->Next()) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<ScanSource>> OpenScanSource(const std::string& path) {
+  if (IsSessionLog(path)) {
+    auto reader = io::SessionLogReader::Open(path);
+    if (!reader) return reader.error();
+    return std::unique_ptr<ScanSource>(
+        std::make_unique<SessionSource>(std::move(*reader), CountLines(path)));
+  }
+  auto log = io::ReadCarmenLog(path);
+  if (!log) return log.error();
+  if (log->counts.flaser + log->counts.robotlaser == 0) {
+    return Error{"no laser scans found: neither a CARMEN log with FLASER/ROBOTLASER1 lines nor "
+                 "a manifold session log",
+                 path};
+  }
+  return std::unique_ptr<ScanSource>(std::make_unique<CarmenSource>(std::move(*log)));
+}
+
+}  // namespace manifold::station

@@ -1,0 +1,4 @@
+if(NOT TARGET manifold_graph)
+  return()
+endif()
+manifold_test(graph_test SOURCES graph_test.cpp pose_graph_test.cpp DEPS manifold::graph Threads::Threads)

@@ -1,0 +1,93 @@
+#include "graph/pose_graph.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "graph/graph.h"
+
+namespace manifold::graph {
+namespace {
+
+using geometry::SE2;
+constexpr double kPi = std::numbers::pi;
+
+TEST(EdgeResidual, ZeroWhenPosesAgreeAndAngleWraps) {
+  const SE2 a(1.0, 2.0, 3.0), b(-2.0, 0.5, -3.0);
+  EXPECT_NEAR(EdgeResidual(a, b, a.Inverse() * b).norm(), 0.0, 1e-12);
+  // The pose turned 0.1 further than measured, across the +-pi seam: the residual angle is 0.1,
+  // not 0.1 - 2 pi.
+  const SE2 meas(0.0, 0.0, kPi - 0.05);
+  const Eigen::Vector3d r = EdgeResidual(SE2(), SE2(0.0, 0.0, -kPi + 0.05), meas);
+  EXPECT_NEAR(r.z(), 0.1, 1e-12);
+  // Translation error is expressed in the measurement's frame.
+  const Eigen::Vector3d t = EdgeResidual(SE2(), SE2(1.0, 1.0, kPi / 2), SE2(1.0, 0.0, kPi / 2));
+  EXPECT_NEAR(t.x(), 1.0, 1e-12);
+  EXPECT_NEAR(t.y(), 0.0, 1e-12);
+  EXPECT_NEAR(t.z(), 0.0, 1e-12);
+}
+
+TEST(Chi2, SumsWeightedSquaredResiduals) {
+  PoseGraph g;
+  g.vertices = {{0, SE2()}, {1, SE2(1.0, 0.0, 0.0)}, {2, SE2(2.0, 0.0, 0.0)}};
+  Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
+  info.diagonal() << 4.0, 9.0, 100.0;
+  g.edges = {{0, 1, SE2(1.0, 0.0, 0.0), info},   // exact: 0
+             {1, 2, SE2(1.0, 0.5, 0.0), info},   // y off by -0.5: 9 * 0.25
+             {0, 2, SE2(2.0, 0.0, 0.1), info}};  // angle off by -0.1, t rotated
+  const SE2 e = SE2(2.0, 0.0, 0.1).Inverse() * SE2(2.0, 0.0, 0.0);
+  const double expected = 9.0 * 0.25 + 4.0 * e.x() * e.x() + 9.0 * e.y() * e.y() + 100.0 * 0.01;
+  const auto chi2 = Chi2(g);
+  ASSERT_TRUE(chi2.ok());
+  EXPECT_NEAR(*chi2, expected, 1e-12);
+  EXPECT_FALSE(Chi2(g, {SE2()}).ok());
+}
+
+TEST(ResolveEdges, RejectsDuplicateAndUnknownVertices) {
+  PoseGraph g;
+  g.vertices = {{0, SE2()}, {5, SE2()}};
+  g.edges = {{5, 0, SE2(), Eigen::Matrix3d::Identity()}};
+  const auto ends = ResolveEdges(g);
+  ASSERT_TRUE(ends.ok());
+  EXPECT_EQ((*ends)[0].from, 1u);
+  EXPECT_EQ((*ends)[0].to, 0u);
+  g.edges.push_back({0, 6, SE2(), Eigen::Matrix3d::Identity()});
+  EXPECT_FALSE(ResolveEdges(g).ok());
+  g.edges.pop_back();
+  g.vertices.push_back({5, SE2()});
+  EXPECT_FALSE(ResolveEdges(g).ok());
+}
+
+TEST(ToPoseGraph, ConvertsOneComponentWithInverseCovariances) {
+  Graph graph;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  cov.diagonal() << 0.01, 0.04, 0.0025;
+  const NodeId a0 = *graph.AddNode({RobotId{0}, 0.0, SE2(), nullptr, {}});
+  const NodeId a1 =
+      *graph.AddLinkedNode({RobotId{0}, 0.0, SE2(1, 0, 0), nullptr, {}}, a0, SE2(1, 0, 0), cov);
+  const NodeId b0 = *graph.AddNode({RobotId{1}, 0.0, SE2(5, 5, 0), nullptr, {}});
+  ASSERT_TRUE(
+      graph.AddLinkedNode({RobotId{1}, 0.0, SE2(6, 5, 0), nullptr, {}}, b0, SE2(1, 0, 0), cov)
+          .ok());
+  const auto snap = graph.Snapshot();
+  const auto pg = ToPoseGraph(*snap, snap->FindNode(a0)->component);
+  ASSERT_TRUE(pg.ok());
+  ASSERT_EQ(pg->node_ids.size(), 2u);
+  EXPECT_EQ(pg->node_ids[1], a1);
+  ASSERT_EQ(pg->graph.edges.size(), 1u);
+  EXPECT_EQ(pg->graph.edges[0].from, 0);
+  EXPECT_EQ(pg->graph.edges[0].to, 1);
+  EXPECT_NEAR(pg->graph.edges[0].information(0, 0), 100.0, 1e-9);
+  EXPECT_NEAR(pg->graph.edges[0].information(2, 2), 400.0, 1e-9);
+  const auto all = ToPoseGraph(*snap);
+  ASSERT_TRUE(all.ok());
+  EXPECT_EQ(all->graph.vertices.size(), 4u);
+  EXPECT_EQ(all->graph.edges.size(), 2u);
+
+  Link bad{a0, a1, SE2(), -Eigen::Matrix3d::Identity(), LinkKind::kLoopClosure};
+  ASSERT_TRUE(graph.AddLink(bad).ok());
+  EXPECT_FALSE(ToPoseGraph(*graph.Snapshot()).ok());
+}
+
+}  // namespace
+}  // namespace manifold::graph

@@ -1,0 +1,8 @@
+manifold_test(matching_test
+  SOURCES prepared_scan_test.cpp weighted_scan_matcher_test.cpp correlative_matcher_test.cpp
+          synthetic_world.cpp
+  DEPS manifold::matching)
+manifold_benchmark(matching_benchmark
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/matching_benchmark.cpp synthetic_world.cpp
+  DEPS manifold::matching ZLIB::ZLIB)
+target_include_directories(matching_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,5 @@
+file(GLOB station_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(t ${station_tests})
+  get_filename_component(n ${t} NAME_WE)
+  manifold_test(station_${n} SOURCES ${t} DEPS manifold::station)
+endforeach()
