@@ -3,9 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <limits>
-#include <variant>
 #include <vector>
+
+#include "io/yaml_fields.h"
 
 namespace manifold::io {
 
@@ -44,60 +44,6 @@ Result<std::string> ReadYamlString(const YAML::Node& node, const std::string& wh
 }
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// One configurable field: where its value goes and which range it may take.
-struct Field {
-  const char* key;
-  std::variant<double*, bool*, int*, std::int64_t*> target;
-  double lo = 0.0;
-  double hi = kInf;
-  bool lo_open = false;  // lo itself is out of range
-};
-
-Status ReadField(const Field& f, const YAML::Node& node, const std::string& where) {
-  if (std::holds_alternative<bool*>(f.target)) {
-    auto b = ReadYamlBool(node, where);
-    if (!b) return b.error();
-    *std::get<bool*>(f.target) = *b;
-    return OkStatus();
-  }
-  double v = 0.0;
-  if (std::holds_alternative<double*>(f.target)) {
-    auto d = ReadYamlDouble(node, where);
-    if (!d) return d.error();
-    v = *d;
-  } else {
-    auto i = ReadYamlInt(node, where);
-    if (!i) return i.error();
-    v = static_cast<double>(*i);
-  }
-  if (v < f.lo || v > f.hi || (f.lo_open && v <= f.lo)) {
-    return Error{"value " + node.Scalar() + " is out of range " + (f.lo_open ? "(" : "[") +
-                     std::to_string(f.lo) + ", " + std::to_string(f.hi) + "]",
-                 where};
-  }
-  if (auto* d = std::get_if<double*>(&f.target)) **d = v;
-  if (auto* i = std::get_if<int*>(&f.target)) **i = static_cast<int>(v);
-  if (auto* i = std::get_if<std::int64_t*>(&f.target)) **i = static_cast<std::int64_t>(v);
-  return OkStatus();
-}
-
-Status ReadSection(const YAML::Node& node, const std::string& where,
-                   const std::vector<Field>& fields) {
-  if (!node.IsMap()) return Error{"expected a mapping", where};
-  for (const auto& kv : node) {
-    const std::string key = kv.first.Scalar();
-    const Field* field = nullptr;
-    for (const Field& f : fields) {
-      if (key == f.key) field = &f;
-    }
-    if (field == nullptr) return Error{"unknown key '" + key + "'", where + "." + key};
-    if (Status s = ReadField(*field, kv.second, where + "." + key); !s) return s;
-  }
-  return OkStatus();
-}
 
 Status ApplySections(const YAML::Node& node, const std::string& where, sim::SimOptions& o) {
   const double kPi = 3.14159265358979;
@@ -147,22 +93,10 @@ Status ApplySections(const YAML::Node& node, const std::string& where, sim::SimO
        {{"tags_per_robot", &o.releaser.tags_per_robot, 0.0, 100000.0},
         {"first_id", &o.releaser.first_id, 0.0, 1e15}}},
   };
-  if (!node.IsMap()) return Error{"expected a mapping", where};
-  for (const auto& kv : node) {
-    const std::string key = kv.first.Scalar();
-    const std::string at = where + "." + key;
-    if (key == "physics_step_s") {
-      const Field f{"physics_step_s", &o.physics_step_s, 0.0, 0.1, true};
-      if (Status s = ReadField(f, kv.second, at); !s) return s;
-      continue;
-    }
-    const std::vector<Field>* fields = nullptr;
-    for (const auto& [name, fs] : sections) {
-      if (key == name) fields = &fs;
-    }
-    if (fields == nullptr) return Error{"unknown key '" + key + "'", at};
-    if (Status s = ReadSection(kv.second, at, *fields); !s) return s;
-  }
+  Section root;
+  root.fields.push_back({"physics_step_s", &o.physics_step_s, 0.0, 0.1, true});
+  for (const auto& [name, fields] : sections) root.children.push_back({name, Section{fields, {}}});
+  if (Status s = ReadSection(node, where, root); !s) return s;
   if (o.laser.min_range_m >= o.laser.max_range_m) {
     return Error{"laser min_range_m must be below max_range_m", where + ".laser"};
   }

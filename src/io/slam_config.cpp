@@ -37,18 +37,31 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
   Section reloc{{{"enabled", &s.relocalize},
                  {"radius_m", &s.reloc_radius_m, 0.0, 100.0},
                  {"max_candidates", &s.reloc_max_candidates, 0, 1000},
-                 {"min_overlap_ratio", &s.reloc_min_overlap_ratio, 0.0, 1.0}},
+                 {"min_overlap_ratio", &s.reloc_min_overlap_ratio, 0.0, 1.0},
+                 {"old_node_gap", &s.reloc_old_node_gap, 1, 1000000},
+                 {"old_radius_m", &s.reloc_old_radius_m, 0.0, 100.0},
+                 {"old_window_m", &s.reloc_old_window_m, 0.0, 10.0, true},
+                 {"old_window_rad", &s.reloc_old_window_rad, 0.0, kPi, true},
+                 {"retry_after_nodes", &s.reloc_retry_after_nodes, 0, 1000000}},
                 {}};
+  Section fallback{{{"enabled", &s.correlative_fallback},
+                    {"window_m", &s.correlative_window_m, 0.0, 10.0, true},
+                    {"window_rad", &s.correlative_window_rad, 0.0, kPi, true}},
+                   {}};
   return Section{
       {{"motion_prior", &prior, 0, 0, false, {"none", "constant_velocity", "odometry"}},
        {"lost_after_failures", &s.lost_after_failures, 1, 100000}},
-      {{"matcher", matcher}, {"new_node", new_node}, {"relocalization", reloc}}};
+      {{"matcher", matcher},
+       {"new_node", new_node},
+       {"relocalization", reloc},
+       {"correlative_fallback", fallback}}};
 }
 
 Section MapSection(SlamConfig& c) {
   return Section{{{"resolution_m", &c.map.resolution_m, 0.001, 10.0},
                   {"max_range_m", &c.map.max_range_m, 0.0, 1000.0, true},
                   {"margin_m", &c.map_margin_m, 0.0, 100.0},
+                  {"clear_no_echo_beams", &c.map.clear_no_echo_beams},
                   {"occupied_probability", &c.map.occupied_probability, 0.5, 1.0},
                   {"free_probability", &c.map.free_probability, 0.0, 0.5}},
                  {}};
@@ -73,8 +86,10 @@ const char* PriorName(slam::MotionPrior p) {
 
 SlamConfig DefaultSlamConfig() {
   SlamConfig c;
-  // Real logs report "no return" at the sensor's maximum; the map uses echoes up to 30 m.
+  // Real lasers report "no return" for glass, black surfaces and open space alike, so a beam
+  // without echo clears nothing by default; echoes are used up to 30 m.
   c.map.max_range_m = 30.0;
+  c.map.clear_no_echo_beams = false;
   return c;
 }
 

@@ -6,13 +6,16 @@
 //   slam:
 //     motion_prior: none | constant_velocity | odometry
 //     new_node: {distance_m, rotation_rad, max_sigma_m, max_sigma_rad, min_overlap_ratio}
-//     relocalization: {enabled, radius_m, max_candidates, min_overlap_ratio}
+//     relocalization: {enabled, radius_m, max_candidates, min_overlap_ratio, old_node_gap,
+//                      old_radius_m, old_window_m, old_window_rad, retry_after_nodes}
+//     correlative_fallback: {enabled, window_m, window_rad}
 //     lost_after_failures: 8
 //     matcher: {max_iterations, initial_gate_m, final_gate_m, gate_shrink, max_window_beams,
 //               min_correspondences, min_overlap_ratio, max_correction_m, max_correction_rad,
 //               degenerate_eigen_ratio, min_degenerate_sigma_m, max_degenerate_sigma_m,
 //               range_sigma_m, max_usable_range_m, min_range_m}
-//   map: {resolution_m, max_range_m, margin_m, occupied_probability, free_probability}
+//   map: {resolution_m, max_range_m, margin_m, clear_no_echo_beams, occupied_probability,
+//         free_probability}
 //
 // Every key is optional; absent keys keep the defaults of the structs.
 #pragma once

@@ -30,7 +30,11 @@ scan::LaserScan SimulateLaser(const World& world, const SimOptions& options,
   scan::LaserScan s;
   s.timestamp_s = time_s;
   s.angle_min_rad = -0.5 * lo.fov_rad;
-  s.angle_increment_rad = lo.resolution_rad;
+  // N = floor(FOV / Res) + 1 beams spread evenly over the FOV: the wire's Resolution is the
+  // step truncated to 4 decimals (0.0174 for 1 degree), so FOV / (N - 1) is the true step; the
+  // codec's ToLaserScan (usarsim/laser.h) reads it back the same way.
+  const int beams = options.LaserBeams();
+  s.angle_increment_rad = beams > 1 ? lo.fov_rad / (beams - 1) : 0.0;
   s.range_min_m = lo.min_range_m;
   s.range_max_m = lo.max_range_m;
   s.robot_T_laser = SE2(lo.mount_x_m, lo.mount_y_m, lo.mount_yaw_rad);

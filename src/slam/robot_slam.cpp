@@ -117,16 +117,23 @@ bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& 
   const auto snapshot = graph_->Snapshot();
   const graph::Node* here = snapshot->FindNode(*current_);
   if (here == nullptr) return false;
-  const auto candidates = snapshot->NearestNodes(
-      here->component, world_T_robot.translation(),
-      std::max(options_.reloc_radius_m, options_.reloc_old_radius_m),
-      static_cast<std::size_t>(options_.reloc_max_candidates) * 4 + 1);
-  int tried = 0;
-  for (const graph::Node* c : candidates) {
+  // Eligible nodes, best first by pose distance (position + heading at 1 m per rad): a node
+  // facing elsewhere cannot be continued from, however close it is.
+  struct Candidate {
+    const graph::Node* node;
+    double score;
+    bool old;
+  };
+  std::vector<Candidate> eligible;
+  for (const graph::Node* c : snapshot->NearestNodes(
+           here->component, world_T_robot.translation(),
+           std::max(options_.reloc_radius_m, options_.reloc_old_radius_m), 64)) {
     if (c->id == *current_ || c->id.robot != robot_) continue;
     const bool old = c->id.index + options_.reloc_old_node_gap < current_->index;
     const double distance = (c->world_T_node.translation() - world_T_robot.translation()).Norm();
+    const double turn = std::abs(geometry::AngleDiff(c->world_T_node.theta(), world_T_robot.theta()));
     if (distance > (old ? options_.reloc_old_radius_m : options_.reloc_radius_m)) continue;
+    if (turn > options_.new_node_rotation_rad) continue;
     if (old) {
       auto failed = reloc_failed_at_.find(c->id);
       if (failed != reloc_failed_at_.end() &&
@@ -134,7 +141,14 @@ bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& 
         continue;
       }
     }
-    if (tried++ >= options_.reloc_max_candidates) break;
+    eligible.push_back({c, distance + turn, old});
+  }
+  std::stable_sort(eligible.begin(), eligible.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  if (eligible.size() > static_cast<std::size_t>(options_.reloc_max_candidates)) {
+    eligible.resize(static_cast<std::size_t>(options_.reloc_max_candidates));
+  }
+  for (const auto& [c, score, old] : eligible) {
     const SE2 guess = Between(c->world_T_node, world_T_robot);
     if (old) ++stats_.reloc_searches;
     const matching::MatchResult m = old ? reloc_search_.Match(PreparedOf(c->id), current, guess)
@@ -212,7 +226,10 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
       ++stats_.failures;
       node_T_robot_ = guess;
       event = ScanEvent::kMatchFailed;
-      if (++failures_ >= options_.lost_after_failures) {
+      // Lost: a new component starts from the dead-reckoned pose, with a scan that can anchor
+      // it (a blind scan cannot; the robot stays on its node until one arrives).
+      const bool anchors = prepared.points.size() >= static_cast<std::size_t>(options_.matcher.min_points);
+      if (++failures_ >= options_.lost_after_failures && anchors) {
         event = StartComponent(scan, world_T_robot(), ScanEvent::kLost);
       }
     }

@@ -28,7 +28,7 @@ TEST(LaserTest, FanGeometryFollowsTheProtocol) {
   const scan::LaserScan s = ScanAt(sim, *h);
   ASSERT_EQ(s.ranges_m.size(), 181u);  // floor(3.1415 / 0.0174) + 1
   EXPECT_NEAR(s.angle_min_rad, -3.1415 / 2, 1e-12);
-  EXPECT_NEAR(s.angle_increment_rad, 0.0174, 1e-12);
+  EXPECT_NEAR(s.angle_increment_rad, 3.1415 / 180.0, 1e-12);  // FOV / (N - 1)
   EXPECT_NEAR(s.range_min_m, 0.1, 1e-12);
   EXPECT_NEAR(s.range_max_m, 20.0, 1e-12);
   EXPECT_NEAR(s.robot_T_laser.x(), 0.144, 1e-12);

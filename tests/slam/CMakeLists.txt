@@ -1,9 +1,8 @@
 if(NOT TARGET manifold_slam)
   return()
 endif()
-# One test executable per *_test.cpp in this folder.
-file(GLOB slam_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-foreach(t ${slam_tests})
-  get_filename_component(n ${t} NAME_WE)
-  manifold_test(slam_${n} SOURCES ${t} DEPS manifold::slam)
-endforeach()
+manifold_test(slam_evaluation_test SOURCES evaluation_test.cpp DEPS manifold::slam)
+manifold_test(slam_robot_slam_test
+  SOURCES robot_slam_test.cpp ${PROJECT_SOURCE_DIR}/tests/matching/synthetic_world.cpp
+  DEPS manifold::slam)
+target_include_directories(slam_robot_slam_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/matching)

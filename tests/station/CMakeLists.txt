@@ -1,5 +1,4 @@
-file(GLOB station_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-foreach(t ${station_tests})
-  get_filename_component(n ${t} NAME_WE)
-  manifold_test(station_${n} SOURCES ${t} DEPS manifold::station)
-endforeach()
+manifold_test(station_replay_test
+  SOURCES replay_test.cpp ${PROJECT_SOURCE_DIR}/tests/matching/synthetic_world.cpp
+  DEPS manifold::station)
+target_include_directories(station_replay_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/matching)

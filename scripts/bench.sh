@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# SLAM benchmark table on the public logs in ../shared/datasets (skipped, saying why, when
+# absent): accuracy (Kümmerle relations on MIT CSAIL; agreement with GMapping-corrected poses
+# on Intel and ACES) and speed (real-time factor of the whole replay incl. map export, median of
+# N runs). Needs a Release build in build/ (scripts/setup.sh).
+#   scripts/bench.sh [runs=3] [out=out/bench]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+runs="${1:-3}"
+out="${2:-$root/out/bench}"
+bin="$root/build/app/manifold"
+data="$root/../shared/datasets"
+[ -x "$bin" ] || { echo "bench: $bin missing: run scripts/setup.sh first" >&2; exit 2; }
+[ -d "$data" ] || { echo "bench: skipped: $data is absent"; exit 0; }
+mkdir -p "$out"
+
+median() { sort -n | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
+
+# replay LOG NAME PRIOR -> prints "wall_s rtf" medians, leaves outputs in $out/NAME-PRIOR
+replay() {
+  local log="$1" name="$2" prior="$3" dir="$out/$2-$3" walls=()
+  for _ in $(seq "$runs"); do
+    rm -rf "$dir"
+    "$bin" --log-level warn replay "$log" --out "$dir" --motion-prior "$prior" >/dev/null
+    walls+=("$(awk '/^wall_time_s:/ {print $2}' "$dir/summary.yaml")")
+  done
+  local wall dur
+  wall=$(printf '%s\n' "${walls[@]}" | median)
+  dur=$(awk '/^data_duration_s:/ {print $2}' "$dir/summary.yaml")
+  echo "$wall $(awk -v d="$dur" -v w="$wall" 'BEGIN {printf "%.0f", d / w}')"
+}
+
+printf '%-34s %-18s %10s %8s %9s %s\n' "log" "motion prior" "wall (s)" "x real" "nodes" "accuracy"
+csail="$data/mit-csail/mit-csail.clf"
+if [ -f "$csail" ]; then
+  for prior in none constant_velocity odometry; do
+    read -r wall rtf < <(replay "$csail" csail "$prior")
+    acc=$("$bin" eval relations --relations "$data/mit-csail/mit-csail.relations" \
+          --trajectory "$out/csail-$prior/trajectory.tum" |
+          awk '/abs trans/ {t=$5" +/- "$7} /abs rot/ {r=$5" +/- "$7} END {print "trans " t " m, rot " r " deg (Kummerle)"}')
+    nodes=$(awk '/^nodes:/ {print $2}' "$out/csail-$prior/summary.yaml")
+    printf '%-34s %-18s %10s %8s %9s %s\n' "mit-csail.clf (1988 scans)" "$prior" "$wall" "$rtf" "$nodes" "$acc"
+  done
+else
+  echo "mit-csail: skipped: $csail is absent"
+fi
+for name in intel aces; do
+  log="$data/$name/$name-corrected.log.gz"
+  if [ ! -f "$log" ]; then echo "$name: skipped: $log is absent"; continue; fi
+  for prior in constant_velocity odometry; do
+    read -r wall rtf < <(replay "$log" "$name" "$prior")
+    acc=$("$bin" eval poses --trajectory "$out/$name-$prior/trajectory.tum" --reference "$log" --align |
+          awk '/ATE|rmse|RMSE/ {print; exit}')
+    nodes=$(awk '/^nodes:/ {print $2}' "$out/$name-$prior/summary.yaml")
+    printf '%-34s %-18s %10s %8s %9s %s\n' "$name-corrected (gfs keyframes)" "$prior" "$wall" "$rtf" "$nodes" "$acc"
+  done
+done

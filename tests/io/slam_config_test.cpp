@@ -1,0 +1,63 @@
+#include "io/slam_config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace manifold::io {
+namespace {
+
+std::string Write(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("manifold_slamcfg_" + name + ".yaml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(SlamConfig, ShippedFileLoadsAndEqualsTheBuiltInDefaults) {
+  auto c = LoadSlamConfig(std::string(MANIFOLD_SOURCE_DIR) + "/config/slam.yaml");
+  ASSERT_TRUE(c.ok()) << c.error().Message();
+  const SlamConfig d = DefaultSlamConfig();
+  EXPECT_EQ(c->slam.motion_prior, d.slam.motion_prior);
+  EXPECT_DOUBLE_EQ(c->slam.new_node_distance_m, d.slam.new_node_distance_m);
+  EXPECT_DOUBLE_EQ(c->slam.reloc_old_radius_m, d.slam.reloc_old_radius_m);
+  EXPECT_EQ(c->slam.matcher.max_iterations, d.slam.matcher.max_iterations);
+  EXPECT_DOUBLE_EQ(c->map.max_range_m, d.map.max_range_m);
+  EXPECT_EQ(c->map.clear_no_echo_beams, d.map.clear_no_echo_beams);
+}
+
+TEST(SlamConfig, ReadsValuesAndChoices) {
+  auto c = LoadSlamConfig(Write("ok", "slam:\n  motion_prior: odometry\n  new_node: {distance_m: 1.5}\n"
+                                      "map: {resolution_m: 0.1}\n"));
+  ASSERT_TRUE(c.ok()) << c.error().Message();
+  EXPECT_EQ(c->slam.motion_prior, slam::MotionPrior::kOdometry);
+  EXPECT_NEAR(c->slam.new_node_distance_m, 1.5, 1e-12);
+  EXPECT_NEAR(c->map.resolution_m, 0.1, 1e-12);
+}
+
+TEST(SlamConfig, ErrorsNameTheFileAndTheKey) {
+  struct Case {
+    std::string text, where, what;
+  } cases[] = {
+      {"slam: {new_node: {distanse_m: 1}}\n", "slam.new_node.distanse_m", "unknown key"},
+      {"slam: {motion_prior: gps}\n", "slam.motion_prior", "not one of"},
+      {"slam: {matcher: {max_iterations: 0}}\n", "slam.matcher.max_iterations", "out of range"},
+      {"map: {resolution_m: fine}\n", "map.resolution_m", "number"},
+      {"mapping: {}\n", "mapping", "unknown key"},
+      {"slam: [1, 2\n", "", "YAML syntax error"},
+  };
+  int i = 0;
+  for (const auto& k : cases) {
+    const std::string path = Write("bad" + std::to_string(i++), k.text);
+    auto c = LoadSlamConfig(path);
+    ASSERT_FALSE(c.ok()) << k.text;
+    const std::string msg = c.error().Message();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(k.where), std::string::npos) << msg;
+    EXPECT_NE(msg.find(k.what), std::string::npos) << msg;
+  }
+  EXPECT_FALSE(LoadSlamConfig("/no/such/slam.yaml").ok());
+}
+
+}  // namespace
+}  // namespace manifold::io

@@ -1,0 +1,142 @@
+#include "slam/robot_slam.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "synthetic_world.h"
+
+namespace manifold::slam {
+namespace {
+
+using geometry::SE2;
+namespace synth = matching::testing;
+
+// A loop of offices: an 8 x 6 m room with boxes inside a ring, seen by a 361-beam laser.
+synth::World Loop() {
+  synth::World w;
+  w.AddBox(-6, -5, 14, 11);   // outer wall
+  w.AddBox(0, 0, 8, 6);       // the block the robot drives around
+  w.AddBox(-4, 8, -3, 9);     // clutter that makes every stretch constrained
+  w.AddBox(10, -3, 11, -2.5);
+  w.AddBox(11, 8, 12.5, 9);
+  w.AddBox(-4.5, -3.5, -3.5, -3);
+  w.AddBox(4, -3.8, 4.6, -3.2);
+  w.AddBox(4, 8.8, 4.5, 9.4);
+  return w;
+}
+
+// Poses every 0.1 m / 3 degrees around the block, counter-clockwise, `laps` times.
+std::vector<SE2> LoopPath(int laps) {
+  const std::vector<geometry::Point2> corners{{-2, -2}, {10, -2}, {10, 8}, {-2, 8}};
+  std::vector<SE2> out;
+  for (int lap = 0; lap < laps; ++lap) {
+    for (int c = 0; c < 4; ++c) {
+      const auto a = corners[c], b = corners[(c + 1) % 4];
+      const double heading = std::atan2(b.y - a.y, b.x - a.x);
+      const double len = (b - a).Norm();
+      for (double s = 0; s < len; s += 0.1) out.emplace_back(a.x + (b.x - a.x) * s / len, a.y + (b.y - a.y) * s / len, heading);
+      for (double t = 0; t < std::numbers::pi / 2; t += 0.05) out.emplace_back(b.x, b.y, heading + t);
+    }
+  }
+  return out;
+}
+
+std::shared_ptr<const scan::LaserScan> ScanAt(const synth::World& w, const SE2& pose, int i,
+                                             double t) {
+  auto s = synth::Cast(w, pose, synth::LaserSpec{}, 1000 + static_cast<std::uint64_t>(i));
+  s.timestamp_s = t;
+  return std::make_shared<const scan::LaserScan>(std::move(s));
+}
+
+double MaxError(const std::vector<std::pair<double, SE2>>& est, const std::vector<SE2>& truth) {
+  double worst = 0;
+  for (std::size_t i = 0; i < est.size(); ++i)
+    worst = std::max(worst, (est[i].second.translation() - truth[i].translation()).Norm());
+  return worst;
+}
+
+TEST(RobotSlam, TracksALapFromTheStartPoseWithFewNodes) {
+  const auto world = Loop();
+  const auto path = LoopPath(1);
+  graph::Graph graph;
+  RobotSlam slam(RobotId{0}, &graph, SlamOptions{}, path.front());
+  for (std::size_t i = 0; i < path.size(); ++i) slam.AddScan(ScanAt(world, path[i], i, 0.2 * i));
+  const auto snap = graph.Snapshot();
+  const auto est = WorldTrajectory(slam.trajectory(), *snap);
+  ASSERT_EQ(est.size(), path.size());
+  // Laser-only odometry over a 44 m lap: within 0.25 m everywhere (no loop closing yet).
+  EXPECT_LT(MaxError(est, path), 0.25);
+  EXPECT_LT((est[path.size() / 4].second.translation() - path[path.size() / 4].translation()).Norm(), 0.05);
+  // Nodes are made only when the match against the current node grows weak.
+  EXPECT_LT(snap->num_nodes(), path.size() / 2);
+  EXPECT_GT(snap->num_nodes(), 10u);
+  EXPECT_EQ(snap->components().size(), 1u);
+  EXPECT_EQ(slam.stats().failures, 0u);
+}
+
+TEST(RobotSlam, RelocalizesOnItsOwnNodesInsteadOfPilingUpNew) {
+  const auto world = Loop();
+  const auto one = LoopPath(1);
+  const auto three = LoopPath(3);
+  graph::Graph g1, g3;
+  RobotSlam s1(RobotId{0}, &g1, SlamOptions{}, one.front());
+  RobotSlam s3(RobotId{0}, &g3, SlamOptions{}, three.front());
+  for (std::size_t i = 0; i < one.size(); ++i) s1.AddScan(ScanAt(world, one[i], i, 0.2 * i));
+  for (std::size_t i = 0; i < three.size(); ++i) s3.AddScan(ScanAt(world, three[i], i, 0.2 * i));
+  // Laps two and three run over nodes of lap one: few new nodes, many relocalisations.
+  EXPECT_GT(s3.stats().relocalizations, 50u);
+  EXPECT_LT(g3.Snapshot()->num_nodes(), g1.Snapshot()->num_nodes() * 6 / 5);
+  const auto est = WorldTrajectory(s3.trajectory(), *g3.Snapshot());
+  EXPECT_LT(MaxError(est, three), 0.3);
+  // Relocalisation keeps the end of lap three as close to the truth as the end of lap one.
+  EXPECT_LT((est.back().second.translation() - three.back().translation()).Norm(), 0.15);
+}
+
+TEST(RobotSlam, RidesOutABlindLaserAndStartsANewComponentWhenLost) {
+  const auto world = Loop();
+  const auto path = LoopPath(1);
+  graph::Graph graph;
+  SlamOptions options;
+  options.lost_after_failures = 3;
+  RobotSlam slam(RobotId{0}, &graph, options, path.front());
+  for (int i = 0; i < 20; ++i) slam.AddScan(ScanAt(world, path[i], i, 0.2 * i));
+  // The laser goes blind (every beam without echo): failures, but nothing to anchor a new
+  // component on, so the robot stays on its node and picks up again afterwards.
+  auto blind = std::make_shared<scan::LaserScan>(*ScanAt(world, path[20], 20, 4.0));
+  for (auto& r : blind->ranges_m) r = static_cast<float>(blind->range_max_m);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(slam.AddScan(blind), ScanEvent::kMatchFailed);
+  EXPECT_EQ(slam.AddScan(ScanAt(world, path[21], 21, 5.0)), ScanEvent::kTracked);
+  EXPECT_EQ(graph.Snapshot()->components().size(), 1u);
+  // Kidnapped: the scans now come from the far side of the block and match nothing nearby.
+  const SE2 far(10.0, 8.0, -2.0);
+  ScanEvent last = ScanEvent::kTracked;
+  for (int i = 0; i < 3; ++i) last = slam.AddScan(ScanAt(world, far, 100 + i, 6.0 + 0.2 * i));
+  EXPECT_EQ(last, ScanEvent::kLost);
+  EXPECT_EQ(slam.stats().lost, 1u);
+  EXPECT_EQ(graph.Snapshot()->components().size(), 2u);
+  // The new component tracks on.
+  EXPECT_EQ(slam.AddScan(ScanAt(world, far, 200, 7.0)), ScanEvent::kTracked);
+}
+
+TEST(RobotSlam, OdometryPriorSeedsTheMatch) {
+  const auto world = Loop();
+  const auto path = LoopPath(1);
+  graph::Graph graph;
+  SlamOptions options;
+  options.motion_prior = MotionPrior::kOdometry;
+  RobotSlam slam(RobotId{0}, &graph, options, path.front());
+  // Odometry in its own frame (starting at the origin), exact here.
+  for (std::size_t i = 0; i < path.size(); i += 3) {
+    slam.AddScan(ScanAt(world, path[i], i, 0.2 * i), Between(path.front(), path[i]));
+  }
+  const auto est = WorldTrajectory(slam.trajectory(), *graph.Snapshot());
+  double worst = 0;
+  for (std::size_t k = 0; k < est.size(); ++k)
+    worst = std::max(worst, (est[k].second.translation() - path[3 * k].translation()).Norm());
+  EXPECT_LT(worst, 0.25);
+  EXPECT_EQ(slam.stats().failures, 0u);
+}
+
+}  // namespace
+}  // namespace manifold::slam

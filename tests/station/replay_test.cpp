@@ -1,0 +1,166 @@
+#include "station/replay.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "io/atomic_file.h"
+#include "io/session_log.h"
+#include "io/tum.h"
+#include "synthetic_world.h"
+#include "usarsim/frames.h"
+#include "usarsim/laser.h"
+#include "usarsim/messages.h"
+
+namespace manifold::station {
+namespace {
+
+using geometry::SE2;
+namespace synth = matching::testing;
+namespace fs = std::filesystem;
+
+fs::path TempDir(const std::string& name) {
+  auto d = fs::temp_directory_path() / ("manifold_replay_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+synth::World Building() {
+  synth::World w;
+  w.AddBox(-3, -3, 13, 5);
+  w.AddBox(2, -1, 3, 0);
+  w.AddBox(7, 2, 8.5, 3);
+  w.AddBox(10, -2, 10.5, -1.2);
+  return w;
+}
+
+// Poses along a straight drive with a gentle weave, one every 0.08 m.
+std::vector<SE2> Drive(const SE2& start, int n) {
+  std::vector<SE2> out;
+  for (int i = 0; i < n; ++i) {
+    out.push_back(start * SE2(0.08 * i, 0.3 * std::sin(0.05 * i), 0.1 * std::cos(0.05 * i) - 0.1));
+  }
+  return out;
+}
+
+std::string FlaserLine(const scan::LaserScan& s, const SE2& odom, double t) {
+  std::string line = "FLASER " + std::to_string(s.ranges_m.size());
+  char buf[64];
+  for (float r : s.ranges_m) {
+    std::snprintf(buf, sizeof buf, " %.3f", r >= s.range_max_m ? 81.91 : r);
+    line += buf;
+  }
+  std::snprintf(buf, sizeof buf, " %.4f %.4f %.4f", odom.x(), odom.y(), odom.theta());
+  line += std::string(buf) + buf;
+  std::snprintf(buf, sizeof buf, " %.6f host %.6f\n", t, t);
+  return line + buf;
+}
+
+// A CARMEN log of the drive; line 6 is corrupt.
+std::string CarmenLog(const std::vector<SE2>& path) {
+  std::string text = "# synthetic log\nPARAM robot_name test 0 host 0\n";
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i == 3) text += "FLASER 361 1.0 2.0 truncated\n";
+    auto s = synth::Cast(Building(), path[i], synth::LaserSpec{}, 7 + i);
+    text += FlaserLine(s, path[i], 1000.0 + 0.2 * static_cast<double>(i));
+  }
+  return text;
+}
+
+std::string Slurp(const fs::path& p) { return *io::ReadFile(p.string()); }
+
+TEST(Replay, CarmenLogGivesOutputsWithOnePosePerScanAndReportsCorruptLines) {
+  const auto dir = TempDir("carmen");
+  const auto path = Drive(SE2(), 120);
+  ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(path)));
+  auto r = Replay((dir / "log.clf").string(), (dir / "out").string(), {});
+  ASSERT_TRUE(r.ok()) << r.error().Message();
+  EXPECT_EQ(r->scans, path.size());
+  EXPECT_EQ(r->lines_skipped, 1u);
+  ASSERT_EQ(r->warnings.size(), 1u);
+  EXPECT_NE(r->warnings[0].find("line 6"), std::string::npos) << r->warnings[0];
+  for (const char* f : {"trajectory.tum", "graph.g2o", "map.pgm", "map.yaml", "map.png", "summary.yaml"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  auto traj = io::ReadTum((dir / "out" / "trajectory.tum").string());
+  ASSERT_TRUE(traj.ok());
+  ASSERT_EQ(traj->size(), path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    EXPECT_NEAR((*traj)[i].timestamp_s, 1000.0 + 0.2 * i, 1e-6);
+    // Laser only, 9.5 m of driving: within 5 cm of the truth.
+    EXPECT_LT(((*traj)[i].pose.translation() - path[i].translation()).Norm(), 0.05) << i;
+  }
+  EXPECT_NE(Slurp(dir / "out" / "summary.yaml").find("lines_skipped: 1"), std::string::npos);
+}
+
+TEST(Replay, SameInputGivesBitIdenticalOutputs) {
+  const auto dir = TempDir("determinism");
+  ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(Drive(SE2(), 80))));
+  ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "a").string(), {}).ok());
+  ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "b").string(), {}).ok());
+  for (const char* f : {"trajectory.tum", "graph.g2o", "map.pgm", "map.yaml", "map.png"})
+    EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
+}
+
+TEST(Replay, UnreadableInputIsAnErrorAndWritesNothing) {
+  const auto dir = TempDir("unreadable");
+  auto r = Replay((dir / "missing.clf").string(), (dir / "out").string(), {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().Message().find("missing.clf"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  ASSERT_TRUE(io::WriteFileAtomically((dir / "text.log").string(), "hello\nworld\n"));
+  auto t = Replay((dir / "text.log").string(), (dir / "out").string(), {});
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error().Message().find("no laser scans"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// A two-robot session log as the station records it: start poses, INIT by tag, then lasers.
+TEST(Replay, SessionLogReplaysEveryRobotFromItsStartPose) {
+  const auto dir = TempDir("session");
+  const std::string log = (dir / "session.log").string();
+  auto writer = io::SessionLogWriter::Create(log, {{"world", "synthetic"}});
+  ASSERT_TRUE(writer.ok()) << writer.error().Message();
+  const SE2 start_a(0.0, 0.0, 0.0), start_b(1.0, 2.5, -0.2);
+  usarsim::NfoStartPoses poses;
+  for (auto [tag, p] : {std::pair{"StartA", start_a}, std::pair{"StartB", start_b}}) {
+    const usarsim::Pose3 wire = usarsim::WorldSE2ToWire(p);
+    poses.poses.push_back({tag, wire.location, wire.orientation});
+  }
+  const auto path_a = Drive(start_a, 60), path_b = Drive(start_b, 60);
+  for (const char* name : {"A", "B"}) {
+    ASSERT_TRUE(writer->Append(0.0, name, io::Direction::kSent, "GETSTARTPOSES"));
+    ASSERT_TRUE(writer->Append(0.01, name, io::Direction::kReceived, usarsim::Encode(poses)));
+    usarsim::Init init;
+    init.name = name;
+    init.start = std::string("Start") + name;
+    ASSERT_TRUE(writer->Append(0.02, name, io::Direction::kSent, usarsim::Encode(init)));
+  }
+  for (int i = 0; i < 60; ++i) {
+    for (auto [name, path] : {std::pair{"A", &path_a}, std::pair{"B", &path_b}}) {
+      auto s = synth::Cast(Building(), (*path)[i], synth::LaserSpec{181, 3.1415, 20.0, 0.01}, 50 + i);
+      auto reading = usarsim::FromLaserScan(s, "Scanner1");
+      reading.time_s = 0.2 * i;
+      ASSERT_TRUE(writer->Append(0.2 * i, name, io::Direction::kReceived, usarsim::Encode(reading)));
+    }
+  }
+  ASSERT_TRUE(writer->Append(12.0, "A", io::Direction::kReceived, "SEN {Type RangeScanner} {Range 1,x}"));
+  ASSERT_TRUE(writer->Close());
+  auto r = Replay(log, (dir / "out").string(), {});
+  ASSERT_TRUE(r.ok()) << r.error().Message();
+  EXPECT_EQ(r->robots, 2u);
+  EXPECT_EQ(r->scans, 120u);
+  EXPECT_EQ(r->lines_skipped, 1u);
+  for (auto [name, path] : {std::pair{"A", &path_a}, std::pair{"B", &path_b}}) {
+    auto traj = io::ReadTum((dir / "out" / "trajectories" / (std::string(name) + ".tum")).string());
+    ASSERT_TRUE(traj.ok()) << name;
+    ASSERT_EQ(traj->size(), 60u);
+    EXPECT_LT((traj->front().pose.translation() - path->front().translation()).Norm(), 1e-3);
+    EXPECT_LT((traj->back().pose.translation() - path->back().translation()).Norm(), 0.08) << name;
+  }
+}
+
+}  // namespace
+}  // namespace manifold::station
