@@ -9,7 +9,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(MANIFOLD_BUILD_TESTS "Build tests and benchmarks" ON)
+option(MANIFOLD_BUILD_TESTS "Build tests" ON)
+option(MANIFOLD_BUILD_BENCHMARKS "Build the benchmark programs (with the tests)" ON)
 set(MANIFOLD_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
 option(MANIFOLD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
@@ -40,7 +41,7 @@ function(manifold_module name)
 endfunction()
 
 # Modules, bottom to top. A folder without CMakeLists.txt is not built yet.
-foreach(module common geometry scan grid matching graph optimization slam mapping
+foreach(module common geometry scan grid matching graph optimization slam mapping exploration
                usarsim sim io station)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})

@@ -4,7 +4,7 @@ file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cp
 add_executable(manifold main.cpp command.cpp progress.cpp ${command_sources})
 target_include_directories(manifold PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(app_deps manifold::common CLI11::CLI11 spdlog::spdlog)
-foreach(module geometry scan grid matching graph optimization slam mapping usarsim sim sim_server io
+foreach(module geometry scan grid matching graph optimization slam mapping exploration usarsim sim sim_server io
                station)
   if(TARGET manifold_${module})
     list(APPEND app_deps manifold::${module})

@@ -9,7 +9,8 @@ setup_args=()
 if [ "${1:-}" = "--sanitize" ]; then
   san="$2"; shift 2
   build_dir="$root/build-${san//,/-}"
-  setup_args=(--build-dir "$build_dir" --build-type RelWithDebInfo -- "-DMANIFOLD_SANITIZE=$san")
+  setup_args=(--build-dir "$build_dir" --build-type RelWithDebInfo --
+              "-DMANIFOLD_SANITIZE=$san" -DMANIFOLD_BUILD_BENCHMARKS=OFF)
 fi
 "$root/scripts/setup.sh" "${setup_args[@]}"
 cd "$build_dir"

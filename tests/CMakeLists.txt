@@ -19,9 +19,15 @@ function(manifold_test name)
 endfunction()
 
 # manifold_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark program (not a test).
+# The calling folder is on the include path (for its test support headers). Not built when
+# MANIFOLD_BUILD_BENCHMARKS is off (the sanitizer builds).
 function(manifold_benchmark name)
+  if(NOT MANIFOLD_BUILD_BENCHMARKS)
+    return()
+  endif()
   cmake_parse_arguments(B "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${B_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${B_DEPS} benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE
     MANIFOLD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -120,14 +120,9 @@ Status ApplySimConfig(const YAML::Node& sim_section, const std::string& where,
 }
 
 Result<sim::SimOptions> LoadSimConfig(const std::string& yaml_path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    return Error{"cannot open file", yaml_path};
-  } catch (const YAML::Exception& e) {
-    return Error{std::string("YAML syntax error: ") + e.what(), yaml_path};
-  }
+  auto loaded = LoadYamlFile(yaml_path);
+  if (!loaded) return loaded.error();
+  const YAML::Node& root = *loaded;
   if (!root.IsMap()) return Error{"expected a mapping with a 'sim' section", yaml_path};
   for (const auto& kv : root) {
     const std::string key = kv.first.Scalar();

@@ -94,14 +94,9 @@ SlamConfig DefaultSlamConfig() {
 }
 
 Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    return Error{"cannot open file", yaml_path};
-  } catch (const YAML::Exception& e) {
-    return Error{std::string("YAML syntax error: ") + e.what(), yaml_path};
-  }
+  auto loaded = LoadYamlFile(yaml_path);
+  if (!loaded) return loaded.error();
+  const YAML::Node& root = *loaded;
   SlamConfig c = DefaultSlamConfig();
   std::string prior = PriorName(c.slam.motion_prior);
   const std::vector<std::pair<std::string, Section>> top{{"slam", SlamSection(c.slam, prior)},

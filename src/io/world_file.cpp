@@ -7,6 +7,7 @@
 #include <set>
 
 #include "io/sim_config.h"
+#include "io/yaml_fields.h"
 
 namespace manifold::io {
 
@@ -250,14 +251,9 @@ Result<sim::World> Load(const YAML::Node& root, const std::string& file, sim::Si
 }  // namespace
 
 Result<sim::World> LoadWorld(const std::string& yaml_path, sim::SimOptions* options) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    return Error{"cannot open world file", yaml_path};
-  } catch (const YAML::Exception& e) {
-    return Error{std::string("YAML syntax error: ") + e.what(), yaml_path};
-  }
+  auto loaded = LoadYamlFile(yaml_path);
+  if (!loaded) return loaded.error();
+  const YAML::Node& root = *loaded;
   try {
     return Load(root, yaml_path, options);
   } catch (const YAML::Exception& e) {

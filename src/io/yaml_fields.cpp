@@ -35,6 +35,16 @@ Status ReadString(const Field& f, const YAML::Node& node, const std::string& whe
 
 }  // namespace
 
+Result<YAML::Node> LoadYamlFile(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    return Error{"cannot open file", path};
+  } catch (const YAML::Exception& e) {
+    return Error{std::string("YAML syntax error: ") + e.what(), path};
+  }
+}
+
 Status ReadField(const Field& f, const YAML::Node& node, const std::string& where) {
   if (std::holds_alternative<std::string*>(f.target)) return ReadString(f, node, where);
   if (std::holds_alternative<bool*>(f.target)) {

@@ -11,9 +11,7 @@
 
 #include "common/result.h"
 
-namespace YAML {
-class Node;
-}
+#include <yaml-cpp/yaml.h>
 
 namespace manifold::io {
 
@@ -25,6 +23,9 @@ struct Field {
   bool lo_open = false;                 // lo itself is out of range
   std::vector<std::string> choices = {};  // for strings: the allowed values (empty = any)
 };
+
+// Parses a YAML file: "cannot open file" or "YAML syntax error: ..." naming the path.
+Result<YAML::Node> LoadYamlFile(const std::string& path);
 
 // Reads one scalar into f.target; `where` names it in errors ("file.yaml: slam.matcher.x").
 Status ReadField(const Field& f, const YAML::Node& node, const std::string& where);

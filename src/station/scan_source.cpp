@@ -34,14 +34,24 @@ class CarmenSource final : public ScanSource {
   explicit CarmenSource(io::CarmenLog log) : log_(std::move(log)) {
     for (const auto& w : log_.warnings) Warn(stats_, w.line_no, w.what);
   }
+  // The odometry of a scan: the latest ODOM record when the log has them (GMapping's
+  // corrected logs write the corrected pose into FLASER's odom fields, the raw odometry into
+  // ODOM), else FLASER's own odom fields (raw logs such as the Radish ones).
   std::optional<ScanEventIn> Next() override {
     while (next_ < log_.records.size()) {
-      auto* laser = std::get_if<io::LaserRecord>(&log_.records[next_++]);
-      if (laser == nullptr) continue;
-      CountScan(stats_, laser->scan.timestamp_s);
-      ScanEventIn e{"robot", std::make_shared<const scan::LaserScan>(std::move(laser->scan)),
-                    laser->odom_pose, std::nullopt};
-      return e;
+      auto& record = log_.records[next_++];
+      if (const auto* odom = std::get_if<io::OdomRecord>(&record)) {
+        last_odom_ = odom->pose;
+        continue;
+      }
+      auto& laser = std::get<io::LaserRecord>(record);
+      CountScan(stats_, laser.scan.timestamp_s);
+      const geometry::SE2 odom = log_.counts.odom > 0 ? last_odom_.value_or(laser.odom_pose)
+                                                      : laser.odom_pose;
+      // The map is built in the log's frame: the robot starts at the first scan's pose.
+      if (!start_) start_ = laser.laser_pose * laser.scan.robot_T_laser.Inverse();
+      return ScanEventIn{"robot", std::make_shared<const scan::LaserScan>(std::move(laser.scan)),
+                         odom, start_};
     }
     return std::nullopt;
   }
@@ -53,6 +63,8 @@ class CarmenSource final : public ScanSource {
  private:
   io::CarmenLog log_;
   std::size_t next_ = 0;
+  std::optional<geometry::SE2> last_odom_;
+  std::optional<geometry::SE2> start_;
   SourceStats stats_;
 };
 

@@ -1,6 +1,7 @@
 #include "io/sim_config.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -10,7 +11,7 @@ namespace manifold::io {
 namespace {
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "manifold_sim_config_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("manifold_sim_config_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream(path) << text;

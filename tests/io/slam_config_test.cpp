@@ -1,6 +1,7 @@
 #include "io/slam_config.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,7 +10,7 @@ namespace manifold::io {
 namespace {
 
 std::string Write(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("manifold_slamcfg_" + name + ".yaml");
+  const auto path = std::filesystem::temp_directory_path() / ("manifold_slamcfg_" + std::to_string(::getpid()) + "_" + name + ".yaml");
   std::ofstream(path) << text;
   return path.string();
 }

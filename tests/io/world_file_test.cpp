@@ -1,6 +1,7 @@
 #include "io/world_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempDir() {
-  const fs::path dir = fs::temp_directory_path() / "manifold_world_file_test";
+  const fs::path dir = fs::temp_directory_path() / ("manifold_world_file_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(dir);
   return dir;
 }

@@ -5,4 +5,3 @@ manifold_test(matching_test
 manifold_benchmark(matching_benchmark
   SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/matching_benchmark.cpp synthetic_world.cpp
   DEPS manifold::matching ZLIB::ZLIB)
-target_include_directories(matching_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 #include "station/replay.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -22,7 +23,7 @@ namespace synth = matching::testing;
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
-  auto d = fs::temp_directory_path() / ("manifold_replay_" + name);
+  auto d = fs::temp_directory_path() / ("manifold_replay_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
