@@ -38,7 +38,7 @@ class RunningServer {
     EXPECT_TRUE(listening.ok()) << (listening.ok() ? "" : listening.error().Message());
     thread_ = std::thread([this] { result_ = server_->Run(); });
   }
-  ~RunningServer() { Stop(); }
+  ~RunningServer() { static_cast<void>(Stop()); }
 
   Status Stop() {
     if (thread_.joinable()) {
