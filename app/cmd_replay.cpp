@@ -26,7 +26,8 @@ void Add(CLI::App& sub) {
   sub.add_option("--config", args.config, "SLAM configuration YAML (default: built-in defaults, "
                                           "as in config/slam.yaml)");
   sub.add_option("--motion-prior", args.motion_prior,
-                 "override slam.motion_prior: none (the paper's way), constant_velocity, odometry")
+                 "override slam.motion_prior (default constant_velocity: the last scan-matched\n"
+                 "displacement; none: the paper's way; odometry: the log's odometry)")
       ->check(CLI::IsMember({"none", "constant_velocity", "odometry"}));
   sub.footer(
       "Writes DIR/trajectory.tum (or trajectories/<robot>.tum for several robots), graph.g2o,\n"
