@@ -50,7 +50,7 @@ for name in intel aces; do
   for prior in constant_velocity odometry; do
     read -r wall rtf < <(replay "$log" "$name" "$prior")
     acc=$("$bin" eval poses --trajectory "$out/$name-$prior/trajectory.tum" --reference "$log" --align |
-          awk '/ATE|rmse|RMSE/ {print; exit}')
+          awk '/^aligned/ {$1=""; print "aligned" $0; exit}')
     nodes=$(awk '/^nodes:/ {print $2}' "$out/$name-$prior/summary.yaml")
     printf '%-34s %-18s %10s %8s %9s %s\n' "$name-corrected (gfs keyframes)" "$prior" "$wall" "$rtf" "$nodes" "$acc"
   done
