@@ -6,7 +6,11 @@
 //       ATE of T against reference poses, e.g. the GMapping-corrected poses of a gfs log.
 // A trajectory or reference is a TUM file, or a CARMEN log (.log, .clf, .gfs, .gz), whose
 // FLASER / ROBOTLASER1 laser poses at their ipc timestamps are then the trajectory.
-// More children (eval trajectory, eval map) are added to Children() below.
+//   eval map --map M.yaml --world W.yaml [--wall-tolerance 0.10]
+//       a map_server map against a simulator world: coverage of the free space reachable from
+//       the world's start poses, precision of the occupied cells (within the tolerance of a
+//       true wall) and wall recall (mapping/map_quality.h defines them).
+// More children (eval trajectory) are added to Children() below.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +22,9 @@
 
 #include "command.h"
 #include "io/carmen_log.h"
+#include "io/map_server.h"
+#include "io/world_file.h"
+#include "mapping/map_quality.h"
 #include "io/relations.h"
 #include "io/tum.h"
 #include "slam/evaluation.h"
@@ -153,6 +160,42 @@ int RunPoses() {
   return kExitOk;
 }
 
+struct MapArgs {
+  std::string map, world;
+  double wall_tolerance_m = 0.10;
+} map_args;
+
+int RunMap() {
+  const MapArgs& a = map_args;
+  auto world = io::LoadWorld(a.world);
+  if (!world.ok()) {
+    spdlog::error("cannot read world: {}", world.error().Message());
+    return kExitBadInput;
+  }
+  auto truth = io::ReadMapServer(a.world);
+  if (!truth.ok()) {
+    spdlog::error("cannot read world map: {}", truth.error().Message());
+    return kExitBadInput;
+  }
+  auto estimate = io::ReadMapServer(a.map);
+  if (!estimate.ok()) {
+    spdlog::error("cannot read map: {}", estimate.error().Message());
+    return kExitBadInput;
+  }
+  std::vector<geometry::Point2> starts;
+  for (const auto& s : world->start_poses) starts.push_back(s.pose.translation());
+  const auto q = mapping::Compare(estimate->grid, truth->grid, starts, a.wall_tolerance_m);
+  std::printf("map   %s\nworld %s\n", a.map.c_str(), a.world.c_str());
+  std::printf("coverage    %.4f  (%zu of %zu reachable free cells known free)\n", q.coverage,
+              q.covered_free_cells, q.reachable_free_cells);
+  std::printf("precision   %.4f  (%zu of %zu occupied cells within %.2f m of a true wall)\n",
+              q.precision, q.estimate_occupied_near_wall, q.estimate_occupied_cells,
+              a.wall_tolerance_m);
+  std::printf("wall recall %.4f  (%zu of %zu visible wall cells found)\n", q.wall_recall,
+              q.visible_walls_found, q.visible_wall_cells);
+  return kExitOk;
+}
+
 void AddFormat(CLI::App& sub, const std::string& flag, std::string& value) {
   sub.add_option(flag, value, "tum, carmen or auto (by file name: .log .clf .gfs .gz = carmen)")
       ->check(CLI::IsMember({"auto", "tum", "carmen"}))
@@ -197,12 +240,26 @@ std::vector<EvalChild>& Children() {
          sub.add_flag("--align", a.align, "also report the ATE after a rigid SE(2) alignment");
        },
        RunPoses},
+      {"map", "Quality of a map against a simulator world (coverage, precision, wall recall)",
+       [](CLI::App& sub) {
+         auto& a = map_args;
+         sub.add_option("--map", a.map, "map_server YAML of the map (e.g. out/map.yaml)")
+             ->required();
+         sub.add_option("--world", a.world, "the world it was made in (maps/<name>/world.yaml)")
+             ->required();
+         sub.add_option("--wall-tolerance", a.wall_tolerance_m,
+                        "distance (m) within which an occupied cell counts as on a true wall")
+             ->check(CLI::NonNegativeNumber)
+             ->capture_default_str();
+       },
+       RunMap},
   };
   return children;
 }
 
 const bool kRegistered = RegisterCommand(
-    {"eval", "Evaluate trajectories: relations metric, agreement with reference poses",
+    {"eval", "Evaluate trajectories and maps: relations metric, agreement with reference poses, "
+             "map quality",
      [](CLI::App& eval) {
        eval.require_subcommand(1);
        for (auto& child : Children()) {

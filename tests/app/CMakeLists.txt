@@ -1,0 +1,3 @@
+# The command line, run as a user would: the manifold executable on real files.
+manifold_test(app_eval_cli_test SOURCES eval_cli_test.cpp DEPS manifold::io)
+add_dependencies(app_eval_cli_test manifold)
