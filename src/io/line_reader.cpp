@@ -143,4 +143,30 @@ std::optional<long long> ParseCount(std::string_view token) {
   return v;
 }
 
+Status ReadNumberRows(
+    const std::string& path, std::size_t columns, const std::string& layout,
+    const std::function<Status(std::span<const double> values, const std::string& where)>& row) {
+  auto lines = LineReader::Open(path);
+  if (!lines.ok()) return lines.error();
+  std::vector<double> values(columns);
+  while (const auto line = lines->Next()) {
+    const auto f = SplitFields(*line);
+    if (f.empty() || f[0].front() == '#') continue;
+    const std::string where = path + ":" + std::to_string(lines->line_no());
+    if (f.size() != columns) {
+      return Error{"expected " + std::to_string(columns) + " fields '" + layout + "', found " +
+                       std::to_string(f.size()),
+                   where};
+    }
+    for (std::size_t i = 0; i < columns; ++i) {
+      const auto d = ParseDouble(f[i]);
+      if (!d) return Error{"field " + std::to_string(i + 1) + " is not a number", where};
+      values[i] = *d;
+    }
+    if (Status s = row(values, where); !s) return s;
+  }
+  if (lines->error()) return lines->error().value();
+  return OkStatus();
+}
+
 }  // namespace manifold::io

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <span>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -56,6 +58,14 @@ std::vector<std::string_view> SplitFields(std::string_view line);
 // The whole token as a finite double (std::from_chars; a leading '+' is accepted, "nan",
 // "inf" and trailing garbage are not).
 std::optional<double> ParseDouble(std::string_view token);
+// Reads a whitespace-separated table of `columns` finite numbers per line; blank lines and lines
+// starting with '#' are skipped. `row` receives each row's numbers and "path:line", and may
+// refuse it with an Error. The first bad line ends the reading with an error naming path:line
+// ("expected 8 fields '<layout>', found 7", "field 3 is not a number").
+Status ReadNumberRows(
+    const std::string& path, std::size_t columns, const std::string& layout,
+    const std::function<Status(std::span<const double> values, const std::string& where)>& row);
+
 // The whole token as a non-negative integer.
 std::optional<long long> ParseCount(std::string_view token);
 

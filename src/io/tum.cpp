@@ -26,31 +26,18 @@ Status WriteTum(const std::string& path, const std::vector<StampedPose>& poses) 
 }
 
 Result<std::vector<StampedPose>> ReadTum(const std::string& path) {
-  auto lines = LineReader::Open(path);
-  if (!lines.ok()) return lines.error();
   std::vector<StampedPose> poses;
-  while (const auto line = lines->Next()) {
-    const auto f = SplitFields(*line);
-    if (f.empty() || f[0].front() == '#') continue;
-    const std::string where = path + ":" + std::to_string(lines->line_no());
-    if (f.size() != 8) {
-      return Error{"expected 8 fields 't x y z qx qy qz qw', found " + std::to_string(f.size()),
-                   where};
-    }
-    double v[8];
-    for (int i = 0; i < 8; ++i) {
-      const auto d = ParseDouble(f[i]);
-      if (!d) return Error{"field " + std::to_string(i + 1) + " is not a number", where};
-      v[i] = *d;
-    }
-    const double qx = v[4], qy = v[5], qz = v[6], qw = v[7];
-    const double norm2 = qx * qx + qy * qy + qz * qz + qw * qw;
-    if (norm2 < 1e-12) return Error{"zero quaternion", where};
-    // Yaw of a (possibly non-planar) rotation; the ratio is scale-free, so no normalisation.
-    const double yaw = std::atan2(2.0 * (qw * qz + qx * qy), norm2 - 2.0 * (qy * qy + qz * qz));
-    poses.push_back({v[0], geometry::SE2(v[1], v[2], yaw)});
-  }
-  if (lines->error()) return lines->error().value();
+  const Status s = ReadNumberRows(
+      path, 8, "t x y z qx qy qz qw", [&](std::span<const double> v, const std::string& where) {
+        const double qx = v[4], qy = v[5], qz = v[6], qw = v[7];
+        const double norm2 = qx * qx + qy * qy + qz * qz + qw * qw;
+        if (norm2 < 1e-12) return Status(Error{"zero quaternion", where});
+        // Yaw of a (possibly non-planar) rotation; the ratio is scale-free, so no normalisation.
+        const double yaw = std::atan2(2.0 * (qw * qz + qx * qy), norm2 - 2.0 * (qy * qy + qz * qz));
+        poses.push_back({v[0], geometry::SE2(v[1], v[2], yaw)});
+        return OkStatus();
+      });
+  if (!s) return s.error();
   return poses;
 }
 
