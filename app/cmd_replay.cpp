@@ -46,11 +46,9 @@ int Run() {
     }
     options.config = *c;
   }
-  if (args.motion_prior == "odometry") options.config.slam.motion_prior = slam::MotionPrior::kOdometry;
-  if (args.motion_prior == "constant_velocity")
-    options.config.slam.motion_prior = slam::MotionPrior::kConstantVelocity;
-  if (args.motion_prior == "none") options.config.slam.motion_prior = slam::MotionPrior::kNone;
-
+  if (!args.motion_prior.empty()) {
+    options.config.slam.motion_prior = *io::ParseMotionPrior(args.motion_prior);  // CLI-checked
+  }
   app::ProgressBar bar("replay");
   options.progress = [&bar](double f) { bar.Update(f); };
   auto result = station::Replay(args.log, args.out, options);

@@ -207,7 +207,10 @@ std::optional<SessionRecord> SessionLogReader::Next() {
     }
     if (line.empty() || line.front() == '#') continue;
     auto rec = ParseSessionRecord(line);
-    if (rec.ok()) return std::move(rec).value();
+    if (rec.ok()) {
+      line_no_ = line_no;
+      return std::move(rec).value();
+    }
     warnings_.push_back({line_no, rec.error().what});
   }
   if (lines_.error() && !read_error_reported_) {

@@ -91,6 +91,8 @@ class SessionLogReader {
   // (a read error is then the last warning).
   std::optional<SessionRecord> Next();
 
+  // 1-based file line of the record last returned by Next().
+  std::size_t line_no() const { return line_no_; }
   int version() const { return version_; }
   const SessionMetadata& metadata() const { return metadata_; }
   const std::vector<LogWarning>& warnings() const { return warnings_; }
@@ -102,6 +104,7 @@ class SessionLogReader {
   SessionMetadata metadata_;
   std::optional<std::string> pending_;  // first record line, read while scanning metadata
   std::size_t pending_line_no_ = 0;
+  std::size_t line_no_ = 0;
   std::vector<LogWarning> warnings_;
   bool read_error_reported_ = false;
 };

@@ -67,12 +67,6 @@ Section MapSection(SlamConfig& c) {
                  {}};
 }
 
-slam::MotionPrior PriorFromName(const std::string& name) {
-  if (name == "odometry") return slam::MotionPrior::kOdometry;
-  if (name == "constant_velocity") return slam::MotionPrior::kConstantVelocity;
-  return slam::MotionPrior::kNone;
-}
-
 const char* PriorName(slam::MotionPrior p) {
   switch (p) {
     case slam::MotionPrior::kOdometry: return "odometry";
@@ -83,6 +77,13 @@ const char* PriorName(slam::MotionPrior p) {
 }
 
 }  // namespace
+
+std::optional<slam::MotionPrior> ParseMotionPrior(const std::string& name) {
+  if (name == "none") return slam::MotionPrior::kNone;
+  if (name == "constant_velocity") return slam::MotionPrior::kConstantVelocity;
+  if (name == "odometry") return slam::MotionPrior::kOdometry;
+  return std::nullopt;
+}
 
 SlamConfig DefaultSlamConfig() {
   SlamConfig c;
@@ -115,7 +116,7 @@ Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
   } catch (const YAML::Exception& e) {
     return Error{e.what(), yaml_path};
   }
-  c.slam.motion_prior = PriorFromName(prior);
+  c.slam.motion_prior = *ParseMotionPrior(prior);  // the field's choices admit only valid names
   if (c.slam.matcher.final_gate_m > c.slam.matcher.initial_gate_m) {
     return Error{"final_gate_m must not exceed initial_gate_m", yaml_path + ": slam.matcher"};
   }

@@ -20,6 +20,7 @@
 // Every key is optional; absent keys keep the defaults of the structs.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "common/result.h"
@@ -33,6 +34,9 @@ struct SlamConfig {
   grid::GridOptions map;
   double map_margin_m = 1.0;
 };
+
+// "none", "constant_velocity" or "odometry"; nullopt for anything else.
+std::optional<slam::MotionPrior> ParseMotionPrior(const std::string& name);
 
 // The defaults of every struct, unchanged.
 SlamConfig DefaultSlamConfig();

@@ -22,23 +22,26 @@ const char* ToString(ScanEvent e) {
   return "?";
 }
 
+namespace {
+
+matching::CorrelativeMatcherOptions CorrelativeOptions(
+    const matching::WeightedScanMatcherOptions& refine, double window_m, double window_rad) {
+  matching::CorrelativeMatcherOptions c;
+  c.refine = refine;
+  c.linear_window_m = window_m;
+  c.angular_window_rad = window_rad;
+  return c;
+}
+
+}  // namespace
+
 RobotSlam::RobotSlam(RobotId robot, graph::Graph* graph, const SlamOptions& options,
                      const SE2& world_T_start)
     : robot_(robot), graph_(graph), options_(options), matcher_(options.matcher),
-      fallback_([&] {
-        matching::CorrelativeMatcherOptions c;
-        c.refine = options.matcher;
-        c.linear_window_m = options.correlative_window_m;
-        c.angular_window_rad = options.correlative_window_rad;
-        return c;
-      }()),
-      reloc_search_([&] {
-        matching::CorrelativeMatcherOptions c;
-        c.refine = options.matcher;
-        c.linear_window_m = options.reloc_old_window_m;
-        c.angular_window_rad = options.reloc_old_window_rad;
-        return c;
-      }()),
+      fallback_(CorrelativeOptions(options.matcher, options.correlative_window_m,
+                                   options.correlative_window_rad)),
+      reloc_search_(CorrelativeOptions(options.matcher, options.reloc_old_window_m,
+                                       options.reloc_old_window_rad)),
       world_T_start_(world_T_start) {}
 
 SE2 RobotSlam::world_T_robot() const { return world_T_current_ * node_T_robot_; }

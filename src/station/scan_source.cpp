@@ -1,5 +1,6 @@
 #include "station/scan_source.h"
 
+#include <filesystem>
 #include <map>
 
 #include "io/carmen_log.h"
@@ -71,12 +72,14 @@ class CarmenSource final : public ScanSource {
 // A session log: the protocol lines of every robot, decoded as the live station does.
 class SessionSource final : public ScanSource {
  public:
-  SessionSource(io::SessionLogReader reader, std::size_t total_records)
-      : reader_(std::move(reader)), total_(total_records) {}
+  // Progress is the share of the file's bytes consumed (records are counted by their text), so
+  // the log is read once.
+  SessionSource(io::SessionLogReader reader, std::uintmax_t file_bytes)
+      : reader_(std::move(reader)), total_(file_bytes) {}
 
   std::optional<ScanEventIn> Next() override {
     while (auto rec = reader_.Next()) {
-      ++done_;
+      done_ += rec->robot.size() + rec->line.size() + kRecordOverheadBytes;
       if (auto e = Handle(*rec)) return e;
     }
     for (std::size_t i = reported_warnings_; i < reader_.warnings().size(); ++i) {
@@ -101,7 +104,7 @@ class SessionSource final : public ScanSource {
   std::optional<ScanEventIn> Handle(const io::SessionRecord& rec) {
     auto decoded = usarsim::Decode(rec.line);
     if (!decoded) {
-      Warn(stats_, done_, rec.robot + ": " + decoded.error().Message());
+      Warn(stats_, reader_.line_no(), rec.robot + ": " + decoded.error().Message());
       return std::nullopt;
     }
     Robot& robot = robots_[rec.robot];
@@ -128,7 +131,7 @@ class SessionSource final : public ScanSource {
     } else if (const auto* laser = std::get_if<usarsim::RangeScannerReading>(&m)) {
       auto scan = usarsim::ToLaserScan(*laser, robot.laser);
       if (!scan) {
-        Warn(stats_, done_, rec.robot + ": " + scan.error().Message());
+        Warn(stats_, reader_.line_no(), rec.robot + ": " + scan.error().Message());
         return std::nullopt;
       }
       CountScan(stats_, scan->timestamp_s);
@@ -139,30 +142,27 @@ class SessionSource final : public ScanSource {
     return std::nullopt;
   }
 
+  static constexpr std::size_t kRecordOverheadBytes = 13;  // "%.6f", direction, spaces, '\n'
   io::SessionLogReader reader_;
-  std::size_t total_ = 0;
-  std::size_t done_ = 0;
+  std::uintmax_t total_ = 0;
+  std::uintmax_t done_ = 0;
   std::size_t reported_warnings_ = 0;
   std::map<std::string, Robot> robots_;
   std::map<std::string, geometry::SE2> start_poses_;
   SourceStats stats_;
 };
 
+std::uintmax_t FileBytes(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t n = std::filesystem::file_size(path, ec);
+  return ec ? 0 : n;
+}
+
 bool IsSessionLog(const std::string& path) {
   auto lines = io::LineReader::Open(path);
   if (!lines) return false;
   auto first = lines->Next();
   return first && first->rfind("# manifold-session", 0) == 0;
-}
-
-// Records in a session log, for the progress figure (one cheap pass over the lines).
-std::size_t CountLines(const std::string& path) {
-  auto lines = io::LineReader::Open(path);
-  std::size_t n = 0;
-  if (lines) {
-    while (lines->Next()) ++n;
-  }
-  return n;
 }
 
 }  // namespace
@@ -172,7 +172,7 @@ Result<std::unique_ptr<ScanSource>> OpenScanSource(const std::string& path) {
     auto reader = io::SessionLogReader::Open(path);
     if (!reader) return reader.error();
     return std::unique_ptr<ScanSource>(
-        std::make_unique<SessionSource>(std::move(*reader), CountLines(path)));
+        std::make_unique<SessionSource>(std::move(*reader), FileBytes(path)));
   }
   auto log = io::ReadCarmenLog(path);
   if (!log) return log.error();
