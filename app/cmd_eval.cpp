@@ -10,11 +10,17 @@
 //       a map_server map against a simulator world: coverage of the free space reachable from
 //       the world's start poses, precision of the occupied cells (within the tolerance of a
 //       true wall) and wall recall (mapping/map_quality.h defines them).
-// More children (eval trajectory) are added to Children() below.
+//   eval trajectory --trajectories DIR_OR_TUM --truth TRUTH_DIR [--align] [--max-time-diff 0.1]
+//       ATE of each robot's trajectory (DIR/<robot>.tum, e.g. a mission's trajectories/ folder,
+//       or one TUM file) against the simulator's truth, TRUTH_DIR/<same file name> (written by
+//       `manifold sim --truth-out TRUTH_DIR`): one line per robot and the worst RMSE. A robot
+//       without truth (or without one matched pose) is reported and makes the exit code 1.
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <variant>
@@ -116,6 +122,14 @@ int RunRelations() {
   return kExitOk;
 }
 
+// One line of ATE figures, shared by `eval poses` and `eval trajectory`.
+void PrintAgreement(const std::string& label, const slam::PoseAgreement& r,
+                    const std::string& suffix = "") {
+  std::printf("%-10s ATE RMSE %.5f m, mean %.5f m, max %.5f m; rotation RMSE %.5f deg%s\n",
+              label.c_str(), r.ate_rmse_m, r.ate_mean_m, r.ate_max_m, r.rot_rmse_deg,
+              suffix.c_str());
+}
+
 struct PosesArgs {
   std::string trajectory, reference, format = "auto", reference_format = "auto";
   double max_time_diff_s = 0.1;
@@ -145,14 +159,10 @@ int RunPoses() {
     spdlog::error("no reference pose matched the trajectory's timestamps (same time base?)");
     return kExitFailure;
   }
-  auto print = [](const char* label, const slam::PoseAgreement& r) {
-    std::printf("%-10s ATE RMSE %.5f m, mean %.5f m, max %.5f m; rotation RMSE %.5f deg\n", label,
-                r.ate_rmse_m, r.ate_mean_m, r.ate_max_m, r.rot_rmse_deg);
-  };
-  print("as given", raw);
+  PrintAgreement("as given", raw);
   if (a.align) {
     const auto aligned = slam::ComparePoses(*est, *ref, {a.max_time_diff_s, true});
-    print("aligned", aligned);
+    PrintAgreement("aligned", aligned);
     const auto& t = aligned.reference_T_estimate;
     std::printf("alignment reference_T_trajectory: x %.5f m, y %.5f m, yaw %.5f deg\n", t.x(),
                 t.y(), t.theta() * 180.0 / 3.14159265358979323846);
@@ -194,6 +204,113 @@ int RunMap() {
   std::printf("wall recall %.4f  (%zu of %zu visible wall cells found)\n", q.wall_recall,
               q.visible_walls_found, q.visible_wall_cells);
   return kExitOk;
+}
+
+struct TrajectoryArgs {
+  std::string trajectories, truth;
+  double max_time_diff_s = 0.1;
+  bool align = false;
+} trajectory_args;
+
+// The TUM files to score: `path` itself, or the *.tum of a folder (of its trajectories/
+// subfolder when the folder holds none, so a mission's output folder works too), sorted.
+Result<std::vector<std::filesystem::path>> TrajectoryFiles(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return std::vector<fs::path>{path};
+  if (!fs::is_directory(path, ec)) return Error{"no such file or folder", path.string()};
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(path, ec)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".tum") files.push_back(entry);
+  }
+  if (ec) return Error{"cannot list the folder: " + ec.message(), path.string()};
+  if (files.empty() && fs::is_directory(path / "trajectories", ec)) {
+    return TrajectoryFiles(path / "trajectories");
+  }
+  if (files.empty()) return Error{"no .tum files in the folder", path.string()};
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The worst RMSE so far and whose it is.
+struct Worst {
+  double rmse_m = -1.0;
+  std::string robot;
+  void Update(const std::string& name, double rmse) {
+    if (rmse > rmse_m) {
+      rmse_m = rmse;
+      robot = name;
+    }
+  }
+};
+
+// One robot's line(s); kExitFailure when it has no truth or no matched pose.
+int ScoreRobot(const std::filesystem::path& file, Worst* worst, Worst* worst_aligned) {
+  const TrajectoryArgs& a = trajectory_args;
+  const std::string robot = file.stem().string();
+  const std::filesystem::path truth_file = std::filesystem::path(a.truth) / file.filename();
+  std::error_code ec;
+  if (!std::filesystem::exists(truth_file, ec)) {
+    std::printf("%-10s no truth (%s missing)\n", robot.c_str(), truth_file.string().c_str());
+    return kExitFailure;
+  }
+  auto est = LoadTrajectory(file.string(), "tum");
+  if (!est.ok()) {
+    spdlog::error("cannot read trajectory: {}", est.error().Message());
+    return kExitBadInput;
+  }
+  auto ref = LoadTrajectory(truth_file.string(), "tum");
+  if (!ref.ok()) {
+    spdlog::error("cannot read truth: {}", ref.error().Message());
+    return kExitBadInput;
+  }
+  const auto raw = slam::ComparePoses(*est, *ref, {a.max_time_diff_s, false});
+  if (raw.matched == 0) {
+    std::printf("%-10s no pose within %.3f s of a truth pose (same time base?)\n", robot.c_str(),
+                a.max_time_diff_s);
+    return kExitFailure;
+  }
+  PrintAgreement(robot, raw,
+                 "; " + std::to_string(raw.matched) + " of " + std::to_string(ref->size()) +
+                     " truth poses matched");
+  worst->Update(robot, raw.ate_rmse_m);
+  if (a.align) {
+    const auto aligned = slam::ComparePoses(*est, *ref, {a.max_time_diff_s, true});
+    PrintAgreement(robot + " aligned", aligned);
+    worst_aligned->Update(robot, aligned.ate_rmse_m);
+  }
+  return kExitOk;
+}
+
+int RunTrajectory() {
+  const TrajectoryArgs& a = trajectory_args;
+  auto files = TrajectoryFiles(a.trajectories);
+  if (!files.ok()) {
+    spdlog::error("cannot read trajectories: {}", files.error().Message());
+    return kExitBadInput;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_directory(a.truth, ec)) {
+    spdlog::error("cannot read truth: {}: not a folder (manifold sim --truth-out DIR)", a.truth);
+    return kExitBadInput;
+  }
+  std::printf("trajectories %s (%zu robots)\ntruth        %s\n", a.trajectories.c_str(),
+              files->size(), a.truth.c_str());
+  int exit_code = kExitOk;
+  Worst worst, worst_aligned;
+  for (const auto& file : *files) {
+    const int code = ScoreRobot(file, &worst, &worst_aligned);
+    if (code == kExitBadInput) return code;
+    if (code != kExitOk) exit_code = code;
+  }
+  if (worst.rmse_m >= 0.0) {
+    std::printf("worst ATE RMSE %.5f m (%s)\n", worst.rmse_m, worst.robot.c_str());
+  }
+  if (worst_aligned.rmse_m >= 0.0) {
+    std::printf("worst aligned ATE RMSE %.5f m (%s)\n", worst_aligned.rmse_m,
+                worst_aligned.robot.c_str());
+  }
+  return exit_code;
 }
 
 void AddFormat(CLI::App& sub, const std::string& flag, std::string& value) {
@@ -253,13 +370,30 @@ std::vector<EvalChild>& Children() {
              ->capture_default_str();
        },
        RunMap},
+      {"trajectory", "ATE of each robot's trajectory against the simulator's truth files",
+       [](CLI::App& sub) {
+         auto& a = trajectory_args;
+         sub.add_option("--trajectories", a.trajectories,
+                        "a folder of <robot>.tum (a mission's trajectories/) or one TUM file")
+             ->required();
+         sub.add_option("--truth", a.truth,
+                        "the folder of `manifold sim --truth-out`, holding <robot>.tum")
+             ->required();
+         sub.add_option("--max-time-diff", a.max_time_diff_s,
+                        "largest stamp difference (s) when matching poses")
+             ->check(CLI::NonNegativeNumber)
+             ->capture_default_str();
+         sub.add_flag("--align", a.align, "also report the ATE after a rigid SE(2) alignment");
+       },
+       RunTrajectory},
   };
   return children;
 }
 
 const bool kRegistered = RegisterCommand(
-    {"eval", "Evaluate trajectories and maps: relations metric, agreement with reference poses, "
-             "map quality",
+    {"eval",
+     "Evaluate trajectories and maps: relations metric, agreement with reference poses, "
+     "map quality, ATE against simulator truth",
      [](CLI::App& eval) {
        eval.require_subcommand(1);
        for (auto& child : Children()) {

@@ -289,7 +289,10 @@ class Building:
                 cy = self.rng.uniform(ry0 + margin + 0.3, ry1 - margin - 0.3)
             self.m.box(cx, cy, length, width, yaw)
 
-    def rubble(self, cx, cy, spread, pieces):
+    def rubble(self, cx, cy, spread, pieces, lane=None):
+        """Scattered debris around (cx, cy). In a corridor, `lane` = (band_lo, band_hi,
+        vertical) keeps a 1 m passage free along the band's high side, so the debris narrows
+        the corridor (robots must slow down and steer past it) without closing it."""
         for _ in range(pieces):
             x = cx + self.rng.uniform(-spread, spread)
             y = cy + self.rng.uniform(-spread, spread)
@@ -298,6 +301,13 @@ class Building:
             else:
                 self.m.box(x, y, self.rng.uniform(0.2, 0.7), self.rng.uniform(0.1, 0.3),
                            self.rng.uniform(0, math.pi))
+        if lane is not None:
+            lo, hi, vertical = lane
+            reach = spread + 0.6
+            if vertical:
+                self.m.rect(hi - 1.0, cy - reach, hi, cy + reach, FREE)
+            else:
+                self.m.rect(cx - reach, hi - 1.0, cx + reach, hi, FREE)
 
 
 # --- placing robots, tags and victims --------------------------------------------------------
@@ -440,8 +450,10 @@ def make_office(rng):
     rooms = list(b.rooms)
     for room in rooms:
         b.furnish(room, rng.randint(2, 5))
-    for cx, cy in ((15.0, 7.5), (32.0, 15.0), (21.0, 23.0), (9.0, 18.0), (26.0, 12.0)):
-        b.rubble(cx, cy, 0.6, 6)
+    for cx, cy, lane in ((15.0, 7.5, (6.5, 8.5, False)), (32.0, 15.0, (31.0, 33.0, True)),
+                         (21.0, 23.0, (22.0, 24.0, False)), (9.0, 18.0, (8.0, 10.0, True)),
+                         (26.0, 12.0, None)):                     # the last one in the lobby
+        b.rubble(cx, cy, 0.6, 6, lane)
     m.box(32.45, 11.0, 1.6, 0.45, 1.35)       # a fallen cabinet in the east corridor
     corridors = [(1.0, 6.8, 40.0, 8.2), (1.0, 22.3, 40.0, 23.7), (8.3, 1.0, 9.7, 30.0),
                  (31.3, 1.0, 32.7, 30.0), (20.3, 8.5, 21.7, 22.0), (22.5, 9.0, 30.5, 21.5)]
@@ -482,9 +494,11 @@ def make_large(rng):
     for room in list(b.rooms):
         b.furnish(room, rng.randint(2, 5))
     for _ in range(14):
-        b.rubble(rng.uniform(8, 75), rng.choice([15.25, 44.75]), 0.7, 6)
+        x, y = rng.uniform(8, 75), rng.choice([15.25, 44.75])
+        b.rubble(x, y, 0.7, 6, (y - 0.95, y + 0.95, False))
     for _ in range(8):
-        b.rubble(rng.choice([15.25, 41.25, 65.25]), rng.uniform(5, 55), 0.7, 6)
+        x, y = rng.choice([15.25, 41.25, 65.25]), rng.uniform(5, 55)
+        b.rubble(x, y, 0.7, 6, (x - 0.95, x + 0.95, True))
     corridors = [(1, 14.3, 80, 16.2), (1, 43.8, 80, 45.7), (14.3, 1, 16.2, 60),
                  (40.3, 1, 42.2, 60), (64.3, 1, 66.2, 60)]
     starts = [(2.0 + 1.0 * (i % 4), 14.7 + 1.1 * (i // 4), 0.0) for i in range(8)]

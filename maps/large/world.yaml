@@ -18,49 +18,49 @@ start_poses:
   - {tag: Start8, x: 5.00, y: 15.80, yaw: 0.0000}
 rfid_tags:
   - {id: 1, x: 15.50, y: 44.60}
-  - {id: 2, x: 2.96, y: 2.53}
-  - {id: 3, x: 8.62, y: 9.01}
+  - {id: 2, x: 41.87, y: 54.37}
+  - {id: 3, x: 3.10, y: 2.46}
   - {id: 4, x: 6.27, y: 24.08}
   - {id: 5, x: 5.55, y: 31.74}
-  - {id: 6, x: 9.50, y: 16.89}
+  - {id: 6, x: 3.67, y: 42.79}
   - {id: 7, x: 9.23, y: 29.67}
-  - {id: 8, x: 6.95, y: 59.40}
-  - {id: 9, x: 33.13, y: 4.82}
-  - {id: 10, x: 18.75, y: 12.79}
-  - {id: 11, x: 26.48, y: 12.19}
-  - {id: 12, x: 30.96, y: 34.75}
-  - {id: 13, x: 35.20, y: 51.55}
-  - {id: 14, x: 29.38, y: 54.85}
-  - {id: 15, x: 46.61, y: 22.09}
-  - {id: 16, x: 45.99, y: 32.46}
-  - {id: 17, x: 51.75, y: 40.12}
-  - {id: 18, x: 47.15, y: 51.93}
-  - {id: 19, x: 55.88, y: 52.26}
-  - {id: 20, x: 53.69, y: 57.54}
-  - {id: 21, x: 23.72, y: 15.19}
-  - {id: 22, x: 15.65, y: 40.03}
-  - {id: 23, x: 5.49, y: 6.24}
-  - {id: 24, x: 5.81, y: 12.91}
-  - {id: 25, x: 3.10, y: 18.64}
-  - {id: 26, x: 4.37, y: 28.92}
-  - {id: 27, x: 1.07, y: 35.88}
-  - {id: 28, x: 10.05, y: 19.70}
-  - {id: 29, x: 8.28, y: 27.29}
-  - {id: 30, x: 11.15, y: 35.28}
+  - {id: 8, x: 11.13, y: 40.15}
+  - {id: 9, x: 3.62, y: 53.15}
+  - {id: 10, x: 13.55, y: 53.56}
+  - {id: 11, x: 19.84, y: 1.04}
+  - {id: 12, x: 23.02, y: 11.42}
+  - {id: 13, x: 33.76, y: 12.79}
+  - {id: 14, x: 17.71, y: 52.78}
+  - {id: 15, x: 29.50, y: 50.90}
+  - {id: 16, x: 17.00, y: 59.59}
+  - {id: 17, x: 27.51, y: 54.58}
+  - {id: 18, x: 57.16, y: 3.48}
+  - {id: 19, x: 49.81, y: 11.88}
+  - {id: 20, x: 57.88, y: 11.74}
+  - {id: 21, x: 51.49, y: 23.81}
+  - {id: 22, x: 45.44, y: 42.27}
+  - {id: 23, x: 59.49, y: 23.41}
+  - {id: 24, x: 57.11, y: 32.17}
+  - {id: 25, x: 57.36, y: 40.56}
+  - {id: 26, x: 56.01, y: 48.07}
+  - {id: 27, x: 51.71, y: 55.63}
+  - {id: 28, x: 68.13, y: 1.25}
+  - {id: 29, x: 78.94, y: 4.15}
+  - {id: 30, x: 74.47, y: 12.91}
 victims:
-  - {id: 1, name: Victim1, x: 6.51, y: 1.20, status: alive}
-  - {id: 2, name: Victim2, x: 12.61, y: 23.49, status: alive}
-  - {id: 3, name: Victim3, x: 21.12, y: 6.87, status: dead}
-  - {id: 4, name: Victim4, x: 22.98, y: 9.60, status: alive}
-  - {id: 5, name: Victim5, x: 26.41, y: 25.95, status: alive}
-  - {id: 6, name: Victim6, x: 31.35, y: 47.31, status: alive}
-  - {id: 7, name: Victim7, x: 19.40, y: 57.69, status: alive}
-  - {id: 8, name: Victim8, x: 43.05, y: 13.00, status: alive}
-  - {id: 9, name: Victim9, x: 46.69, y: 40.22, status: alive}
-  - {id: 10, name: Victim10, x: 54.09, y: 47.02, status: dead}
-  - {id: 11, name: Victim11, x: 49.33, y: 54.22, status: alive}
-  - {id: 12, name: Victim12, x: 1.72, y: 12.47, status: dead}
-  - {id: 13, name: Victim13, x: 1.38, y: 58.11, status: alive}
-  - {id: 14, name: Victim14, x: 18.12, y: 3.49, status: alive}
-  - {id: 15, name: Victim15, x: 35.30, y: 1.76, status: alive}
-  - {id: 16, name: Victim16, x: 26.59, y: 8.85, status: dead}
+  - {id: 1, name: Victim1, x: 8.90, y: 6.62, status: alive}
+  - {id: 2, name: Victim2, x: 1.29, y: 20.78, status: alive}
+  - {id: 3, name: Victim3, x: 1.98, y: 27.77, status: alive}
+  - {id: 4, name: Victim4, x: 6.36, y: 38.85, status: alive}
+  - {id: 5, name: Victim5, x: 13.05, y: 18.62, status: alive}
+  - {id: 6, name: Victim6, x: 9.41, y: 34.21, status: alive}
+  - {id: 7, name: Victim7, x: 8.02, y: 49.31, status: alive}
+  - {id: 8, name: Victim8, x: 8.56, y: 56.33, status: alive}
+  - {id: 9, name: Victim9, x: 23.68, y: 3.06, status: dead}
+  - {id: 10, name: Victim10, x: 35.52, y: 6.03, status: alive}
+  - {id: 11, name: Victim11, x: 17.78, y: 10.23, status: alive}
+  - {id: 12, name: Victim12, x: 29.28, y: 10.77, status: alive}
+  - {id: 13, name: Victim13, x: 38.59, y: 9.62, status: alive}
+  - {id: 14, name: Victim14, x: 30.54, y: 47.52, status: alive}
+  - {id: 15, name: Victim15, x: 51.87, y: 6.24, status: alive}
+  - {id: 16, name: Victim16, x: 42.94, y: 17.18, status: dead}

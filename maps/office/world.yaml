@@ -24,10 +24,10 @@ rfid_tags:
   - {id: 5, x: 38.29, y: 1.10}
   - {id: 6, x: 6.69, y: 21.70}
   - {id: 7, x: 39.25, y: 19.95}
-  - {id: 8, x: 24.61, y: 26.56}
-  - {id: 9, x: 12.35, y: 13.45}
-  - {id: 10, x: 17.18, y: 11.74}
-  - {id: 11, x: 16.77, y: 20.07}
+  - {id: 8, x: 20.54, y: 25.16}
+  - {id: 9, x: 34.09, y: 26.56}
+  - {id: 10, x: 12.35, y: 17.74}
+  - {id: 11, x: 17.18, y: 15.83}
   - {id: 12, x: 2.22, y: 22.85}
   - {id: 13, x: 32.47, y: 13.37}
   - {id: 14, x: 29.95, y: 9.30}
@@ -40,11 +40,11 @@ rfid_tags:
 victims:
   - {id: 1, name: Victim1, x: 36.32, y: 3.77, status: alive}
   - {id: 2, name: Victim2, x: 10.75, y: 26.80, status: alive}
-  - {id: 3, name: Victim3, x: 35.25, y: 29.68, status: alive}
+  - {id: 3, name: Victim3, x: 24.77, y: 25.64, status: alive}
   - {id: 4, name: Victim4, x: 16.57, y: 8.55, status: dead}
   - {id: 5, name: Victim5, x: 23.66, y: 6.07, status: dead}
   - {id: 6, name: Victim6, x: 35.18, y: 9.33, status: dead}
-  - {id: 7, name: Victim7, x: 38.62, y: 26.43, status: alive}
-  - {id: 8, name: Victim8, x: 13.81, y: 17.20, status: alive}
+  - {id: 7, name: Victim7, x: 20.36, y: 28.59, status: alive}
+  - {id: 8, name: Victim8, x: 13.90, y: 10.14, status: alive}
   - {id: 9, name: Victim9, x: 6.57, y: 5.90, status: alive}
   - {id: 10, name: Victim10, x: 38.23, y: 12.09, status: alive}

@@ -2,7 +2,7 @@
 # part of the library.
 file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(io_deps manifold::common manifold::geometry manifold::scan yaml-cpp ZLIB::ZLIB ${OpenCV_LIBS})
-foreach(module grid matching graph optimization slam sim mapping)
+foreach(module grid matching graph optimization slam sim mapping exploration)
   if(TARGET manifold_${module})
     list(APPEND io_deps manifold::${module})
   endif()

@@ -26,7 +26,9 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
                    {"max_degenerate_sigma_m", &m.max_degenerate_sigma_m, 0.0, 100.0},
                    {"range_sigma_m", &m.model.range_sigma_m, 0.0, 1.0, true},
                    {"max_usable_range_m", &m.model.filter.max_usable_range_m, 0.0, 1000.0},
-                   {"min_range_m", &m.model.filter.min_range_m, 0.0, 100.0}},
+                   {"min_range_m", &m.model.filter.min_range_m, 0.0, 100.0},
+                   {"drop_blobs_narrower_than_m", &m.model.drop_blobs_narrower_than_m, 0.0, 10.0},
+                   {"blob_jump_m", &m.model.blob_jump_m, 0.0, 10.0, true}},
                   {}};
   Section new_node{{{"distance_m", &s.new_node_distance_m, 0.0, 100.0, true},
                     {"rotation_rad", &s.new_node_rotation_rad, 0.0, kPi, true},
@@ -50,7 +52,8 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
                    {}};
   return Section{
       {{"motion_prior", &prior, 0, 0, false, {"none", "constant_velocity", "odometry"}},
-       {"lost_after_failures", &s.lost_after_failures, 1, 100000}},
+       {"lost_after_failures", &s.lost_after_failures, 1, 100000},
+       {"degenerate_keeps_prediction", &s.degenerate_keeps_prediction}},
       {{"matcher", matcher},
        {"new_node", new_node},
        {"relocalization", reloc},

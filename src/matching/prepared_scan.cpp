@@ -138,6 +138,53 @@ int FindNearest(const PreparedScan& ref, const Point2& q, double gate, int max_w
   return best < 0 ? -1 : ref.point_of_beam[best];
 }
 
+namespace {
+
+// Removes from `raw` (valid beams in beam order) the runs that are small foreground blobs:
+// narrower than max_width_m, with a jump of more than jump_m to a farther return (or no
+// usable return) just outside both ends.
+void DropForegroundBlobs(const scan::LaserScan& scan, std::vector<scan::ScanPoint>& raw,
+                         double max_width_m, double jump_m) {
+  if (raw.empty() || max_width_m <= 0.0) return;
+  const auto& r = scan.ranges_m;
+  // Range just outside a run end; +inf when that beam has no usable return (or is outside).
+  auto outside = [&](std::int64_t beam, std::size_t raw_neighbor, bool has_neighbor) {
+    if (beam < 0 || beam >= static_cast<std::int64_t>(r.size())) {
+      return std::numeric_limits<double>::infinity();
+    }
+    if (has_neighbor && raw[raw_neighbor].beam == static_cast<std::uint32_t>(beam)) {
+      return static_cast<double>(r[beam]);
+    }
+    return std::numeric_limits<double>::infinity();
+  };
+  std::vector<bool> drop(raw.size(), false);
+  std::size_t begin = 0;
+  while (begin < raw.size()) {
+    std::size_t end = begin + 1;  // one past the run
+    while (end < raw.size() && raw[end].beam == raw[end - 1].beam + 1 &&
+           std::abs(r[raw[end].beam] - r[raw[end - 1].beam]) <= jump_m) {
+      ++end;
+    }
+    const double width = (raw[end - 1].p - raw[begin].p).Norm();
+    const double before = outside(static_cast<std::int64_t>(raw[begin].beam) - 1, begin - 1,
+                                  begin > 0);
+    const double after = outside(static_cast<std::int64_t>(raw[end - 1].beam) + 1, end,
+                                 end < raw.size());
+    if (width < max_width_m && before > r[raw[begin].beam] + jump_m &&
+        after > r[raw[end - 1].beam] + jump_m) {
+      for (std::size_t i = begin; i < end; ++i) drop[i] = true;
+    }
+    begin = end;
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (!drop[i]) raw[kept++] = raw[i];
+  }
+  raw.resize(kept);
+}
+
+}  // namespace
+
 PreparedScan Prepare(const scan::LaserScan& scan, const ScanModelOptions& options) {
   PreparedScan out;
   out.robot_T_laser = scan.robot_T_laser;
@@ -148,7 +195,8 @@ PreparedScan Prepare(const scan::LaserScan& scan, const ScanModelOptions& option
   out.point_of_beam.assign(scan.ranges_m.size(), -1);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.beam_points.assign(scan.ranges_m.size(), Point2{nan, nan});
-  const std::vector<scan::ScanPoint> raw = scan::ToPoints(scan, options.filter, true);
+  std::vector<scan::ScanPoint> raw = scan::ToPoints(scan, options.filter, true);
+  DropForegroundBlobs(scan, raw, options.drop_blobs_narrower_than_m, options.blob_jump_m);
   out.points.resize(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
     PreparedPoint& pt = out.points[i];

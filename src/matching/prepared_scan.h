@@ -27,6 +27,12 @@ struct ScanModelOptions {
   int max_half_window_beams = 12;    // but never more than this
   double min_neighbor_radius_m = 0.1;  // same surface: within max(this, 2.5 * h * rho * dtheta)
   double max_line_fit_rms_m = 0.03;    // fits rougher than this (corners, clutter) give no normal
+  // Small foreground blobs, typically other robots of the team (they move between the two
+  // scans and drag the match): a run of beams narrower than this, with a range jump of at
+  // least blob_jump_m to farther returns (or no echo) on both sides, is left out of matching.
+  // 0 = keep everything. The node still keeps the raw scan for the map.
+  double drop_blobs_narrower_than_m = 0.0;
+  double blob_jump_m = 0.3;
 };
 
 struct PreparedPoint {

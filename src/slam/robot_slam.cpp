@@ -177,8 +177,20 @@ bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& 
 
 // Step 1: the scan against the current node; on failure, the last good scan becomes a node
 // and is tried instead, then the correlative search seeds WSM. *guess follows the node.
+// Replaces the component of (estimate - guess) along the match's degenerate direction (over
+// x, y, L*theta) by zero: the prediction stands where the scans say nothing.
+static void KeepPredictionAlongWeakDirection(matching::MatchResult& m, const SE2& guess, double scale_m) {
+  const Eigen::Vector3d d = m.quality.degenerate_direction;
+  const SE2& e = m.reference_T_current;
+  Eigen::Vector3d delta(e.x() - guess.x(), e.y() - guess.y(),
+                        scale_m * geometry::AngleDiff(e.theta(), guess.theta()));
+  delta -= delta.dot(d) * d;
+  m.reference_T_current =
+      SE2(guess.x() + delta.x(), guess.y() + delta.y(), guess.theta() + delta.z() / scale_m);
+}
+
 matching::MatchResult RobotSlam::MatchCurrent(const matching::PreparedScan& prepared, SE2* guess) {
-  matching::MatchResult m = matcher_.Match(PreparedOf(*current_), prepared, *guess);
+  matching::MatchResult m = MatchWithPrior(PreparedOf(*current_), prepared, *guess);
   if (!m.ok() && last_good_) {
     // The scan may have moved out of the node's reach: the last good scan becomes a node and
     // the match is tried again from there.
@@ -186,11 +198,21 @@ matching::MatchResult RobotSlam::MatchCurrent(const matching::PreparedScan& prep
     last_good_.reset();
     AddNodeHere(good.scan, std::move(good.prepared), good.match);
     *guess = Between(good.match.reference_T_current, *guess);
-    m = matcher_.Match(PreparedOf(*current_), prepared, *guess);
+    m = MatchWithPrior(PreparedOf(*current_), prepared, *guess);
   }
   if (!m.ok() && options_.correlative_fallback) {
     m = fallback_.Match(PreparedOf(*current_), prepared, *guess);
     if (m.ok()) ++stats_.fallbacks;
+  }
+  return m;
+}
+
+matching::MatchResult RobotSlam::MatchWithPrior(const matching::PreparedScan& reference,
+                                                const matching::PreparedScan& current,
+                                                const SE2& guess) {
+  matching::MatchResult m = matcher_.Match(reference, current, guess);
+  if (m.ok() && m.degenerate() && options_.degenerate_keeps_prediction) {
+    KeepPredictionAlongWeakDirection(m, guess, options_.matcher.rotation_scale_m);
   }
   return m;
 }

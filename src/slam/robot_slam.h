@@ -59,6 +59,10 @@ struct SlamOptions {
   double reloc_old_window_rad = 0.25;
   // An old node that failed to match is not tried again for this many new nodes.
   int reloc_retry_after_nodes = 10;
+  // Along a direction the match cannot observe (WSM's degenerate direction, e.g. along a
+  // featureless corridor), keep the prediction instead of the matcher's estimate there. Worth
+  // it when the prediction is informed (odometry); the live missions turn it on.
+  bool degenerate_keeps_prediction = false;
   // Consecutive failed matches after which the robot is lost: a new component starts.
   int lost_after_failures = 8;
 };
@@ -100,6 +104,8 @@ class RobotSlam {
   // The current estimate in the world frame (at the current node's current pose).
   geometry::SE2 world_T_robot() const;
   std::optional<NodeId> current_node() const { return current_; }
+  // The estimate relative to the current node (identity before the first scan).
+  const geometry::SE2& node_T_robot() const { return node_T_robot_; }
   const std::vector<TrajectoryEntry>& trajectory() const { return trajectory_; }
   const SlamStats& stats() const { return stats_; }
   RobotId robot() const { return robot_; }
@@ -108,6 +114,10 @@ class RobotSlam {
   geometry::SE2 Predict(const std::optional<geometry::SE2>& odom) const;
   bool NeedsNewNode(const matching::MatchResult& m) const;
   matching::MatchResult MatchCurrent(const matching::PreparedScan& scan, geometry::SE2* guess);
+  // WSM from `guess`, keeping the guess along a degenerate direction when so configured.
+  matching::MatchResult MatchWithPrior(const matching::PreparedScan& reference,
+                                       const matching::PreparedScan& current,
+                                       const geometry::SE2& guess);
   ScanEvent Track(std::shared_ptr<const scan::LaserScan> scan, matching::PreparedScan prepared,
                   const matching::MatchResult& m);
   const matching::PreparedScan& PreparedOf(NodeId id);

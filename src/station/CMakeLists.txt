@@ -3,4 +3,4 @@
 file(GLOB station_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 manifold_module(station SOURCES ${station_sources}
   DEPS manifold::slam manifold::mapping manifold::io manifold::usarsim manifold::graph
-       manifold::optimization Threads::Threads spdlog::spdlog)
+       manifold::optimization manifold::exploration manifold::usarsim_client Threads::Threads spdlog::spdlog)

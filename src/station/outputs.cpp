@@ -2,27 +2,76 @@
 
 #include <opencv2/core.hpp>
 
+#include <cstdio>
+#include <map>
+
 #include "io/atomic_file.h"
 #include "io/g2o.h"
 #include "io/image_file.h"
 #include "io/map_server.h"
 #include "mapping/map_image.h"
 #include "mapping/render.h"
+#include "station/team_mask.h"
 
 namespace manifold::station {
 
-grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& options) {
+std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
+  std::map<LandmarkId, LandmarkEstimate> by_id;
+  std::map<LandmarkId, geometry::Point2> sums;
+  data.observations().ForEach([&](const graph::LandmarkObservation& o) {
+    const graph::Node* node = data.FindNode(o.node);
+    if (node == nullptr) return;
+    LandmarkEstimate& e = by_id[o.landmark];
+    e.id = o.landmark;
+    ++e.observations;
+    if (!o.info.empty()) e.info = o.info;
+    sums[o.landmark] = sums[o.landmark] + node->world_T_node * o.node_p_landmark;
+  });
+  std::vector<LandmarkEstimate> out;
+  out.reserve(by_id.size());
+  for (auto& [id, e] : by_id) {
+    e.world_p = sums[id] * (1.0 / static_cast<double>(e.observations));
+    out.push_back(e);
+  }
+  return out;
+}
+
+std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks) {
+  std::string out = "type,id,x,y\n";
+  char buf[160];
+  for (const auto& l : landmarks) {
+    std::snprintf(buf, sizeof buf, "%s,%lld,%.3f,%.3f\n", ToString(l.id.type).c_str(),
+                  static_cast<long long>(l.id.id), l.world_p.x, l.world_p.y);
+    out += buf;
+  }
+  return out;
+}
+
+grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& options,
+                              const std::vector<RobotTrack>& tracks) {
+  std::vector<TeamTrack> team;
+  for (const auto& t : tracks) {
+    if (!t.robot) continue;
+    TeamTrack tt{*t.robot, {}};
+    tt.positions.reserve(t.poses.size());
+    for (const auto& p : t.poses) tt.positions.push_back({p.timestamp_s, p.pose.translation()});
+    team.push_back(std::move(tt));
+  }
+  std::vector<std::shared_ptr<const scan::LaserScan>> keep;  // masked copies, alive for the render
   std::vector<mapping::PosedScan> scans;
   scans.reserve(data.num_nodes());
   data.ForEachNode([&](const graph::Node& n) {
-    if (n.scan) scans.push_back({n.world_T_node, n.scan.get()});
+    if (!n.scan) return;
+    auto s = MaskTeammates(n.scan, n.world_T_node, OthersAt(team, n.id.robot, n.timestamp_s));
+    scans.push_back({n.world_T_node, s.get()});
+    if (s != n.scan) keep.push_back(std::move(s));
   });
   return mapping::RenderGrid(scans, options.grid, options.margin_m);
 }
 
 Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
                         const std::vector<RobotTrack>& tracks, const MapOptions& options) {
-  const grid::OccupancyGrid grid = RenderMap(data, options);
+  const grid::OccupancyGrid grid = RenderMap(data, options, tracks);
   if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s;
   mapping::Annotations annotations;
   annotations.title = options.title;
@@ -32,9 +81,32 @@ Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
     for (const auto& p : t.poses) traj.points_world.push_back(p.pose.translation());
     annotations.trajectories.push_back(std::move(traj));
   }
+  const auto landmarks = EstimateLandmarks(data);
+  for (const auto& l : landmarks) {
+    const bool victim = l.id.type == LandmarkType::kVictim;
+    std::string label = std::to_string(l.id.id);
+    if (victim && !l.info.empty()) label = l.info.substr(0, l.info.find(' '));
+    annotations.landmarks.push_back(
+        {victim ? mapping::LandmarkKind::kVictim : mapping::LandmarkKind::kRfidTag, label,
+         l.world_p});
+  }
   const cv::Mat image = mapping::RenderAnnotated(grid, annotations);
   if (Status s = io::WritePng(image, dir + "/map.png"); !s) return s;
+  if (Status s = io::WriteFileAtomically(dir + "/landmarks.csv", LandmarksCsv(landmarks)); !s) {
+    return s;
+  }
   return io::WriteGraphG2o(dir + "/graph.g2o", data);
+}
+
+Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrack>& tracks,
+                         bool single_file) {
+  for (const auto& track : tracks) {
+    const std::string path = single_file && tracks.size() == 1
+                                 ? dir + "/trajectory.tum"
+                                 : dir + "/trajectories/" + track.name + ".tum";
+    if (Status st = WriteTrajectory(path, track); !st) return st;
+  }
+  return OkStatus();
 }
 
 Status WriteTrajectory(const std::string& path, const RobotTrack& track) {

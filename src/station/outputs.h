@@ -1,8 +1,10 @@
 // The output folder of a replay or a mission (ARCHITECTURE.md, "Files"): the map rendered
-// from the graph (map_server PGM + YAML, annotated PNG), trajectories (TUM), the graph (g2o)
-// and a summary. Every file is written atomically, so a reader never sees half a file.
+// from the graph (map_server PGM + YAML, annotated PNG), trajectories (TUM), the graph (g2o),
+// the landmarks (CSV) and a summary. Every file is written atomically, so a reader never sees
+// half a file.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,7 +19,23 @@ namespace manifold::station {
 struct RobotTrack {
   std::string name;
   std::vector<io::StampedPose> poses;  // one per scan, world frame
+  // The robot's graph id; when set, its body is masked out of its teammates' scans in the map
+  // (team_mask.h).
+  std::optional<RobotId> robot = std::nullopt;
 };
+
+// A landmark's current estimate: the mean of its observations, each placed at its node's
+// current pose (so a refitted graph moves it too).
+struct LandmarkEstimate {
+  LandmarkId id;
+  geometry::Point2 world_p;
+  std::size_t observations = 0;
+  std::string info;  // of the latest observation (victim name and status)
+};
+// Every landmark of `data`, ordered by (type, id).
+std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data);
+// landmarks.csv text: header `type,id,x,y` (type rfid|victim, metres, world frame).
+std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks);
 
 struct MapOptions {
   grid::GridOptions grid;
@@ -25,15 +43,21 @@ struct MapOptions {
   std::string title;  // footer of map.png
 };
 
-// Renders every node's raw scan at the node's pose in `data`.
-grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& options);
+// Renders every node's raw scan at the node's pose in `data`, with the teammates in `tracks`
+// (those with a robot id) masked out of each scan.
+grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& options,
+                              const std::vector<RobotTrack>& tracks = {});
 
-// DIR/map.pgm, map.yaml, map.png (with the tracks drawn) and graph.g2o.
+// DIR/map.pgm, map.yaml, map.png (with the tracks and landmarks drawn), graph.g2o and
+// landmarks.csv.
 Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
                         const std::vector<RobotTrack>& tracks, const MapOptions& options);
 
-// One TUM file per track: DIR/<relative_path> for a single track or
-// DIR/trajectories/<name>.tum each.
+// The tracks as DIR/trajectories/<name>.tum, or DIR/trajectory.tum for a single unnamed log.
+Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrack>& tracks,
+                         bool single_file);
+
+// One TUM file.
 Status WriteTrajectory(const std::string& path, const RobotTrack& track);
 
 // A flat `key: value` YAML document, keys in the given order.

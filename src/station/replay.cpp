@@ -8,6 +8,7 @@
 #include "graph/graph.h"
 #include "io/atomic_file.h"
 #include "slam/robot_slam.h"
+#include "station/robot_mapper.h"
 #include "station/outputs.h"
 #include "station/scan_source.h"
 
@@ -39,6 +40,8 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"lost", std::to_string(s.lost)},
                             {"fallback_matches", std::to_string(s.fallback_matches)},
                             {"reloc_searches", std::to_string(s.reloc_searches)},
+                            {"landmarks", std::to_string(s.landmarks)},
+                            {"landmark_sightings", std::to_string(s.landmark_sightings)},
                             {"lines_skipped", std::to_string(s.lines_skipped)},
                             {"data_duration_s", Num(s.data_duration_s)},
                             {"slam_time_s", Num(s.slam_time_s)},
@@ -55,40 +58,52 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   if (!source) return source.error();
 
   graph::Graph graph;
-  std::map<std::string, std::unique_ptr<slam::RobotSlam>> robots;  // by name: deterministic
+  std::map<std::string, std::unique_ptr<RobotMapper>> robots;  // by name: deterministic
+  std::uint32_t next_id = 0;
+  auto mapper = [&](const std::string& name) -> RobotMapper& {
+    auto& slot = robots[name];
+    if (!slot) {
+      slot = std::make_unique<RobotMapper>(RobotId{next_id++}, name, &graph,
+                                           options.config.slam);
+    }
+    return *slot;
+  };
+  for (const auto& name : (*source)->RobotOrder()) mapper(name);
   const auto t_slam = Clock::now();
   std::size_t events = 0;
+  bool any_scan = false;
   while (auto e = (*source)->Next()) {
-    auto& robot = robots[e->robot];
-    if (!robot) {
-      const RobotId id{static_cast<std::uint32_t>(robots.size() - 1)};
-      robot = std::make_unique<slam::RobotSlam>(id, &graph, options.config.slam,
-                                                e->world_T_start.value_or(geometry::SE2()));
+    if (const auto* scan = std::get_if<ScanEventIn>(&*e)) {
+      mapper(scan->robot).OnScan(*scan);
+      any_scan = true;
+    } else {
+      const auto& sighting = std::get<SightingIn>(*e);
+      mapper(sighting.robot).OnSighting(sighting);
     }
-    robot->AddScan(e->scan, e->odom_T_robot);
     if (options.progress && (++events % 64) == 0) options.progress((*source)->Progress());
   }
   const auto t_slam_end = Clock::now();
-  if (robots.empty()) return Error{"no laser scans to replay", log_path};
+  if (!any_scan) return Error{"no laser scans to replay", log_path};
 
   const auto snapshot = graph.Snapshot();
   std::vector<RobotTrack> tracks;
   ReplaySummary s;
   for (const auto& [name, robot] : robots) {
-    RobotTrack track{name, {}};
-    for (const auto& [t, pose] : slam::WorldTrajectory(robot->trajectory(), *snapshot)) {
-      track.poses.push_back({t, pose});
-    }
+    if (!robot->started()) continue;
+    RobotTrack track{name, {}, robot->robot()};
+    for (const auto& [t, pose] : robot->Trajectory(*snapshot)) track.poses.push_back({t, pose});
     tracks.push_back(std::move(track));
-    const slam::SlamStats& st = robot->stats();
+    const slam::SlamStats& st = robot->stats().slam;
     s.relocalizations += st.relocalizations;
     s.match_failures += st.failures;
     s.lost += st.lost;
     s.fallback_matches += st.fallbacks;
     s.reloc_searches += st.reloc_searches;
+    s.landmark_sightings += robot->stats().sightings;
   }
   const SourceStats& in = (*source)->stats();
-  s.robots = robots.size();
+  s.robots = tracks.size();
+  s.landmarks = EstimateLandmarks(*snapshot).size();
   s.scans = in.scans;
   s.nodes = snapshot->num_nodes();
   s.links = snapshot->links().size();
@@ -100,11 +115,10 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
 
   MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay"};
   if (Status st = WriteMapAndGraph(out_dir, *snapshot, tracks, map); !st) return st.error();
-  for (const auto& track : tracks) {
-    const std::string path = tracks.size() == 1 ? out_dir + "/trajectory.tum"
-                                                : out_dir + "/trajectories/" + track.name + ".tum";
-    if (Status st = WriteTrajectory(path, track); !st) return st.error();
-  }
+  // A CARMEN log's one robot gets trajectory.tum; a session log's robots keep their names.
+  const bool single_file = (*source)->RobotOrder().empty() && tracks.size() == 1 &&
+                           tracks.front().name == "robot";
+  if (Status st = WriteTrajectories(out_dir, tracks, single_file); !st) return st.error();
   s.wall_time_s = Seconds(t0, Clock::now());
   s.real_time_factor = s.wall_time_s > 0 ? s.data_duration_s / s.wall_time_s : 0.0;
   if (Status st = io::WriteFileAtomically(out_dir + "/summary.yaml", SummaryText(s, log_path));

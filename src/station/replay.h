@@ -21,6 +21,7 @@ struct ReplaySummary {
   std::size_t scans = 0, nodes = 0, links = 0, components = 0, robots = 0;
   std::size_t relocalizations = 0, match_failures = 0, lost = 0, lines_skipped = 0;
   std::size_t fallback_matches = 0, reloc_searches = 0;
+  std::size_t landmarks = 0, landmark_sightings = 0;
   double data_duration_s = 0.0;  // last scan time - first scan time
   double slam_time_s = 0.0;      // wall time of the SLAM alone
   double wall_time_s = 0.0;      // wall time including reading and writing the outputs
@@ -28,8 +29,9 @@ struct ReplaySummary {
   std::vector<std::string> warnings;
 };
 
-// Runs the SLAM on `log_path` and writes out_dir/{trajectory.tum | trajectories/<robot>.tum,
-// graph.g2o, map.pgm, map.yaml, map.png, summary.yaml}. An unreadable input is an error
+// Runs the SLAM on `log_path` and writes out_dir/{trajectory.tum (a CARMEN log) |
+// trajectories/<robot>.tum (a session log), graph.g2o, map.pgm, map.yaml, map.png,
+// landmarks.csv, summary.yaml}. An unreadable input is an error
 // before anything is written.
 Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out_dir,
                              const ReplayOptions& options);

@@ -1,13 +1,12 @@
 #include "station/scan_source.h"
 
+#include <deque>
 #include <filesystem>
 #include <map>
 
 #include "io/carmen_log.h"
 #include "io/line_reader.h"
 #include "io/session_log.h"
-#include "usarsim/laser.h"
-#include "usarsim/messages.h"
 
 namespace manifold::station {
 
@@ -38,7 +37,7 @@ class CarmenSource final : public ScanSource {
   // The odometry of a scan: the latest ODOM record when the log has them (GMapping's
   // corrected logs write the corrected pose into FLASER's odom fields, the raw odometry into
   // ODOM), else FLASER's own odom fields (raw logs such as the Radish ones).
-  std::optional<ScanEventIn> Next() override {
+  std::optional<StreamEvent> Next() override {
     while (next_ < log_.records.size()) {
       auto& record = log_.records[next_++];
       if (const auto* odom = std::get_if<io::OdomRecord>(&record)) {
@@ -52,7 +51,7 @@ class CarmenSource final : public ScanSource {
       // The map is built in the log's frame: the robot starts at the first scan's pose.
       if (!start_) start_ = laser.laser_pose * laser.scan.robot_T_laser.Inverse();
       return ScanEventIn{"robot", std::make_shared<const scan::LaserScan>(std::move(laser.scan)),
-                         odom, start_};
+                         odom, start_, false};
     }
     return std::nullopt;
   }
@@ -77,10 +76,25 @@ class SessionSource final : public ScanSource {
   SessionSource(io::SessionLogReader reader, std::uintmax_t file_bytes)
       : reader_(std::move(reader)), total_(file_bytes) {}
 
-  std::optional<ScanEventIn> Next() override {
-    while (auto rec = reader_.Next()) {
+  std::optional<StreamEvent> Next() override {
+    while (pending_.empty()) {
+      auto rec = reader_.Next();
+      if (!rec) break;
       done_ += rec->robot.size() + rec->line.size() + kRecordOverheadBytes;
-      if (auto e = Handle(*rec)) return e;
+      if (Status st = decoder_.Feed(rec->robot, rec->line, &decoded_); !st) {
+        Warn(stats_, reader_.line_no(), rec->robot + ": " + st.error().Message());
+        continue;
+      }
+      for (auto& e : decoded_) {
+        if (const auto* scan = std::get_if<ScanEventIn>(&e)) CountScan(stats_, scan->scan->timestamp_s);
+        pending_.push_back(std::move(e));
+      }
+      decoded_.clear();
+    }
+    if (!pending_.empty()) {
+      StreamEvent e = std::move(pending_.front());
+      pending_.pop_front();
+      return e;
     }
     for (std::size_t i = reported_warnings_; i < reader_.warnings().size(); ++i) {
       Warn(stats_, reader_.warnings()[i].line_no, reader_.warnings()[i].what);
@@ -92,63 +106,29 @@ class SessionSource final : public ScanSource {
     return total_ == 0 ? 1.0 : std::min(1.0, static_cast<double>(done_) / total_);
   }
   const SourceStats& stats() const override { return stats_; }
-
- private:
-  struct Robot {
-    std::optional<geometry::SE2> world_T_start;
-    std::optional<geometry::SE2> odom;
-    usarsim::LaserScanOptions laser;
-    bool started = false;
-  };
-
-  std::optional<ScanEventIn> Handle(const io::SessionRecord& rec) {
-    auto decoded = usarsim::Decode(rec.line);
-    if (!decoded) {
-      Warn(stats_, reader_.line_no(), rec.robot + ": " + decoded.error().Message());
-      return std::nullopt;
+  std::vector<std::string> RobotOrder() const override {
+    std::vector<std::string> out;
+    for (const auto& [key, value] : reader_.metadata()) {
+      if (key != "robots") continue;
+      std::size_t begin = 0;
+      while (begin <= value.size()) {
+        const std::size_t end = std::min(value.find(',', begin), value.size());
+        if (end > begin) out.push_back(value.substr(begin, end - begin));
+        begin = end + 1;
+      }
     }
-    Robot& robot = robots_[rec.robot];
-    const usarsim::Message& m = *decoded;
-    if (const auto* poses = std::get_if<usarsim::NfoStartPoses>(&m)) {
-      for (const auto& p : poses->poses) {
-        start_poses_[p.tag] = usarsim::WireToWorldSE2(usarsim::Pose3{p.location, p.rotation});
-      }
-    } else if (const auto* init = std::get_if<usarsim::Init>(&m)) {
-      if (init->start && start_poses_.count(*init->start)) {
-        robot.world_T_start = start_poses_[*init->start];
-      } else if (init->location) {
-        const usarsim::Vec3 rot = init->rotation.value_or(usarsim::Vec3{});
-        robot.world_T_start = usarsim::WireToWorldSE2(usarsim::Pose3{*init->location, rot});
-      }
-    } else if (const auto* odo = std::get_if<usarsim::OdometryReading>(&m)) {
-      robot.odom = usarsim::WireToWorldSE2(odo->x_m, odo->y_m, odo->theta_rad);
-    } else if (const auto* conf = std::get_if<usarsim::RangeScannerConf>(&m)) {
-      if (!conf->items.empty()) {
-        const geometry::SE2 mount = robot.laser.robot_T_laser;
-        robot.laser = usarsim::LaserOptionsFrom(conf->items.front());
-        robot.laser.robot_T_laser = mount;
-      }
-    } else if (const auto* laser = std::get_if<usarsim::RangeScannerReading>(&m)) {
-      auto scan = usarsim::ToLaserScan(*laser, robot.laser);
-      if (!scan) {
-        Warn(stats_, reader_.line_no(), rec.robot + ": " + scan.error().Message());
-        return std::nullopt;
-      }
-      CountScan(stats_, scan->timestamp_s);
-      ScanEventIn e{rec.robot, std::make_shared<const scan::LaserScan>(std::move(*scan)),
-                    robot.odom, robot.world_T_start};
-      return e;
-    }
-    return std::nullopt;
+    return out;
   }
 
+ private:
   static constexpr std::size_t kRecordOverheadBytes = 13;  // "%.6f", direction, spaces, '\n'
   io::SessionLogReader reader_;
   std::uintmax_t total_ = 0;
   std::uintmax_t done_ = 0;
   std::size_t reported_warnings_ = 0;
-  std::map<std::string, Robot> robots_;
-  std::map<std::string, geometry::SE2> start_poses_;
+  StreamDecoder decoder_;
+  std::vector<StreamEvent> decoded_;
+  std::deque<StreamEvent> pending_;
   SourceStats stats_;
 };
 

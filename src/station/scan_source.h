@@ -1,6 +1,6 @@
 // Where replayed scans come from: a CARMEN log (one robot, FLASER / ROBOTLASER1 with their
 // odometry) or a manifold session log (every robot of a mission, decoded from the recorded
-// protocol lines exactly as the live station decodes them). Both yield the same events in
+// protocol lines by the live station's own StreamDecoder). Both yield the same events in
 // recorded order, so the SLAM sees one kind of input.
 #pragma once
 
@@ -12,15 +12,10 @@
 #include "common/result.h"
 #include "geometry/se2.h"
 #include "scan/laser_scan.h"
+#include "station/stream_decoder.h"
 
 namespace manifold::station {
 
-struct ScanEventIn {
-  std::string robot;                        // robot name ("robot" for a CARMEN log)
-  std::shared_ptr<const scan::LaserScan> scan;
-  std::optional<geometry::SE2> odom_T_robot;  // odometry pose at the scan, when known
-  std::optional<geometry::SE2> world_T_start;  // where the robot started, when known
-};
 
 struct SourceStats {
   std::size_t lines_skipped = 0;  // corrupt lines and undecodable protocol lines
@@ -33,11 +28,14 @@ struct SourceStats {
 class ScanSource {
  public:
   virtual ~ScanSource() = default;
-  // The next scan, or nullopt at the end of the input.
-  virtual std::optional<ScanEventIn> Next() = 0;
+  // The next scan or landmark sighting, or nullopt at the end of the input.
+  virtual std::optional<StreamEvent> Next() = 0;
   // Progress through the input, 0..1.
   virtual double Progress() const = 0;
   virtual const SourceStats& stats() const = 0;
+  // The robots in the order the recording numbered them (a session log's "# robots a,b,..."
+  // header), so a replay gives every robot the RobotId it had live; empty when unknown.
+  virtual std::vector<std::string> RobotOrder() const { return {}; }
 };
 
 // Opens a CARMEN log (plain or .gz) or a session log, told apart by the session log's header.

@@ -186,5 +186,19 @@ TEST(SimHostTest, DisconnectRemovesTheRobotButKeepsItsTruth) {
   EXPECT_EQ(host.robot_count(), 1u);
 }
 
+TEST(SimHostTest, FindsTheClientOfARobotByItsInitName) {
+  SimHost host(Room(), SimOptions{}, 1);
+  for (ClientId c : {1, 2, 3}) host.Connect(c);
+  Handle(host, 1, "INIT {ClassName USARBot.P2AT} {Name Alpha} {Start Start1}");
+  Handle(host, 2, "INIT {ClassName USARBot.P2AT} {Name Bravo} {Start Start2}");
+  Handle(host, 3, "INIT {ClassName USARBot.P2AT} {Name Alpha} {Start Start2}");  // taken: fails
+  EXPECT_EQ(host.ClientsOfRobot("Alpha"), std::vector<ClientId>{1});
+  EXPECT_EQ(host.ClientsOfRobot("Bravo"), std::vector<ClientId>{2});
+  EXPECT_TRUE(host.ClientsOfRobot("Charlie").empty());
+  EXPECT_TRUE(host.ClientsOfRobot("alpha").empty());
+  host.Disconnect(1);
+  EXPECT_TRUE(host.ClientsOfRobot("Alpha").empty());
+}
+
 }  // namespace
 }  // namespace manifold::sim::server::testing

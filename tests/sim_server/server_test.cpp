@@ -315,6 +315,37 @@ TEST_F(SimServerTest, DisconnectRemovesRobotAndRespawnWorks) {
   EXPECT_TRUE(Spawn(second, server.port(), "R1", tag));
 }
 
+TEST_F(SimServerTest, DisconnectRobotCutsOnlyThatRobotsConnection) {
+  RunningServer server(FastOptions());
+  const auto& starts = server.world().start_poses;
+  ASSERT_GE(starts.size(), 2u);
+  TestClient alpha, bravo;
+  ASSERT_TRUE(Spawn(alpha, server.port(), "Alpha", starts[0].tag));
+  ASSERT_TRUE(Spawn(bravo, server.port(), "Bravo", starts[1].tag));
+  ASSERT_EQ(server.server().connection_count(), 2u);
+  EXPECT_EQ(server.server().DisconnectRobot("Nobody"), 0u);
+
+  EXPECT_EQ(server.server().DisconnectRobot("Alpha"), 1u);
+  const double cut_s = server.server().sim_time_s();
+  EXPECT_EQ(server.server().connection_count(), 1u);  // gone before DisconnectRobot returned
+  EXPECT_TRUE(alpha.WaitForClose(2000ms));
+  EXPECT_EQ(server.server().DisconnectRobot("Alpha"), 0u);
+  // Bravo's scans keep coming: 5 sim s later (0.25 s of wall time), and at their rate.
+  const auto later = bravo.WaitFor(
+      [cut_s](const std::string& l) {
+        return IsLaser(l) && std::atof(Segment(l, "Time").value_or("0").c_str()) > cut_s + 5.0;
+      },
+      3000ms);
+  EXPECT_TRUE(later);
+  EXPECT_GE(CountLasers(bravo, 500ms), 35);  // 10 sim s -> 50 scans expected
+  EXPECT_TRUE(bravo.connected());
+  // Alpha left the simulation: its name and start pose are free again.
+  TestClient again;
+  EXPECT_TRUE(Spawn(again, server.port(), "Alpha", starts[0].tag));
+  ASSERT_TRUE(server.Stop().ok());
+  EXPECT_EQ(server.server().DisconnectRobot("Bravo"), 0u);  // not serving: no wait
+}
+
 TEST_F(SimServerTest, WritesTruthFilesWhenStopped) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("sim_server_truth_" + std::to_string(::getpid()));

@@ -159,6 +159,14 @@ void SimHost::Disconnect(ClientId client) {
   sessions_.erase(it);
 }
 
+std::vector<ClientId> SimHost::ClientsOfRobot(const std::string& name) const {
+  std::vector<ClientId> clients;
+  for (const auto& [client, session] : sessions_) {
+    if (session.robot && session.robot_name == name) clients.push_back(client);
+  }
+  return clients;
+}
+
 void SimHost::Step(double dt_s, std::vector<ClientOutput>* outputs) {
   events_.clear();
   sim_.Step(dt_s, &events_);

@@ -32,6 +32,7 @@ class SimHost final : public Host {
   std::string Connect(ClientId client) override;
   void HandleLine(ClientId client, std::string_view line, std::string* reply) override;
   void Disconnect(ClientId client) override;
+  std::vector<ClientId> ClientsOfRobot(const std::string& name) const override;
   void Step(double dt_s, std::vector<ClientOutput>* outputs) override;
   double time_s() const override { return sim_.time_s(); }
   std::string world_name() const override { return sim_.world().name; }

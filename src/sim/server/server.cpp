@@ -3,8 +3,11 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
+#include <cassert>
 #include <chrono>
 #include <csignal>
+#include <future>
+#include <mutex>
 #include <unordered_map>
 
 #include "sim/server/asio.h"
@@ -34,12 +37,14 @@ class Server::Impl {
   std::uint16_t port() const { return port_; }
   double sim_time_s() const { return sim_time_s_.load(); }
   std::size_t connection_count() const { return connection_count_.load(); }
+  std::size_t DisconnectRobot(const std::string& name);
 
  private:
   void DoAccept();
   void OnAccept(const ErrorCode& ec, tcp::socket socket);
   void OnLine(ClientId id, const std::string& line);
   void OnClosed(ClientId id);
+  std::size_t CloseRobot(const std::string& name);
   void ScheduleTick();
   void OnTick();
   void RunDueSteps();
@@ -63,6 +68,8 @@ class Server::Impl {
   std::uint16_t port_ = 0;
   std::atomic<double> sim_time_s_{0.0};
   std::atomic<std::size_t> connection_count_{0};
+  std::mutex serving_mutex_;  // guards serving_
+  bool serving_ = false;      // Run() is in io_.run() (or about to drain it)
 };
 
 Status Server::Impl::Listen() {
@@ -99,7 +106,18 @@ Status Server::Impl::Run() {
     DoAccept();
     ScheduleTick();
   });
+  {
+    std::lock_guard<std::mutex> lock(serving_mutex_);
+    serving_ = true;
+  }
   io_.run();
+  {
+    std::lock_guard<std::mutex> lock(serving_mutex_);
+    serving_ = false;
+  }
+  // A DisconnectRobot() posted while run() was returning still gets its answer.
+  io_.restart();
+  io_.poll();
   spdlog::info("sim server: stopped at sim time {:.3f} s", host_->time_s());
   if (options_.truth_out_dir.empty()) return OkStatus();
   return host_->WriteTruth(options_.truth_out_dir);
@@ -153,6 +171,36 @@ void Server::Impl::OnClosed(ClientId id) {
   if (connections_.erase(id) == 0) return;
   connection_count_ = connections_.size();
   host_->Disconnect(id);
+}
+
+std::size_t Server::Impl::DisconnectRobot(const std::string& name) {
+  if (sim_strand_.running_in_this_thread()) return CloseRobot(name);
+  assert(!io_.get_executor().running_in_this_thread() && "would wait on its own thread");
+  auto done = std::make_shared<std::promise<std::size_t>>();
+  std::future<std::size_t> closed = done->get_future();
+  {
+    // Posted only while Run() serves, so that io_.run() or the drain after it runs it.
+    std::lock_guard<std::mutex> lock(serving_mutex_);
+    if (!serving_) return 0;
+    asio::post(sim_strand_, [this, name, done] { done->set_value(CloseRobot(name)); });
+  }
+  return closed.get();
+}
+
+// On the sim strand. The robot is removed here, as OnClosed does for a peer that hung up;
+// the connection's own on_closed then finds nothing left to remove.
+std::size_t Server::Impl::CloseRobot(const std::string& name) {
+  std::size_t closed = 0;
+  for (const ClientId id : host_->ClientsOfRobot(name)) {
+    const auto it = connections_.find(id);
+    if (it == connections_.end()) continue;
+    const std::shared_ptr<Connection> connection = it->second;
+    spdlog::info("sim server: disconnecting robot '{}' ({}) on request", name, connection->peer());
+    OnClosed(id);
+    connection->Close();
+    ++closed;
+  }
+  return closed;
 }
 
 void Server::Impl::ScheduleTick() {
@@ -225,5 +273,8 @@ Status Server::Run() { return impl_->Run(); }
 void Server::Stop() { impl_->Stop(); }
 double Server::sim_time_s() const { return impl_->sim_time_s(); }
 std::size_t Server::connection_count() const { return impl_->connection_count(); }
+std::size_t Server::DisconnectRobot(const std::string& name) {
+  return impl_->DisconnectRobot(name);
+}
 
 }  // namespace manifold::sim::server

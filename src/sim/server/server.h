@@ -55,6 +55,13 @@ class Server {
   // Number of connections currently open (thread-safe).
   std::size_t connection_count() const;
 
+  // Test hook ("connection lost mid-mission"): closes the connection(s) whose robot was
+  // spawned under `name` (INIT {Name name}). The robot leaves the simulation as on a normal
+  // disconnect, before this returns, and the client reads end-of-stream. Returns how many
+  // connections were closed: 0 for an unknown name or when Run() is not serving. Thread-safe;
+  // blocks until the simulation's strand has done it (do not call it from a Host).
+  std::size_t DisconnectRobot(const std::string& name);
+
  private:
   class Impl;
   std::unique_ptr<Impl> impl_;

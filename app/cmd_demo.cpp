@@ -1,0 +1,170 @@
+// `manifold demo [--robots N] [--duration S] [--out DIR]`: the main job in one command. Starts
+// the simulator in this process on a free loopback port with the default world, runs a team
+// mission against it (station/mission.h) at a time-scale that makes 300 simulated seconds take
+// about a minute, then scores the map and the trajectories against the simulator's truth.
+#ifdef MANIFOLD_HAVE_SIM_SERVER
+
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "command.h"
+#include "io/atomic_file.h"
+#include "io/mission_config.h"
+#include "io/world_file.h"
+#include "mission_cli.h"
+#include "sim/server/host_impl.h"
+#include "sim/server/server.h"
+#include "station/mission.h"
+#include "station/scoring.h"
+
+namespace {
+
+struct Args {
+  int robots = 4;
+  double duration_s = 300.0;
+  std::string out = "out/demo";
+  std::string world = "maps/office/world.yaml";
+  double time_scale = 5.0;
+  std::uint64_t seed = 1;
+} args;
+
+void Add(CLI::App& sub) {
+  sub.add_option("--robots", args.robots, "team size")->check(CLI::Range(1, 8))->capture_default_str();
+  sub.add_option("--duration", args.duration_s, "simulated seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub.add_option("--out", args.out, "output folder (its previous outputs are replaced)")
+      ->capture_default_str();
+  sub.add_option("--world", args.world, "world file")->capture_default_str();
+  sub.add_option("--time-scale", args.time_scale, "simulated seconds per wall second")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub.add_option("--seed", args.seed, "seed of the simulator's sensor noise")->capture_default_str();
+  sub.footer(
+      "Writes the mission's outputs to DIR (map.png, map.pgm + map.yaml, trajectories/,\n"
+      "graph.g2o, landmarks.csv, summary.yaml, session.log), the simulator's truth to\n"
+      "DIR/truth/ and the score to DIR/score.yaml. Ctrl-C ends the mission early (outputs\n"
+      "are still written and scored).");
+}
+
+// Removes what an earlier demo left in `dir` (only the files a demo writes).
+void ClearOutputs(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const char* f : {"session.log", "map.png", "map.pgm", "map.yaml", "graph.g2o",
+                        "landmarks.csv", "summary.yaml", "score.yaml"}) {
+    fs::remove(fs::path(dir) / f, ec);
+  }
+  fs::remove_all(fs::path(dir) / "trajectories", ec);
+  fs::remove_all(fs::path(dir) / "truth", ec);
+}
+
+int Run() {
+  using namespace manifold;
+  namespace server = sim::server;
+  sim::SimOptions sim_options;
+  auto world = io::LoadWorld(args.world, &sim_options);
+  if (!world) {
+    spdlog::error("{} (run the demo from the manifold checkout, or pass --world)",
+                  world.error().Message());
+    return app::kExitBadInput;
+  }
+  if (static_cast<std::size_t>(args.robots) > world->start_poses.size()) {
+    spdlog::error("{} has {} start poses; --robots {} is too many", args.world,
+                  world->start_poses.size(), args.robots);
+    return app::kExitBadInput;
+  }
+  ClearOutputs(args.out);
+  const std::string truth_dir = args.out + "/truth";
+
+  server::ServerOptions so;
+  so.bind_address = "127.0.0.1";
+  so.port = 0;
+  so.time_scale = args.time_scale;
+  so.physics_step_s = sim_options.physics_step_s;
+  so.truth_out_dir = truth_dir;
+  server::Server sim_server(std::make_unique<server::SimHost>(std::move(*world), sim_options,
+                                                              args.seed),
+                            so);
+  if (Status st = sim_server.Listen(); !st) {
+    spdlog::error("{}", st.error().Message());
+    return app::kExitFailure;
+  }
+  Status served = OkStatus();
+  std::thread sim_thread([&] { served = sim_server.Run(); });
+
+  station::MissionOptions options;
+  options.config = io::DefaultMissionConfig();
+  options.config.host = "127.0.0.1";
+  options.config.port = sim_server.port();
+  options.config.robots.clear();
+  options.config.robot_count = args.robots;
+  options.config.duration_s = args.duration_s;
+  options.out_dir = args.out;
+  options.overwrite = true;
+  options.startup_timeout_s = 30.0;
+  options.stop = app::InstallStopSignals();
+  options.metadata.push_back({"world", args.world});
+  std::printf("manifold demo: simulator on 127.0.0.1:%u (world %s, time-scale %g); %d robots "
+              "explore for %.0f simulated seconds (about %.0f s)\n",
+              static_cast<unsigned>(sim_server.port()), args.world.c_str(), args.time_scale,
+              args.robots, args.duration_s, args.duration_s / args.time_scale);
+  std::fflush(stdout);
+  auto result = station::RunMission(options);
+  sim_server.Stop();
+  sim_thread.join();
+  if (!result) {
+    spdlog::error("{}", result.error().Message());
+    return app::kExitFailure;
+  }
+  if (!served) spdlog::warn("simulator: {}", served.error().Message());
+  app::PrintMissionSummary(*result, args.out);
+
+  auto score = station::ScoreMission(args.out, args.world, truth_dir);
+  if (!score) {
+    spdlog::error("scoring: {}", score.error().Message());
+    return app::kExitFailure;
+  }
+  std::string yaml = "world: \"" + args.world + "\"\n";
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "coverage: %.4f\nprecision: %.4f\nwall_recall: %.4f\nwall_tolerance_m: 0.10\n"
+                "worst_trajectory_rmse_m: %.4f\ntrajectory_rmse_m:\n",
+                score->map.coverage, score->map.precision, score->map.wall_recall,
+                score->worst_rmse_m);
+  yaml += buf;
+  std::string per_robot;
+  for (const auto& r : score->robots) {
+    if (!r.has_truth) continue;
+    std::snprintf(buf, sizeof buf, "  %s: %.4f\n", r.name.c_str(), r.agreement.ate_rmse_m);
+    yaml += buf;
+    std::snprintf(buf, sizeof buf, "%s%s %.3f m", per_robot.empty() ? "" : ", ", r.name.c_str(),
+                  r.agreement.ate_rmse_m);
+    per_robot += buf;
+  }
+  if (Status st = io::WriteFileAtomically(args.out + "/score.yaml", yaml); !st) {
+    spdlog::warn("{}", st.error().Message());
+  }
+  std::printf("trajectories vs truth (RMSE): %s; worst %.3f m\n", per_robot.c_str(),
+              score->worst_rmse_m);
+  std::printf("map: %s/map.png (map_server: %s/map.yaml)\n", args.out.c_str(), args.out.c_str());
+  std::printf("map quality vs the simulator's truth: coverage %.1f%% of the reachable free space, "
+              "precision %.1f%% of occupied cells within 0.10 m of a true wall, wall recall "
+              "%.1f%%\n",
+              100.0 * score->map.coverage, 100.0 * score->map.precision,
+              100.0 * score->map.wall_recall);
+  return app::kExitOk;
+}
+
+const bool kRegistered = manifold::app::RegisterCommand(
+    {"demo", "Simulator + 4-robot mission + scoring, in one command", Add, Run, 5});
+
+}  // namespace
+
+#endif  // MANIFOLD_HAVE_SIM_SERVER

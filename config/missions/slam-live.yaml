@@ -1,0 +1,13 @@
+# SLAM settings of live missions (the built-in mission defaults, io/mission_config.h
+# DefaultMissionSlamConfig): live robots have odometry and see each other. Every other key
+# keeps config/slam.yaml's default.
+slam:
+  motion_prior: odometry             # the robots' odometry seeds each match
+  degenerate_keeps_prediction: true  # along a featureless corridor the odometry stands
+  correlative_fallback:
+    enabled: false                   # wide searches alias along corridors
+  relocalization:
+    old_window_m: 0.3                # odometry drifts little: search old nodes narrowly
+    old_window_rad: 0.1
+  matcher:
+    drop_blobs_narrower_than_m: 0.8  # other robots (0.6 m discs) are left out of matching

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Live-mission benchmark (the station issue's figures), simulator included, on this machine:
+#   scripts/mission_bench.sh office   4 robots on the office world for 300 simulated s at
+#                                     time-scale 5: coverage, precision, per-robot RMSE
+#   scripts/mission_bench.sh scale    the large world at time-scale 1 and 2 with growing teams:
+#                                     max SLAM lag, late and dropped scans, CPU of each process;
+#                                     the largest team that keeps every SLAM thread under 1 s
+# Every run is a `manifold sim` and a `manifold mission` on 127.0.0.1 (ephemeral port), scored
+# against the simulator's --truth-out. Needs a Release build in build/ (scripts/setup.sh).
+#   scripts/mission_bench.sh office|scale [out=out/mission-bench] [scale_seconds=60]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+what="${1:-office}"
+out="${2:-$root/out/mission-bench}"
+scale_s="${3:-60}"
+bin="$root/build/app/manifold"
+[ -x "$bin" ] || { echo "mission_bench: $bin missing: run scripts/setup.sh first" >&2; exit 2; }
+mkdir -p "$out"
+
+# run NAME WORLD ROBOTS DURATION TIME_SCALE -> leaves $out/NAME/{out,truth,*.time}
+run() {
+  local name="$1" world="$2" robots="$3" duration="$4" ts="$5" d="$out/$1"
+  rm -rf "$d"; mkdir -p "$d"
+  /usr/bin/time -f "%U %S %e" -o "$d/sim.time" "$bin" --log-level warn sim --world "$world" \
+    --port 0 --port-file "$d/port" --time-scale "$ts" --truth-out "$d/truth" >"$d/sim.log" 2>&1 &
+  local sim=$!
+  for _ in $(seq 500); do [ -s "$d/port" ] && break; sleep 0.02; done
+  [ -s "$d/port" ] || { echo "mission_bench: the simulator did not start ($d/sim.log)" >&2; exit 1; }
+  /usr/bin/time -f "%U %S %e" -o "$d/mission.time" "$bin" mission \
+    --server "127.0.0.1:$(cat "$d/port")" --robots "$robots" --duration "$duration" \
+    --out "$d/out" >"$d/mission.log" 2>&1
+  kill -INT "$sim"; wait "$sim" || true
+}
+
+cpu() { awk '{printf "%.0f%%", 100 * ($1 + $2) / $3}' "$1"; }  # share of one core
+
+case "$what" in
+  office)
+    world="$root/maps/office/world.yaml"
+    run office "$world" 4 300 5
+    d="$out/office"
+    "$bin" eval map --map "$d/out/map.yaml" --world "$world"
+    "$bin" eval trajectory --trajectories "$d/out/trajectories" --truth "$d/truth" || true
+    echo "station CPU $(cpu "$d/mission.time") of one core, simulator $(cpu "$d/sim.time")"
+    ;;
+  scale)
+    world="$root/maps/large/world.yaml"
+    printf '%-6s %-6s %-9s %-10s %-10s %-8s %-12s %-10s\n' scale robots max_lag_s late_scans \
+      dropped scans station_cpu sim_cpu
+    for ts in 1 2; do
+      for robots in 8 12 16; do
+        run "scale-$ts-$robots" "$world" "$robots" "$scale_s" "$ts"
+        s="$out/scale-$ts-$robots/out/summary.yaml"
+        lag=$(awk '/^max_lag_s:/ {print $2}' "$s")
+        late=$(grep -o 'late_scans: [0-9]*' "$s" | awk '{n += $2} END {print n + 0}')
+        dropped=$(grep -o 'scans_dropped: [0-9]*' "$s" | awk '{n += $2} END {print n + 0}')
+        scans=$(grep -o ' scans: [0-9]*' "$s" | awk '{n += $2} END {print n + 0}')
+        printf '%-6s %-6s %-9s %-10s %-10s %-8s %-12s %-10s\n' "$ts" "$robots" "$lag" "$late" \
+          "$dropped" "$scans" "$(cpu "$out/scale-$ts-$robots/mission.time")" \
+          "$(cpu "$out/scale-$ts-$robots/sim.time")"
+      done
+    done
+    ;;
+  *) echo "usage: $0 office|scale [out] [scale_seconds]" >&2; exit 2 ;;
+esac

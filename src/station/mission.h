@@ -1,0 +1,81 @@
+// A live mission (ARCHITECTURE.md, "Data flow"; issue: the operator station): one TCP session
+// and one SLAM thread per robot on the shared manifold graph (robot_worker.h), autonomous
+// frontier exploration driving the robots (exploration::ExplorationPlanner on a live map of the
+// graph, live_map.h), RFID tags dropped by a policy, every line recorded to DIR/session.log,
+// outputs autosaved and written at the end, status lines while it runs.
+//
+// The control loop runs on the calling thread: it asks the server for its start poses, spawns
+// the robots, then every few tens of milliseconds plans, drives, reconnects lost robots, flushes
+// the recording, prints status and starts autosaves (on their own thread, from a snapshot). It
+// stops after `duration_s` simulation seconds (the server's Time, counted from the first sensor
+// reading), when *stop becomes true (SIGINT/SIGTERM), or when every robot is gone for good; it
+// then stops the robots, drains the SLAM queues and writes the final outputs.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/result.h"
+#include "grid/occupancy_grid.h"
+#include "io/mission_config.h"
+
+namespace manifold::station {
+
+struct MissionOptions {
+  io::MissionConfig config;
+  std::string out_dir;
+  bool overwrite = false;                   // an existing DIR/session.log is replaced
+  const std::atomic<bool>* stop = nullptr;  // e.g. set by a signal handler
+  double startup_timeout_s = 0.0;           // wall s without start poses -> error; 0 = none
+  double control_period_s = 0.02;           // wall
+  double plan_period_sim_s = 0.1;           // drive commands at most this often (sim time)
+  double reconnect_delay_s = 1.0;           // wall, before a lost robot reconnects
+  std::size_t max_queued_events = 256;      // per robot, between connection and SLAM
+  // The exploration's map: as fine as the exported one (doorways and gaps beside rubble are
+  // tight for a 0.6 m robot), but beams used up to 8 m only, so
+  // the known free space is dense (no speckled ray fans whose frontiers cannot be reached).
+  grid::GridOptions live_map = [] {
+    grid::GridOptions o;
+    o.resolution_m = 0.05;
+    o.max_range_m = 8.0;
+    return o;
+  }();
+  // Status lines (default: spdlog info).
+  std::function<void(const std::string&)> status;
+  // Extra header lines of the session log (e.g. the world file).
+  std::vector<std::pair<std::string, std::string>> metadata;
+};
+
+struct RobotSummary {
+  std::string name;
+  double distance_m = 0.0;
+  std::size_t scans_received = 0, scans_processed = 0, scans_dropped = 0;
+  std::size_t nodes = 0, tracks = 0, sessions = 0, sightings = 0;
+  std::size_t tags_released = 0, malformed_lines = 0, late_scans = 0;
+  double max_lag_s = 0.0;
+  std::string final_state;
+};
+
+struct MissionSummary {
+  std::string stop_reason;  // "duration", "stop requested", "all robots lost"
+  double sim_duration_s = 0.0;
+  double wall_time_s = 0.0;
+  std::size_t nodes = 0, links = 0, components = 0, landmarks = 0, autosaves = 0;
+  std::size_t session_records = 0;
+  double explored_area_m2 = 0.0;  // free cells of the final map
+  double max_lag_s = 0.0;
+  std::vector<RobotSummary> robots;
+};
+
+// Runs a mission to its end. Errors: the output folder or session log cannot be made, a
+// configured start tag the server does not have, no start poses within startup_timeout_s.
+Result<MissionSummary> RunMission(const MissionOptions& options);
+
+// The robots a config spawns: its `robots`, or robot_count robots named Robot1.. at the first
+// start poses. Spawns without tag or location take the next unused tag of `start_tags`.
+Result<std::vector<io::MissionRobot>> ResolveRobots(const io::MissionConfig& config,
+                                                    const std::vector<std::string>& start_tags);
+
+}  // namespace manifold::station

@@ -1,0 +1,78 @@
+#include "station/robot_mapper.h"
+
+namespace manifold::station {
+
+RobotMapper::RobotMapper(RobotId robot, std::string name, graph::Graph* graph,
+                         const slam::SlamOptions& options)
+    : robot_(robot), name_(std::move(name)), graph_(graph), options_(options) {}
+
+slam::ScanEvent RobotMapper::OnScan(const ScanEventIn& e) {
+  if (!slam_ || e.new_track) {
+    if (slam_) finished_.push_back(std::move(slam_));
+    slam_ = std::make_unique<slam::RobotSlam>(robot_, graph_, options_,
+                                              e.world_T_start.value_or(geometry::SE2()));
+    ++stats_.tracks;
+    last_pose_.reset();
+  }
+  const slam::ScanEvent event = slam_->AddScan(e.scan, e.odom_T_robot);
+  last_scan_ = e.scan;
+  const geometry::SE2 pose = slam_->world_T_robot();
+  if (last_pose_) stats_.distance_m += (pose.translation() - last_pose_->translation()).Norm();
+  last_pose_ = pose;
+  return event;
+}
+
+void RobotMapper::OnSighting(const SightingIn& s) {
+  ++stats_.sightings;
+  if (!slam_ || !slam_->current_node()) {
+    ++stats_.sightings_dropped;
+    return;
+  }
+  graph::LandmarkObservation o;
+  o.landmark = s.landmark;
+  o.node = *slam_->current_node();
+  o.node_p_landmark = slam_->node_T_robot() * s.robot_p_landmark;
+  o.timestamp_s = s.timestamp_s;
+  o.info = s.info;
+  if (!graph_->AddObservation(o)) ++stats_.sightings_dropped;
+}
+
+const slam::TrajectoryEntry* RobotMapper::last_entry() const {
+  return slam_ && !slam_->trajectory().empty() ? &slam_->trajectory().back() : nullptr;
+}
+
+geometry::SE2 RobotMapper::world_T_robot() const {
+  return slam_ ? slam_->world_T_robot() : geometry::SE2();
+}
+
+MapperStats RobotMapper::stats() const {
+  MapperStats s = stats_;
+  s.slam = {};
+  auto add = [&s](const slam::SlamStats& t) {
+    s.slam.scans += t.scans;
+    s.slam.nodes += t.nodes;
+    s.slam.links += t.links;
+    s.slam.relocalizations += t.relocalizations;
+    s.slam.failures += t.failures;
+    s.slam.lost += t.lost;
+    s.slam.fallbacks += t.fallbacks;
+    s.slam.reloc_searches += t.reloc_searches;
+  };
+  for (const auto& f : finished_) add(f->stats());
+  if (slam_) add(slam_->stats());
+  return s;
+}
+
+std::vector<std::pair<double, geometry::SE2>> RobotMapper::Trajectory(
+    const graph::GraphData& data) const {
+  std::vector<std::pair<double, geometry::SE2>> out;
+  auto append = [&](const slam::RobotSlam& s) {
+    auto t = slam::WorldTrajectory(s.trajectory(), data);
+    out.insert(out.end(), t.begin(), t.end());
+  };
+  for (const auto& f : finished_) append(*f);
+  if (slam_) append(*slam_);
+  return out;
+}
+
+}  // namespace manifold::station

@@ -1,0 +1,61 @@
+// One robot's mapping on the shared graph: its SLAM pipeline (slam::RobotSlam) fed with the
+// decoded stream (stream_decoder.h), plus its landmark sightings, which are stored on the node
+// the robot is at (ARCHITECTURE.md: "tags/victims -> landmark observations"). A robot spawned
+// again (a new track) continues in a new component. Used the same way by the live station (one
+// per SLAM thread) and by the replay, so both build the same graph from the same lines.
+// Single-threaded; the Graph is shared and thread-safe.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/ids.h"
+#include "graph/graph.h"
+#include "slam/robot_slam.h"
+#include "station/stream_decoder.h"
+
+namespace manifold::station {
+
+struct MapperStats {
+  slam::SlamStats slam;     // summed over the robot's tracks
+  std::size_t tracks = 0;   // respawns + 1 once scanning
+  std::size_t sightings = 0, sightings_dropped = 0;  // dropped: no node yet
+  double distance_m = 0.0;  // travelled, from consecutive estimates
+};
+
+class RobotMapper {
+ public:
+  RobotMapper(RobotId robot, std::string name, graph::Graph* graph,
+              const slam::SlamOptions& options);
+
+  slam::ScanEvent OnScan(const ScanEventIn& scan);
+  void OnSighting(const SightingIn& sighting);
+
+  RobotId robot() const { return robot_; }
+  const std::string& name() const { return name_; }
+  bool started() const { return slam_ != nullptr; }
+  // The current estimate (world frame); identity before the first scan.
+  geometry::SE2 world_T_robot() const;
+  const std::shared_ptr<const scan::LaserScan>& last_scan() const { return last_scan_; }
+  MapperStats stats() const;
+  // The pose entry of the last scan (nullptr before the first).
+  const slam::TrajectoryEntry* last_entry() const;
+  // Every scan's pose, world frame, at the nodes' poses in `data` (all tracks, in order).
+  std::vector<std::pair<double, geometry::SE2>> Trajectory(const graph::GraphData& data) const;
+
+ private:
+  RobotId robot_;
+  std::string name_;
+  graph::Graph* graph_;
+  slam::SlamOptions options_;
+  std::unique_ptr<slam::RobotSlam> slam_;
+  std::vector<std::unique_ptr<slam::RobotSlam>> finished_;  // earlier tracks
+  std::shared_ptr<const scan::LaserScan> last_scan_;
+  std::optional<geometry::SE2> last_pose_;
+  MapperStats stats_;
+};
+
+}  // namespace manifold::station

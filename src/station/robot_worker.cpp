@@ -1,0 +1,270 @@
+#include "station/robot_worker.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "usarsim/frames.h"
+#include "usarsim/messages.h"
+
+namespace manifold::station {
+
+using usarsim::client::ConnectionState;
+
+namespace {
+
+std::string_view StripLineEnd(std::string_view line) {
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.remove_suffix(1);
+  return line;
+}
+
+}  // namespace
+
+RobotWorker::RobotWorker(RobotId id, RobotSpawn spawn, WorkerOptions options,
+                         graph::Graph* graph, const slam::SlamOptions& slam,
+                         SessionRecorder* recorder)
+    : id_(id),
+      spawn_(std::move(spawn)),
+      options_(std::move(options)),
+      recorder_(recorder),
+      mapper_(id, spawn_.name, graph, slam) {
+  options_.connection.label = spawn_.name;
+}
+
+RobotWorker::~RobotWorker() { StopSession(); }
+
+Status RobotWorker::Connect() {
+  StopSession();
+  {
+    std::lock_guard lock(mu_);
+    session_ended_ = false;
+    connection_ended_ = false;
+    ++status_.sessions;
+    status_.session_running = true;
+    status_.connection = ConnectionState::kConnecting;
+  }
+  usarsim::client::ConnectionCallbacks callbacks;
+  callbacks.on_line = [this](std::string_view line, double) { OnLine(line); };
+  callbacks.on_state = [this](ConnectionState state) { OnState(state); };
+  callbacks.on_error = [this](const Error& error) {
+    spdlog::warn("{}", error.Message());
+    std::lock_guard lock(mu_);
+    status_.last_error = error.Message();
+  };
+  connection_ = std::make_unique<usarsim::client::Connection>(options_.connection, callbacks);
+  slam_thread_ = std::thread([this] { SlamLoop(); });
+  if (Status st = connection_->Start(); !st) {
+    StopSession();
+    return st;
+  }
+  return OkStatus();
+}
+
+Status RobotWorker::Spawn(const std::map<std::string, geometry::SE2>& start_poses) {
+  {
+    std::lock_guard lock(stream_mu_);
+    decoder_.SetStartPoses(start_poses);
+  }
+  usarsim::Init init;
+  init.class_name = spawn_.class_name;
+  init.name = spawn_.name;
+  if (spawn_.start_tag) {
+    init.start = spawn_.start_tag;
+  } else if (spawn_.world_T_start) {
+    const usarsim::Pose3 wire = usarsim::WorldSE2ToWire(*spawn_.world_T_start);
+    init.location = wire.location;
+    init.rotation = wire.orientation;
+  }
+  if (Status st = Send(usarsim::Encode(init)); !st) return st;
+  if (Status st = Send(usarsim::Encode(usarsim::GetConf{"RangeScanner", std::nullopt})); !st) {
+    return st;
+  }
+  return Send(usarsim::Encode(usarsim::GetGeo{"RangeScanner", std::nullopt}));
+}
+
+Status RobotWorker::Send(std::string_view raw) {
+  const std::string_view line = StripLineEnd(raw);
+  usarsim::client::Connection* connection = connection_.get();
+  if (connection == nullptr || SessionEnded()) {
+    return Error{"no session", spawn_.name};
+  }
+  std::vector<StreamEvent> events;
+  {
+    std::lock_guard lock(stream_mu_);
+    if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kSent, line);
+    static_cast<void>(decoder_.Feed(spawn_.name, line, &events));
+  }
+  // Sent lines yield no events (INIT only changes the decoder's state).
+  return connection->Send(line);
+}
+
+void RobotWorker::OnLine(std::string_view line) {
+  const double now = recorder_ != nullptr ? recorder_->Now() : 0.0;
+  std::lock_guard stream(stream_mu_);
+  if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kReceived, line);
+  decoded_.clear();
+  const Status st = decoder_.Feed(spawn_.name, line, &decoded_);
+  bool res_ok = false, res_failed = false;
+  if (st && line.starts_with("RES")) {
+    if (auto m = usarsim::Decode(line); m) {
+      if (const auto* res = std::get_if<usarsim::Res>(&*m); res && res->type == "RFIDReleaser") {
+        (res->status == "OK" ? res_ok : res_failed) = true;
+      }
+    }
+  }
+  {
+    std::lock_guard lock(mu_);
+    ++status_.lines_received;
+    if (!st) {
+      if (status_.malformed_lines++ < 5) {
+        spdlog::warn("{}: skipped a malformed line: {}", spawn_.name, st.error().Message());
+      }
+    }
+    status_.tags_released += res_ok ? 1 : 0;
+    status_.releases_failed += res_failed ? 1 : 0;
+  }
+  for (auto& e : decoded_) Push(std::move(e), now);
+}
+
+void RobotWorker::Push(StreamEvent event, double receive_s) {
+  {
+    std::lock_guard lock(mu_);
+    if (const auto* scan = std::get_if<ScanEventIn>(&event)) {
+      ++status_.scans_received;
+      status_.last_scan_receive_s = receive_s;
+      status_.sim_time_s = std::max(status_.sim_time_s, scan->scan->timestamp_s);
+    }
+    if (queue_.size() >= options_.max_queued_events) {
+      // Drop the oldest scan (sightings are tiny and rare: they stay).
+      auto it = std::find_if(queue_.begin(), queue_.end(), [](const Queued& q) {
+        return std::holds_alternative<ScanEventIn>(q.event);
+      });
+      if (it == queue_.end()) it = queue_.begin();
+      if (std::holds_alternative<ScanEventIn>(it->event)) ++status_.scans_dropped;
+      queue_.erase(it);
+    }
+    queue_.push_back(Queued{std::move(event), receive_s});
+    status_.queue_depth = queue_.size();
+    status_.max_queue_depth = std::max(status_.max_queue_depth, queue_.size());
+  }
+  cv_.notify_one();
+}
+
+void RobotWorker::OnState(ConnectionState state) {
+  {
+    std::lock_guard lock(mu_);
+    status_.connection = state;
+    if (state == ConnectionState::kDisconnected || state == ConnectionState::kFailed) {
+      connection_ended_ = true;
+      session_ended_ = true;
+    }
+  }
+  if (state == ConnectionState::kDisconnected || state == ConnectionState::kFailed) {
+    cv_.notify_all();
+  }
+}
+
+void RobotWorker::SlamLoop() {
+  std::unique_lock lock(mu_);
+  while (true) {
+    cv_.wait(lock, [this] { return !queue_.empty() || session_ended_; });
+    if (queue_.empty()) break;
+    Queued q = std::move(queue_.front());
+    queue_.pop_front();
+    status_.queue_depth = queue_.size();
+    lock.unlock();
+
+    const bool is_scan = std::holds_alternative<ScanEventIn>(q.event);
+    if (is_scan) {
+      mapper_.OnScan(std::get<ScanEventIn>(q.event));
+    } else {
+      mapper_.OnSighting(std::get<SightingIn>(q.event));
+    }
+    MapperStats stats = mapper_.stats();
+    const slam::TrajectoryEntry* entry = is_scan ? mapper_.last_entry() : nullptr;
+    const double lag = recorder_ != nullptr ? recorder_->Now() - q.receive_s : 0.0;
+
+    lock.lock();
+    status_.mapper = stats;
+    if (is_scan) {
+      ++status_.scans_processed;
+      status_.last_lag_s = lag;
+      status_.max_lag_s = std::max(status_.max_lag_s, lag);
+      if (lag > options_.late_lag_s) ++status_.late_scans;
+      status_.world_T_robot = mapper_.world_T_robot();
+      status_.last_scan = mapper_.last_scan();
+      if (entry != nullptr) trajectory_.push_back(*entry);
+    }
+  }
+  status_.session_running = false;
+}
+
+bool RobotWorker::SessionEnded() const {
+  std::lock_guard lock(mu_);
+  return connection_ended_;
+}
+
+void RobotWorker::JoinEnded() {
+  if (SessionEnded() && slam_thread_.joinable()) {
+    {
+      std::lock_guard lock(mu_);
+      session_ended_ = true;
+    }
+    cv_.notify_all();
+    slam_thread_.join();
+    if (connection_) connection_->Stop();
+  }
+}
+
+void RobotWorker::StopSession() {
+  if (connection_) connection_->Stop();
+  {
+    std::lock_guard lock(mu_);
+    connection_ended_ = true;
+    session_ended_ = true;
+    if (status_.connection != ConnectionState::kDisconnected &&
+        status_.connection != ConnectionState::kFailed && connection_) {
+      status_.connection = ConnectionState::kStopped;
+    }
+  }
+  cv_.notify_all();
+  if (slam_thread_.joinable()) slam_thread_.join();
+  {
+    std::lock_guard lock(mu_);
+    status_.session_running = false;
+    if (connection_) status_.connect_attempts = connection_->counters().connect_attempts;
+  }
+}
+
+std::map<std::string, geometry::SE2> RobotWorker::StartPoses() const {
+  std::lock_guard lock(stream_mu_);
+  return decoder_.start_poses();
+}
+
+std::vector<std::string> RobotWorker::StartTags() const {
+  std::lock_guard lock(stream_mu_);
+  return decoder_.start_tags();
+}
+
+WorkerStatus RobotWorker::status() const {
+  WorkerStatus s;
+  {
+    std::lock_guard lock(mu_);
+    s = status_;
+  }
+  if (connection_ && s.session_running) s.connect_attempts = connection_->counters().connect_attempts;
+  return s;
+}
+
+std::vector<std::pair<double, geometry::SE2>> RobotWorker::Trajectory(
+    const graph::GraphData& data) const {
+  std::vector<slam::TrajectoryEntry> entries;
+  {
+    std::lock_guard lock(mu_);
+    entries = trajectory_;
+  }
+  return slam::WorldTrajectory(entries, data);
+}
+
+}  // namespace manifold::station

@@ -1,0 +1,97 @@
+#include "station/stream_decoder.h"
+
+#include "usarsim/frames.h"
+#include "usarsim/laser.h"
+#include "usarsim/messages.h"
+
+namespace manifold::station {
+
+struct StreamDecoder::Robot {
+  std::optional<geometry::SE2> world_T_start;
+  std::optional<geometry::SE2> odom;
+  usarsim::LaserScanOptions laser;
+  bool scanned = false;        // a scan was emitted since the last INIT
+  bool pending_new_track = false;
+  double last_time_s = 0.0;    // latest sensor time, for readings without {Time}
+};
+
+StreamDecoder::StreamDecoder() = default;
+StreamDecoder::~StreamDecoder() = default;
+StreamDecoder::StreamDecoder(StreamDecoder&&) noexcept = default;
+StreamDecoder& StreamDecoder::operator=(StreamDecoder&&) noexcept = default;
+
+namespace {
+
+// A robot-relative location on the wire (x forward, y right) in the REP-103 robot frame.
+geometry::Point2 RobotPoint(const usarsim::Vec3& wire) {
+  const usarsim::Vec3 p = usarsim::WireToWorldPoint(wire);
+  return {p.x, p.y};
+}
+
+}  // namespace
+
+Status StreamDecoder::Feed(const std::string& robot_name, std::string_view line,
+                           std::vector<StreamEvent>* out) {
+  auto decoded = usarsim::Decode(line);
+  if (!decoded) return decoded.error();
+  auto& slot = robots_[robot_name];
+  if (!slot) slot = std::make_unique<Robot>();
+  Robot& robot = *slot;
+  const usarsim::Message& m = *decoded;
+
+  if (const auto* poses = std::get_if<usarsim::NfoStartPoses>(&m)) {
+    start_tags_.clear();
+    for (const auto& p : poses->poses) {
+      start_tags_.push_back(p.tag);
+      start_poses_[p.tag] = usarsim::WireToWorldSE2(usarsim::Pose3{p.location, p.rotation});
+    }
+  } else if (const auto* init = std::get_if<usarsim::Init>(&m)) {
+    robot.world_T_start.reset();
+    if (init->start && start_poses_.count(*init->start)) {
+      robot.world_T_start = start_poses_[*init->start];
+    } else if (init->location) {
+      const usarsim::Vec3 rot = init->rotation.value_or(usarsim::Vec3{});
+      robot.world_T_start = usarsim::WireToWorldSE2(usarsim::Pose3{*init->location, rot});
+    }
+    robot.odom.reset();
+    if (robot.scanned) robot.pending_new_track = true;
+    robot.scanned = false;
+  } else if (const auto* odo = std::get_if<usarsim::OdometryReading>(&m)) {
+    robot.odom = usarsim::WireToWorldSE2(odo->x_m, odo->y_m, odo->theta_rad);
+    if (odo->time_s) robot.last_time_s = *odo->time_s;
+  } else if (const auto* conf = std::get_if<usarsim::RangeScannerConf>(&m)) {
+    if (!conf->items.empty()) {
+      const geometry::SE2 mount = robot.laser.robot_T_laser;
+      robot.laser = usarsim::LaserOptionsFrom(conf->items.front());
+      robot.laser.robot_T_laser = mount;
+    }
+  } else if (const auto* geo = std::get_if<usarsim::SensorGeo>(&m)) {
+    if (geo->type == "RangeScanner" && !geo->items.empty()) {
+      robot.laser.robot_T_laser = usarsim::MountFromGeo(geo->items.front());
+    }
+  } else if (const auto* laser = std::get_if<usarsim::RangeScannerReading>(&m)) {
+    auto scan = usarsim::ToLaserScan(*laser, robot.laser);
+    if (!scan) return scan.error();
+    robot.last_time_s = scan->timestamp_s;
+    ScanEventIn e{robot_name, std::make_shared<const scan::LaserScan>(std::move(*scan)),
+                  robot.odom, robot.world_T_start, robot.pending_new_track};
+    robot.pending_new_track = false;
+    robot.scanned = true;
+    out->push_back(std::move(e));
+  } else if (const auto* rfid = std::get_if<usarsim::RfidReading>(&m)) {
+    const double t = rfid->time_s.value_or(robot.last_time_s);
+    for (const auto& tag : rfid->tags) {
+      out->push_back(SightingIn{robot_name, LandmarkId{LandmarkType::kRfid, tag.id},
+                                RobotPoint(tag.location), t, ""});
+    }
+  } else if (const auto* vict = std::get_if<usarsim::VictRfidReading>(&m)) {
+    const double t = vict->time_s.value_or(robot.last_time_s);
+    for (const auto& v : vict->victims) {
+      out->push_back(SightingIn{robot_name, LandmarkId{LandmarkType::kVictim, v.id},
+                                RobotPoint(v.location), t, v.name + " " + v.status});
+    }
+  }
+  return OkStatus();
+}
+
+}  // namespace manifold::station

@@ -1,0 +1,73 @@
+// One decoder for the protocol lines of a mission, live or replayed: it turns each robot's lines
+// (received and sent) into the events the SLAM consumes, so the live station and the replay of
+// its session log see exactly the same scans, odometry, start poses and landmark sightings.
+// Per robot it keeps the laser's CONF (range limits) and GEO (mount), the latest odometry and
+// where the robot was spawned (INIT by start tag, looked up in the NFO StartPoses, or by
+// location). A second INIT of a robot starts a new track. Pure: no threads, no I/O.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "common/ids.h"
+#include "common/result.h"
+#include "geometry/se2.h"
+#include "scan/laser_scan.h"
+
+namespace manifold::usarsim {
+struct LaserScanOptions;
+}
+
+namespace manifold::station {
+
+struct ScanEventIn {
+  std::string robot;  // robot name ("robot" for a CARMEN log)
+  std::shared_ptr<const scan::LaserScan> scan;
+  std::optional<geometry::SE2> odom_T_robot;   // odometry pose at the scan, when known
+  std::optional<geometry::SE2> world_T_start;  // where the robot started, when known
+  // The first scan after the robot was spawned again: the SLAM starts a new component.
+  bool new_track = false;
+};
+
+// An RFID tag or a victim seen by a robot, relative to the robot (REP-103 robot frame).
+struct SightingIn {
+  std::string robot;
+  LandmarkId landmark;
+  geometry::Point2 robot_p_landmark;
+  double timestamp_s = 0.0;
+  std::string info;  // victim name and status, empty for tags
+};
+
+using StreamEvent = std::variant<ScanEventIn, SightingIn>;
+
+class StreamDecoder {
+ public:
+  StreamDecoder();
+  ~StreamDecoder();
+  StreamDecoder(StreamDecoder&&) noexcept;
+  StreamDecoder& operator=(StreamDecoder&&) noexcept;
+
+  // Decodes one protocol line of `robot` (either direction) and appends what it yields to
+  // `out`. An undecodable line is an Error (what only) and changes nothing.
+  Status Feed(const std::string& robot, std::string_view line, std::vector<StreamEvent>* out);
+
+  // Start poses learnt elsewhere (the live station asks on one robot's connection only).
+  void SetStartPoses(const std::map<std::string, geometry::SE2>& poses) { start_poses_ = poses; }
+  // The tags of the last NFO StartPoses in the server's order.
+  const std::vector<std::string>& start_tags() const { return start_tags_; }
+  // The start poses of the last NFO StartPoses seen (world frame), by tag.
+  const std::map<std::string, geometry::SE2>& start_poses() const { return start_poses_; }
+
+ private:
+  struct Robot;
+  std::map<std::string, geometry::SE2> start_poses_;
+  std::vector<std::string> start_tags_;
+  std::map<std::string, std::unique_ptr<Robot>> robots_;
+};
+
+}  // namespace manifold::station

@@ -1,0 +1,135 @@
+// `manifold mission` and `manifold sim` as processes, as an operator runs them: SIGTERM stops
+// the robots, writes the outputs and exits 0; bad flags and files are exit 2 with a message.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Starts MANIFOLD_BINARY with args, stdout/stderr to files in dir.
+pid_t Spawn(const std::vector<std::string>& args, const fs::path& dir, const std::string& tag) {
+  const fs::path out = dir / (tag + ".out"), err = dir / (tag + ".err");
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) {
+      _exit(127);
+    }
+    std::vector<std::string> copy = args;
+    std::string binary = MANIFOLD_BINARY;
+    std::vector<char*> argv{binary.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits for the process; its exit code, or -1 when it had to be killed after `timeout`.
+int Wait(pid_t pid, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  int status = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::this_thread::sleep_for(10ms);
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  return -1;
+}
+
+class MissionCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("mission_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(MissionCli, SigtermStopsTheRobotsWritesTheOutputsAndExitsZero) {
+  const std::string world = std::string(MANIFOLD_SOURCE_DIR) + "/maps/testroom/world.yaml";
+  const pid_t sim = Spawn({"sim", "--world", world, "--port", "0", "--port-file",
+                           (dir_ / "port").string(), "--time-scale", "4"},
+                          dir_, "sim");
+  for (int i = 0; i < 500 && ReadText(dir_ / "port").empty(); ++i) std::this_thread::sleep_for(10ms);
+  const std::string port = ReadText(dir_ / "port");
+  ASSERT_FALSE(port.empty()) << ReadText(dir_ / "sim.err");
+  const fs::path out = dir_ / "out";
+  const pid_t mission =
+      Spawn({"mission", "--server", "127.0.0.1:" + port.substr(0, port.find('\n')), "--robots", "2",
+             "--duration", "1000", "--out", out.string()},
+            dir_, "mission");
+  // Let it run until the recording has a few hundred lines, then stop it like an operator.
+  for (int i = 0; i < 1000; ++i) {
+    std::ifstream log(out / "session.log");
+    std::size_t lines = 0;
+    for (std::string l; std::getline(log, l);) ++lines;
+    if (lines > 300) break;
+    std::this_thread::sleep_for(10ms);
+  }
+  ::kill(mission, SIGTERM);
+  const int code = Wait(mission, 20s);
+  ::kill(sim, SIGINT);
+  EXPECT_EQ(Wait(sim, 10s), 0);
+  EXPECT_EQ(code, 0) << ReadText(dir_ / "mission.err");
+  EXPECT_NE(ReadText(dir_ / "mission.out").find("mission ended (stop requested)"), std::string::npos)
+      << ReadText(dir_ / "mission.out");
+  for (const char* f : {"map.png", "map.yaml", "map.pgm", "graph.g2o", "summary.yaml",
+                        "landmarks.csv", "trajectories/Robot1.tum", "trajectories/Robot2.tum"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  // The recording ends with the DRIVE that stopped the robots.
+  const std::string log = ReadText(out / "session.log");
+  EXPECT_NE(log.rfind("> DRIVE {Left 0.0000} {Right 0.0000}"), std::string::npos);
+}
+
+TEST_F(MissionCli, BadServerAndMissionFileAreExitTwoWithAMessage) {
+  const pid_t bad_server = Spawn({"mission", "--server", "localhost", "--out", (dir_ / "a").string()},
+                                 dir_, "bad_server");
+  EXPECT_EQ(Wait(bad_server, 10s), 2);
+  // The log goes to stdout or stderr depending on the logger: look at both.
+  EXPECT_NE((ReadText(dir_ / "bad_server.out") + ReadText(dir_ / "bad_server.err")).find("--server"),
+            std::string::npos);
+  { std::ofstream(dir_ / "m.yaml") << "duration_s: -3\n"; }
+  const pid_t bad_file = Spawn({"mission", "--config", (dir_ / "m.yaml").string(), "--out",
+                                (dir_ / "b").string()},
+                               dir_, "bad_file");
+  EXPECT_EQ(Wait(bad_file, 10s), 2);
+  const std::string said = ReadText(dir_ / "bad_file.out") + ReadText(dir_ / "bad_file.err");
+  EXPECT_NE(said.find("duration_s"), std::string::npos) << said;
+}
+
+TEST_F(MissionCli, HelpNamesEveryOption) {
+  const pid_t help = Spawn({"mission", "--help"}, dir_, "help");
+  EXPECT_EQ(Wait(help, 10s), 0);
+  const std::string text = ReadText(dir_ / "help.out");
+  for (const char* o : {"--config", "--server", "--robots", "--out", "--duration", "SIGTERM"}) {
+    EXPECT_NE(text.find(o), std::string::npos) << o;
+  }
+}
+
+}  // namespace

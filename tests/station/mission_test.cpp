@@ -1,0 +1,290 @@
+// Live missions end to end over loopback TCP: the simulator server in this process on the
+// testroom world, the station's mission against it. Coverage, precision and trajectory error
+// are scored against the simulator's truth (station/scoring.h); the session life cycle (server
+// late, connection lost, stop request) and live/replay agreement are checked too.
+#include "station/mission.h"
+
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "io/world_file.h"
+#include "sim/server/host_impl.h"
+#include "sim/server/server.h"
+#include "station/replay.h"
+#include "station/scoring.h"
+
+namespace manifold::station {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string Testroom() { return std::string(MANIFOLD_SOURCE_DIR) + "/maps/testroom/world.yaml"; }
+
+fs::path TempDir() {
+  auto d = fs::temp_directory_path() /
+           ("manifold_mission_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A loopback port nothing listens on right now.
+std::uint16_t FreePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  EXPECT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  socklen_t len = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+// The simulator on the testroom, serving from a thread until Stop() (which writes the truth).
+class Simulator {
+ public:
+  Simulator(double time_scale, const std::string& truth_dir, std::uint16_t port = 0) {
+    sim::SimOptions sim_options;
+    auto world = io::LoadWorld(Testroom(), &sim_options);
+    EXPECT_TRUE(world.ok());
+    sim::server::ServerOptions o;
+    o.port = port;
+    o.time_scale = time_scale;
+    o.physics_step_s = sim_options.physics_step_s;
+    o.truth_out_dir = truth_dir;
+    server_ = std::make_unique<sim::server::Server>(
+        std::make_unique<sim::server::SimHost>(std::move(*world), sim_options, 3), o);
+    EXPECT_TRUE(server_->Listen().ok());
+    thread_ = std::thread([this] { result_ = server_->Run(); });
+  }
+  ~Simulator() { Stop(); }
+  void Stop() {
+    if (thread_.joinable()) {
+      server_->Stop();
+      thread_.join();
+    }
+  }
+  std::uint16_t port() const { return server_->port(); }
+  sim::server::Server& server() { return *server_; }
+
+ private:
+  std::unique_ptr<sim::server::Server> server_;
+  std::thread thread_;
+  Status result_ = OkStatus();
+};
+
+MissionOptions Options(std::uint16_t port, const fs::path& out, int robots, double duration_s) {
+  MissionOptions o;
+  o.config = io::DefaultMissionConfig();
+  o.config.port = port;
+  o.config.robot_count = robots;
+  o.config.duration_s = duration_s;
+  o.config.autosave_period_s = 10.0;
+  o.config.status_period_s = 1.0;
+  o.out_dir = out.string();
+  o.startup_timeout_s = 20.0;
+  return o;
+}
+
+// Collects status lines (the mission calls the sink from its control thread only).
+struct Lines {
+  std::mutex mu;
+  std::string text;
+  std::function<void(const std::string&)> Sink() {
+    return [this](const std::string& l) {
+      std::lock_guard lock(mu);
+      text += l + "\n";
+    };
+  }
+};
+
+TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
+  const fs::path dir = TempDir();
+  Simulator sim(10.0, (dir / "truth").string());
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 45.0);
+  Lines lines;
+  o.status = lines.Sink();
+  auto result = RunMission(o);
+  sim.Stop();
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  EXPECT_EQ(result->stop_reason, "duration");
+  ASSERT_EQ(result->robots.size(), 2u);
+  for (const auto& r : result->robots) {
+    // 45 sim s of 5 Hz scans; none may be lost between the connection and the SLAM thread.
+    EXPECT_GT(r.scans_processed, 200u) << r.name;
+    EXPECT_EQ(r.scans_dropped, 0u) << r.name;
+    EXPECT_GT(r.distance_m, 3.0) << r.name << " hardly moved";
+    EXPECT_EQ(r.tracks, 1u);
+  }
+  for (const char* f : {"map.png", "map.pgm", "map.yaml", "graph.g2o", "landmarks.csv",
+                        "summary.yaml", "session.log", "trajectories/Robot1.tum",
+                        "trajectories/Robot2.tum"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  }
+  EXPECT_NE(lines.text.find("Robot1: connected"), std::string::npos) << lines.text;
+
+  // Against the simulator's truth: the office targets, on the small world.
+  auto score = ScoreMission((dir / "out").string(), Testroom(), (dir / "truth").string());
+  ASSERT_TRUE(score.ok()) << score.error().Message();
+  std::printf("testroom, 2 robots, 45 s: coverage %.3f, precision %.3f, RMSE %.3f / %.3f m\n",
+              score->map.coverage, score->map.precision,
+              score->robots.size() > 0 ? score->robots[0].agreement.ate_rmse_m : -1.0,
+              score->robots.size() > 1 ? score->robots[1].agreement.ate_rmse_m : -1.0);
+  EXPECT_GE(score->map.coverage, 0.60);
+  EXPECT_GE(score->map.precision, 0.95);
+  ASSERT_EQ(score->robots.size(), 2u);
+  for (const auto& r : score->robots) {
+    ASSERT_TRUE(r.has_truth) << r.name;
+    EXPECT_GT(r.agreement.matched, 200u);
+    EXPECT_LE(r.agreement.ate_rmse_m, 0.10) << r.name;
+  }
+  // The testroom has RFID tags and victims everywhere: both robots saw some.
+  EXPECT_NE(ReadText(dir / "out" / "landmarks.csv").find("rfid,"), std::string::npos);
+
+  // Live/replay agreement: the session log replays to the same trajectories and map, bit for
+  // bit (no scan was dropped live, checked above).
+  ReplayOptions ro;
+  ro.config = o.config.slam;
+  auto replayed = Replay((dir / "out" / "session.log").string(), (dir / "replay").string(), ro);
+  ASSERT_TRUE(replayed.ok()) << replayed.error().Message();
+  for (const char* f : {"trajectories/Robot1.tum", "trajectories/Robot2.tum", "map.pgm",
+                        "landmarks.csv", "graph.g2o"}) {
+    EXPECT_EQ(ReadText(dir / "out" / f), ReadText(dir / "replay" / f)) << f;
+  }
+}
+
+TEST(Mission, WaitsForAServerThatStartsLateAndSaysSo) {
+  const fs::path dir = TempDir();
+  const std::uint16_t port = FreePort();
+  MissionOptions o = Options(port, dir / "out", 1, 5.0);
+  Lines lines;
+  o.status = lines.Sink();
+  Result<MissionSummary> result = Error{"not run", "test"};
+  std::thread mission([&] { result = RunMission(o); });
+  std::this_thread::sleep_for(2500ms);  // the client retries with backoff meanwhile
+  {
+    Simulator sim(10.0, "", port);
+    mission.join();
+  }
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  EXPECT_EQ(result->stop_reason, "duration");
+  EXPECT_GT(result->robots.at(0).scans_processed, 15u);
+  EXPECT_NE(lines.text.find("waiting for the server"), std::string::npos) << lines.text;
+}
+
+TEST(Mission, NoServerWithinTheStartupTimeoutIsAClearError) {
+  const fs::path dir = TempDir();
+  MissionOptions o = Options(FreePort(), dir / "out", 1, 5.0);
+  o.startup_timeout_s = 1.0;
+  auto result = RunMission(o);
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(result.error().Message().find("no start poses"), std::string::npos)
+      << result.error().Message();
+}
+
+TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
+  const fs::path dir = TempDir();
+  Simulator sim(8.0, "");
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 30.0);
+  o.reconnect_delay_s = 0.3;
+  Lines lines;
+  o.status = lines.Sink();
+  Result<MissionSummary> result = Error{"not run", "test"};
+  std::thread mission([&] { result = RunMission(o); });
+  std::this_thread::sleep_for(1500ms);  // ~12 sim s
+  EXPECT_EQ(sim.server().DisconnectRobot("Robot2"), 1u);
+  mission.join();
+  sim.Stop();
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  EXPECT_EQ(result->stop_reason, "duration");
+  const RobotSummary& r1 = result->robots.at(0);
+  const RobotSummary& r2 = result->robots.at(1);
+  EXPECT_EQ(r1.sessions, 1u);
+  EXPECT_EQ(r1.tracks, 1u);
+  EXPECT_GT(r1.scans_processed, 130u);  // 30 sim s at 5 Hz: the other robot went on
+  EXPECT_EQ(r2.sessions, 2u);
+  EXPECT_EQ(r2.tracks, 2u);  // its new track started a new component
+  EXPECT_GE(result->components, 3u);
+  EXPECT_NE(lines.text.find("Robot2: lost"), std::string::npos) << lines.text;
+  EXPECT_NE(lines.text.find("Robot2: reconnecting"), std::string::npos) << lines.text;
+}
+
+TEST(Mission, AStopRequestEndsTheMissionAndWritesTheOutputs) {
+  const fs::path dir = TempDir();
+  Simulator sim(4.0, "");
+  std::atomic<bool> stop{false};
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 1000.0);
+  o.stop = &stop;
+  Result<MissionSummary> result = Error{"not run", "test"};
+  std::thread mission([&] { result = RunMission(o); });
+  std::this_thread::sleep_for(2000ms);
+  stop = true;
+  mission.join();
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  EXPECT_EQ(result->stop_reason, "stop requested");
+  EXPECT_LT(result->sim_duration_s, 100.0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "map.png"));
+  EXPECT_NE(ReadText(dir / "out" / "summary.yaml").find("stop_reason: \"stop requested\""),
+            std::string::npos);
+}
+
+TEST(Mission, AnExistingSessionLogIsNeverOverwrittenWithoutOverwrite) {
+  const fs::path dir = TempDir();
+  fs::create_directories(dir / "out");
+  { std::ofstream(dir / "out" / "session.log") << "precious\n"; }
+  MissionOptions o = Options(FreePort(), dir / "out", 1, 5.0);
+  auto result = RunMission(o);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(ReadText(dir / "out" / "session.log"), "precious\n");
+}
+
+TEST(ResolveRobots, FillsFreeStartTagsInTheServersOrderAndRejectsUnknownOnes) {
+  io::MissionConfig c = io::DefaultMissionConfig();
+  c.robot_count = 3;
+  auto r = ResolveRobots(c, {"S1", "S2", "S3", "S4"});
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->size(), 3u);
+  EXPECT_EQ((*r)[0].name, "Robot1");
+  EXPECT_EQ((*r)[2].start_tag.value_or(""), "S3");
+
+  c.robots = {{"A", "USARBot.P2AT", std::string("S2"), std::nullopt},
+              {"B", "USARBot.P2AT", std::nullopt, std::nullopt}};
+  r = ResolveRobots(c, {"S1", "S2"});
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ((*r)[1].start_tag.value_or(""), "S1");  // S2 is taken by A
+
+  c.robots[0].start_tag = "Nowhere";
+  r = ResolveRobots(c, {"S1", "S2"});
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().Message().find("Nowhere"), std::string::npos);
+  EXPECT_NE(r.error().Message().find("robots[0].start"), std::string::npos);
+
+  c.robots.clear();
+  c.robot_count = 3;
+  EXPECT_FALSE(ResolveRobots(c, {"S1", "S2"}).ok());  // more robots than start poses
+}
+
+}  // namespace
+}  // namespace manifold::station

@@ -1,0 +1,92 @@
+// The one decoder of the live station and the replay: start poses by tag, a respawn starts a
+// new track, RFID/victim locations come out in the REP-103 robot frame, bad lines are errors.
+#include "station/stream_decoder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace manifold::station {
+namespace {
+
+std::vector<StreamEvent> Feed(StreamDecoder& d, const std::string& robot, const std::string& line) {
+  std::vector<StreamEvent> out;
+  const Status st = d.Feed(robot, line, &out);
+  EXPECT_TRUE(st.ok()) << line << ": " << (st.ok() ? "" : st.error().Message());
+  return out;
+}
+
+const std::string kScan =
+    "SEN {Time 1.5} {Type RangeScanner} {Name Scanner1} {Resolution 0.7854} {FOV 3.1416} "
+    "{Range 1.0,2.0,3.0,4.0,5.0}";
+
+TEST(StreamDecoder, AScanCarriesTheStartPoseOfItsInitTagAndTheLatestOdometry) {
+  StreamDecoder d;
+  Feed(d, "A", "NFO {StartPoses 2} {S1 1.0,2.0,0.0 0.0,0.0,0.5 S2 -3.0,4.0,0.0 0.0,0.0,0.0}");
+  ASSERT_EQ(d.start_tags(), (std::vector<std::string>{"S1", "S2"}));
+  Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Start S1}");
+  Feed(d, "A", "SEN {Time 1.4} {Type Odometry} {Name Odometry} {Pose 0.5,0.25,0.1}");
+  auto events = Feed(d, "A", kScan);
+  ASSERT_EQ(events.size(), 1u);
+  const auto& scan = std::get<ScanEventIn>(events[0]);
+  EXPECT_EQ(scan.robot, "A");
+  ASSERT_TRUE(scan.world_T_start.has_value());
+  // Wire (x fwd, y right, yaw cw) -> world: y and yaw negated.
+  EXPECT_NEAR(scan.world_T_start->x(), 1.0, 1e-9);
+  EXPECT_NEAR(scan.world_T_start->y(), -2.0, 1e-9);
+  EXPECT_NEAR(scan.world_T_start->theta(), -0.5, 1e-9);
+  ASSERT_TRUE(scan.odom_T_robot.has_value());
+  EXPECT_NEAR(scan.odom_T_robot->y(), -0.25, 1e-9);
+  EXPECT_NEAR(scan.scan->timestamp_s, 1.5, 1e-12);
+  EXPECT_EQ(scan.scan->ranges_m.size(), 5u);
+  EXPECT_FALSE(scan.new_track);
+}
+
+TEST(StreamDecoder, ASecondInitStartsANewTrackAtItsOwnPose) {
+  StreamDecoder d;
+  d.SetStartPoses({{"S1", geometry::SE2(1, 1, 0)}});
+  Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Start S1}");
+  EXPECT_FALSE(std::get<ScanEventIn>(Feed(d, "A", kScan)[0]).new_track);
+  EXPECT_FALSE(std::get<ScanEventIn>(Feed(d, "A", kScan)[0]).new_track);
+  Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Location 5.0,-6.0,0.0} {Rotation 0,0,1.0}");
+  const auto again = std::get<ScanEventIn>(Feed(d, "A", kScan)[0]);
+  EXPECT_TRUE(again.new_track);
+  ASSERT_TRUE(again.world_T_start.has_value());
+  EXPECT_NEAR(again.world_T_start->x(), 5.0, 1e-9);
+  EXPECT_NEAR(again.world_T_start->y(), 6.0, 1e-9);
+  EXPECT_NEAR(again.world_T_start->theta(), -1.0, 1e-9);
+  EXPECT_FALSE(again.odom_T_robot.has_value());  // the old odometry belonged to the old track
+  EXPECT_FALSE(std::get<ScanEventIn>(Feed(d, "A", kScan)[0]).new_track);
+}
+
+TEST(StreamDecoder, TagsAndVictimsAreSightingsInTheRobotFrame) {
+  StreamDecoder d;
+  auto tags = Feed(d, "A", "SEN {Time 2.0} {Type RFID} {Name RFID} {ID 7} {Location 1.0,0.5,0.0}");
+  ASSERT_EQ(tags.size(), 1u);
+  const auto& tag = std::get<SightingIn>(tags[0]);
+  EXPECT_EQ(tag.landmark.type, LandmarkType::kRfid);
+  EXPECT_EQ(tag.landmark.id, 7);
+  EXPECT_NEAR(tag.robot_p_landmark.x, 1.0, 1e-9);
+  EXPECT_NEAR(tag.robot_p_landmark.y, -0.5, 1e-9);  // wire y is to the right
+  EXPECT_NEAR(tag.timestamp_s, 2.0, 1e-12);
+  auto victims = Feed(d, "A",
+                      "SEN {Time 2.2} {Type VictRFID} {Name VictRFID} {ID 3} {Name Victim3} "
+                      "{Status alive} {Location 2.0,-1.0,0.0}");
+  ASSERT_EQ(victims.size(), 1u);
+  const auto& v = std::get<SightingIn>(victims[0]);
+  EXPECT_EQ(v.landmark.type, LandmarkType::kVictim);
+  EXPECT_NEAR(v.robot_p_landmark.y, 1.0, 1e-9);
+  EXPECT_EQ(v.info, "Victim3 alive");
+}
+
+TEST(StreamDecoder, AnUndecodableLineIsAnErrorAndChangesNothing) {
+  StreamDecoder d;
+  std::vector<StreamEvent> out;
+  EXPECT_FALSE(d.Feed("A", "SEN {Time 1} {Type RangeScanner} {Range 1,nan,3}", &out).ok());
+  EXPECT_FALSE(d.Feed("A", "GARBAGE {", &out).ok());
+  EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(d.start_poses().empty());
+}
+
+}  // namespace
+}  // namespace manifold::station
