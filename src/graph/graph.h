@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 
 #include "common/result.h"
 #include "graph/graph_data.h"
@@ -28,6 +29,10 @@ struct NewNode {
 
 class Graph {
  public:
+  Graph() = default;
+  // A graph starting from a copy of `data` (e.g. a snapshot to refit apart from the live one).
+  explicit Graph(GraphData data) : data_(std::move(data)) {}
+
   // Adds a node with the next index of its robot (0, 1, 2, ...). Fails for an unknown component.
   Result<NodeId> AddNode(const NewNode& node);
   // Adds a node in the component of `from` together with the link from -> new node, atomically

@@ -103,11 +103,25 @@ Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
   const YAML::Node& root = *loaded;
   SlamConfig c = DefaultSlamConfig();
   std::string prior = PriorName(c.slam.motion_prior);
+  slam::LoopClosureOptions& lc = c.loop_closure;
+  const Section loop{{{"enabled", &c.close_loops},
+                      {"min_node_gap", &lc.min_node_gap, 1, 1000000},
+                      {"max_node_distance_m", &lc.max_node_distance_m, 0.0, 100.0, true},
+                      {"max_correction_m", &lc.max_correction_m, 0.0, 100.0, true},
+                      {"search_window_m", &lc.search_window_m, 0.0, 10.0, true},
+                      {"search_window_rad", &lc.search_window_rad, 0.0, 3.2, true},
+                      {"min_overlap_ratio", &lc.min_overlap_ratio, 0.0, 1.0},
+                      {"max_pairs_per_landmark", &lc.max_pairs_per_landmark, 1, 1000},
+                      {"loss_scale", &lc.loss_scale, 0.0, 1e6}},
+                     {}};
   const std::vector<std::pair<std::string, Section>> top{{"slam", SlamSection(c.slam, prior)},
-                                                          {"map", MapSection(c)}};
+                                                          {"map", MapSection(c)},
+                                                          {"loop_closure", loop}};
   try {
     if (root.IsNull()) return c;
-    if (!root.IsMap()) return Error{"expected a mapping with 'slam' and/or 'map'", yaml_path};
+    if (!root.IsMap()) {
+      return Error{"expected a mapping with 'slam', 'map' and/or 'loop_closure'", yaml_path};
+    }
     for (const auto& kv : root) {
       const std::string key = kv.first.Scalar();
       const std::string at = yaml_path + ": " + key;

@@ -16,6 +16,9 @@
 //               range_sigma_m, max_usable_range_m, min_range_m}
 //   map: {resolution_m, max_range_m, margin_m, clear_no_echo_beams, occupied_probability,
 //         free_probability}
+//   loop_closure: {enabled, min_node_gap, max_node_distance_m, max_correction_m,
+//                  search_window_m, search_window_rad, min_overlap_ratio,
+//                  max_pairs_per_landmark, loss_scale}
 //
 // Every key is optional; absent keys keep the defaults of the structs.
 #pragma once
@@ -25,6 +28,7 @@
 
 #include "common/result.h"
 #include "grid/occupancy_grid.h"
+#include "slam/loop_closure.h"
 #include "slam/robot_slam.h"
 
 namespace manifold::io {
@@ -33,6 +37,10 @@ struct SlamConfig {
   slam::SlamOptions slam;
   grid::GridOptions map;
   double map_margin_m = 1.0;
+  // Before outputs are written, loop closing through landmarks refits a copy of the graph
+  // (slam/loop_closure.h); its matcher is slam.matcher.
+  bool close_loops = true;
+  slam::LoopClosureOptions loop_closure;
 };
 
 // "none", "constant_velocity" or "odometry"; nullopt for anything else.

@@ -63,6 +63,9 @@ MapQuality Compare(const grid::OccupancyGrid& estimate, const grid::OccupancyGri
   const double cap = wall_tolerance_m + truth.resolution_m() + estimate.resolution_m();
   const auto truth_walls = grid::DistanceField::FromOccupied(truth, cap);
   const auto estimate_walls = grid::DistanceField::FromOccupied(estimate, cap);
+  // The field stores floats: 0.1f > 0.1, so a wall exactly at the tolerance (two 5 cm cells)
+  // would fail without this slack.
+  const double within = wall_tolerance_m + 1e-6;
   for (int y = 0; y < truth.height(); ++y) {
     for (int x = 0; x < truth.width(); ++x) {
       const CellIndex c{x, y};
@@ -72,7 +75,7 @@ MapQuality Compare(const grid::OccupancyGrid& estimate, const grid::OccupancyGri
         q.covered_free_cells += estimate.StateAt(p) == CellState::kFree ? 1 : 0;
       } else if (truth.State(c) == CellState::kOccupied && BordersReached(truth, reached, c)) {
         ++q.visible_wall_cells;
-        q.visible_walls_found += estimate_walls.DistanceAt(p) <= wall_tolerance_m ? 1 : 0;
+        q.visible_walls_found += estimate_walls.DistanceAt(p) <= within ? 1 : 0;
       }
     }
   }
@@ -81,7 +84,7 @@ MapQuality Compare(const grid::OccupancyGrid& estimate, const grid::OccupancyGri
       if (estimate.State({x, y}) != CellState::kOccupied) continue;
       ++q.estimate_occupied_cells;
       const double d = truth_walls.DistanceAt(estimate.CellCenter({x, y}));
-      q.estimate_occupied_near_wall += d <= wall_tolerance_m ? 1 : 0;
+      q.estimate_occupied_near_wall += d <= within ? 1 : 0;
     }
   }
   q.coverage = Ratio(q.covered_free_cells, q.reachable_free_cells);

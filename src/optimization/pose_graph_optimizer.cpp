@@ -1,8 +1,11 @@
 #include "optimization/pose_graph_optimizer.h"
 
+#include <algorithm>
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <memory>
@@ -104,6 +107,12 @@ ceres::Solver::Summary Refine(const PoseGraph& graph, const std::vector<graph::E
     if (!problem.HasParameterBlock(block.data())) problem.AddParameterBlock(block.data(), 3);
   }
   problem.SetParameterBlockConstant(x[fixed].data());
+  for (std::size_t k = 0; k < graph.vertices.size(); ++k) {
+    const auto& also = o.also_fixed_vertex_ids;
+    if (std::find(also.begin(), also.end(), graph.vertices[k].id) != also.end()) {
+      problem.SetParameterBlockConstant(x[k].data());
+    }
+  }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = o.max_iterations;

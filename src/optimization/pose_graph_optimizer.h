@@ -43,6 +43,9 @@ struct OptimizerOptions {
   double function_tolerance = 1e-6;  // Ceres: stop when |d cost| / cost falls below
   // The vertex held fixed (gauge); none = the first vertex.
   std::optional<std::int64_t> fixed_vertex_id;
+  // More vertices held at their given poses (e.g. every robot's known start). Best with
+  // Initialization::kNone: a linear initialisation moves them before they are held.
+  std::vector<std::int64_t> also_fixed_vertex_ids;
   int num_threads = 1;
 };
 

@@ -75,7 +75,7 @@ struct RobotControl {
 // Everything a set of outputs needs, captured on the control thread.
 struct OutputJob {
   std::shared_ptr<const graph::GraphData> graph;
-  std::vector<RobotTrack> tracks;
+  std::vector<TrackEntries> tracks;
   std::string summary;
 };
 
@@ -393,23 +393,31 @@ OutputJob MissionRun::MakeJob(const std::string& stop_reason) {
   OutputJob job;
   job.graph = graph_.Snapshot();
   for (const auto& w : workers_) {
-    RobotTrack track{w->spawn().name, {}, w->id()};
-    for (const auto& [t, pose] : w->Trajectory(*job.graph)) track.poses.push_back({t, pose});
-    job.tracks.push_back(std::move(track));
+    job.tracks.push_back({w->spawn().name, w->id(), w->TrajectoryEntries()});
   }
   job.summary = SummaryYaml(stop_reason, *job.graph, FreeArea(live_map_.grid()));
   return job;
 }
 
-Status WriteOutputs(const std::string& dir, const OutputJob& job, const io::SlamConfig& slam) {
+// Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file.
+Result<slam::LoopClosureReport> WriteOutputs(const std::string& dir, const OutputJob& job,
+                                             const io::SlamConfig& slam) {
+  auto final_graph = Finalize(job.graph, job.tracks, slam);
+  if (!final_graph) return final_graph.error();
+  const slam::LoopClosureReport& loops = final_graph->loops;
   MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
-  std::vector<RobotTrack> tracks;
-  for (const auto& t : job.tracks) {
-    if (!t.poses.empty()) tracks.push_back(t);
+  if (Status st = WriteMapAndGraph(dir, *final_graph->graph, final_graph->tracks, map); !st) {
+    return st.error();
   }
-  if (Status st = WriteMapAndGraph(dir, *job.graph, tracks, map); !st) return st;
-  if (Status st = WriteTrajectories(dir, tracks, false); !st) return st;
-  return io::WriteFileAtomically(dir + "/summary.yaml", job.summary);
+  if (Status st = WriteTrajectories(dir, final_graph->tracks, false); !st) return st.error();
+  std::string summary = job.summary;
+  summary += FormatSummaryYaml({{"loop_closure_links", std::to_string(loops.links)},
+                                {"loop_closure_candidates", std::to_string(loops.candidates)},
+                                {"components_after_loop_closing",
+                                 std::to_string(final_graph->graph->components().size())},
+                                {"loop_closure_time_s", Num(loops.time_s, 3)}});
+  if (Status st = io::WriteFileAtomically(dir + "/summary.yaml", summary); !st) return st.error();
+  return loops;
 }
 
 void MissionRun::StartAutosave() {
@@ -420,7 +428,7 @@ void MissionRun::StartAutosave() {
   ++autosaves_;
   autosave_ = std::thread([this, job = std::move(job)] {
     if (job.graph->num_nodes() > 0) {
-      if (Status st = WriteOutputs(options_.out_dir, job, config_.slam); !st) {
+      if (auto st = WriteOutputs(options_.out_dir, job, config_.slam); !st) {
         spdlog::warn("autosave: {}", st.error().Message());
       }
     }
@@ -559,8 +567,11 @@ Result<MissionSummary> MissionRun::Run() {
   live_map_.Update(*graph_.Snapshot(), {});
   OutputJob job = MakeJob(stop_reason);
   const Status closed = recorder_->Close();
+  slam::LoopClosureReport loops;
   if (job.graph->num_nodes() > 0) {
-    if (Status st = WriteOutputs(options_.out_dir, job, config_.slam); !st) return st.error();
+    auto written = WriteOutputs(options_.out_dir, job, config_.slam);
+    if (!written) return written.error();
+    loops = *written;
   }
   if (!closed) return closed.error();
 
@@ -568,11 +579,14 @@ Result<MissionSummary> MissionRun::Run() {
   summary.stop_reason = stop_reason;
   summary.sim_duration_s = std::max(0.0, SimTime() - sim_start_s_);
   summary.wall_time_s = Elapsed(t0_);
-  summary.nodes = job.graph->num_nodes();
+  summary.nodes = job.graph->num_nodes();  // the live graph, before loop closing
   summary.links = job.graph->links().size();
   summary.components = job.graph->components().size();
   summary.landmarks = EstimateLandmarks(*job.graph).size();
   summary.autosaves = autosaves_;
+  summary.loop_links = loops.links;
+  summary.components_after_loop_closing =
+      loops.components_after > 0 ? loops.components_after : summary.components;
   summary.session_records = recorder_->records();
   summary.explored_area_m2 = FreeArea(live_map_.grid());
   summary.max_lag_s = max_lag_s_;

@@ -69,6 +69,28 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
   return mapping::RenderGrid(scans, options.grid, options.margin_m);
 }
 
+Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snapshot,
+                            const std::vector<TrackEntries>& tracks, const io::SlamConfig& config) {
+  FinalGraph out;
+  out.graph = snapshot;
+  if (config.close_loops && !snapshot->observations().empty()) {
+    slam::LoopClosureOptions lc = config.loop_closure;
+    lc.matcher = config.slam.matcher;
+    auto closed = slam::CloseLoops(*snapshot, lc);
+    if (!closed) return closed.error();
+    out.graph = closed->graph;
+    out.loops = closed->report;
+  }
+  for (const auto& t : tracks) {
+    RobotTrack track{t.name, {}, t.robot};
+    for (const auto& [time, pose] : slam::WorldTrajectory(t.entries, *out.graph)) {
+      track.poses.push_back({time, pose});
+    }
+    if (!track.poses.empty()) out.tracks.push_back(std::move(track));
+  }
+  return out;
+}
+
 Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
                         const std::vector<RobotTrack>& tracks, const MapOptions& options) {
   const grid::OccupancyGrid grid = RenderMap(data, options, tracks);

@@ -12,7 +12,10 @@
 #include "common/result.h"
 #include "graph/graph_data.h"
 #include "grid/occupancy_grid.h"
+#include "io/slam_config.h"
 #include "io/tum.h"
+#include "slam/loop_closure.h"
+#include "slam/robot_slam.h"
 
 namespace manifold::station {
 
@@ -36,6 +39,24 @@ struct LandmarkEstimate {
 std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data);
 // landmarks.csv text: header `type,id,x,y` (type rfid|victim, metres, world frame).
 std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks);
+
+// One robot's scan poses relative to nodes (slam::RobotSlam's trajectory), so that a refit
+// graph moves them.
+struct TrackEntries {
+  std::string name;
+  RobotId robot;
+  std::vector<slam::TrajectoryEntry> entries;
+};
+
+// The graph the outputs are written from: the snapshot, refitted by loop closing when the
+// config enables it, and every robot's track at its nodes' poses there.
+struct FinalGraph {
+  std::shared_ptr<const graph::GraphData> graph;
+  std::vector<RobotTrack> tracks;  // robots without a pose are left out
+  slam::LoopClosureReport loops;
+};
+Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snapshot,
+                            const std::vector<TrackEntries>& tracks, const io::SlamConfig& config);
 
 struct MapOptions {
   grid::GridOptions grid;

@@ -41,6 +41,9 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"fallback_matches", std::to_string(s.fallback_matches)},
                             {"reloc_searches", std::to_string(s.reloc_searches)},
                             {"landmarks", std::to_string(s.landmarks)},
+                            {"loop_closure_landmarks", std::to_string(s.loop_landmarks)},
+                            {"loop_closure_candidates", std::to_string(s.loop_candidates)},
+                            {"loop_closure_links", std::to_string(s.loop_links)},
                             {"landmark_sightings", std::to_string(s.landmark_sightings)},
                             {"lines_skipped", std::to_string(s.lines_skipped)},
                             {"data_duration_s", Num(s.data_duration_s)},
@@ -85,14 +88,11 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   const auto t_slam_end = Clock::now();
   if (!any_scan) return Error{"no laser scans to replay", log_path};
 
-  const auto snapshot = graph.Snapshot();
-  std::vector<RobotTrack> tracks;
+  std::vector<TrackEntries> entries;
   ReplaySummary s;
   for (const auto& [name, robot] : robots) {
     if (!robot->started()) continue;
-    RobotTrack track{name, {}, robot->robot()};
-    for (const auto& [t, pose] : robot->Trajectory(*snapshot)) track.poses.push_back({t, pose});
-    tracks.push_back(std::move(track));
+    entries.push_back({name, robot->robot(), robot->TrajectoryEntries()});
     const slam::SlamStats& st = robot->stats().slam;
     s.relocalizations += st.relocalizations;
     s.match_failures += st.failures;
@@ -101,6 +101,13 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     s.reloc_searches += st.reloc_searches;
     s.landmark_sightings += robot->stats().sightings;
   }
+  auto final_graph = Finalize(graph.Snapshot(), entries, options.config);
+  if (!final_graph) return final_graph.error();
+  const auto& snapshot = final_graph->graph;
+  const std::vector<RobotTrack>& tracks = final_graph->tracks;
+  s.loop_links = final_graph->loops.links;
+  s.loop_candidates = final_graph->loops.candidates;
+  s.loop_landmarks = final_graph->loops.landmarks;
   const SourceStats& in = (*source)->stats();
   s.robots = tracks.size();
   s.landmarks = EstimateLandmarks(*snapshot).size();

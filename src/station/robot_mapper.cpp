@@ -63,6 +63,13 @@ MapperStats RobotMapper::stats() const {
   return s;
 }
 
+std::vector<slam::TrajectoryEntry> RobotMapper::TrajectoryEntries() const {
+  std::vector<slam::TrajectoryEntry> out;
+  for (const auto& f : finished_) out.insert(out.end(), f->trajectory().begin(), f->trajectory().end());
+  if (slam_) out.insert(out.end(), slam_->trajectory().begin(), slam_->trajectory().end());
+  return out;
+}
+
 std::vector<std::pair<double, geometry::SE2>> RobotMapper::Trajectory(
     const graph::GraphData& data) const {
   std::vector<std::pair<double, geometry::SE2>> out;

@@ -43,6 +43,8 @@ class RobotMapper {
   MapperStats stats() const;
   // The pose entry of the last scan (nullptr before the first).
   const slam::TrajectoryEntry* last_entry() const;
+  // Every scan's pose relative to its node (all tracks, in order).
+  std::vector<slam::TrajectoryEntry> TrajectoryEntries() const;
   // Every scan's pose, world frame, at the nodes' poses in `data` (all tracks, in order).
   std::vector<std::pair<double, geometry::SE2>> Trajectory(const graph::GraphData& data) const;
 

@@ -257,6 +257,11 @@ WorkerStatus RobotWorker::status() const {
   return s;
 }
 
+std::vector<slam::TrajectoryEntry> RobotWorker::TrajectoryEntries() const {
+  std::lock_guard lock(mu_);
+  return trajectory_;
+}
+
 std::vector<std::pair<double, geometry::SE2>> RobotWorker::Trajectory(
     const graph::GraphData& data) const {
   std::vector<slam::TrajectoryEntry> entries;

@@ -98,6 +98,8 @@ class RobotWorker {
   std::vector<std::string> StartTags() const;  // in the server's order
   // Connect, Spawn, Send, StopSession, JoinEnded and status: the control thread only.
   WorkerStatus status() const;
+  // Every processed scan's pose relative to its node (all tracks), a copy.
+  std::vector<slam::TrajectoryEntry> TrajectoryEntries() const;
   // Every processed scan's pose at the nodes' poses in `data` (all tracks).
   std::vector<std::pair<double, geometry::SE2>> Trajectory(const graph::GraphData& data) const;
 

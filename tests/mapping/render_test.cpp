@@ -168,5 +168,20 @@ TEST(MapQuality, OnlyFreeSpaceReachableFromTheStartsCounts) {
   EXPECT_EQ(Compare(estimate, truth, in_wall, 0.10).reachable_free_cells, 0u);
 }
 
+TEST(MapQuality, AWallExactlyAtTheToleranceCountsAsWithinIt) {
+  // One true wall column at x = 1.025 m; estimated walls 2, 3 and 4 cells (0.10, 0.15, 0.20 m)
+  // to its right, 5 cm cells: only the first lies within 0.10 m.
+  grid::GridOptions o;
+  grid::OccupancyGrid truth(o, {0.0, 0.0}, 60, 10);
+  grid::OccupancyGrid estimate(o, {0.0, 0.0}, 60, 10);
+  for (int y = 0; y < 10; ++y) {
+    for (int x = 0; x < 60; ++x) truth.SetLogOdds({x, y}, x == 20 ? o.clamp_max : o.clamp_min);
+    for (int x : {22, 23, 24}) estimate.SetLogOdds({x, y}, o.clamp_max);
+  }
+  const MapQuality q = Compare(estimate, truth, {}, 0.10);
+  EXPECT_EQ(q.estimate_occupied_cells, 30u);
+  EXPECT_EQ(q.estimate_occupied_near_wall, 10u);
+}
+
 }  // namespace
 }  // namespace manifold::mapping

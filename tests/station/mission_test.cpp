@@ -24,6 +24,10 @@
 #include "station/replay.h"
 #include "station/scoring.h"
 
+// ThreadSanitizer: GDAL (under OpenCV's imread, used by io::LoadWorld) takes its locks in an
+// order TSan reports as a potential deadlock; not manifold's code (as in usarsim_client tests).
+extern "C" const char* __tsan_default_suppressions() { return "deadlock:libgdal.so\n"; }
+
 namespace manifold::station {
 namespace {
 

@@ -1,0 +1,151 @@
+#include "slam/loop_closure.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <unordered_map>
+#include <vector>
+
+#include "graph/graph.h"
+#include "graph/pose_graph.h"
+#include "matching/correlative_matcher.h"
+#include "matching/prepared_scan.h"
+#include "optimization/pose_graph_optimizer.h"
+
+namespace manifold::slam {
+
+namespace {
+
+using geometry::SE2;
+
+struct Sighting {
+  NodeId node;
+  geometry::Point2 node_p;
+};
+
+// Observations eligible for pairing: per landmark, ordered by node id, a robot's sightings
+// thinned to one per min_node_gap nodes.
+std::map<LandmarkId, std::vector<Sighting>> EligibleSightings(const graph::GraphData& data,
+                                                            int min_gap) {
+  std::map<LandmarkId, std::vector<Sighting>> all;
+  data.observations().ForEach([&](const graph::LandmarkObservation& o) {
+    if (data.FindNode(o.node) != nullptr) all[o.landmark].push_back({o.node, o.node_p_landmark});
+  });
+  std::map<LandmarkId, std::vector<Sighting>> out;
+  for (auto& [id, list] : all) {
+    std::stable_sort(list.begin(), list.end(),
+                     [](const Sighting& a, const Sighting& b) { return a.node < b.node; });
+    std::vector<Sighting> kept;
+    for (const Sighting& s : list) {
+      const bool near_kept = std::any_of(kept.begin(), kept.end(), [&](const Sighting& k) {
+        return k.node.robot == s.node.robot &&
+               std::abs(static_cast<long>(k.node.index) - static_cast<long>(s.node.index)) < min_gap;
+      });
+      if (!near_kept) kept.push_back(s);
+    }
+    if (kept.size() >= 2) out[id] = std::move(kept);
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
+                                     const LoopClosureOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LoopClosureResult result;
+  LoopClosureReport& report = result.report;
+  report.components_before = data.components().size();
+  graph::Graph work(data);
+
+  matching::CorrelativeMatcherOptions search;
+  search.refine = options.matcher;
+  search.linear_window_m = options.search_window_m;
+  search.angular_window_rad = options.search_window_rad;
+  const matching::CorrelativeMatcher matcher(search);
+  std::unordered_map<NodeId, matching::PreparedScan> prepared;
+  auto prepare = [&](const graph::Node& n) -> const matching::PreparedScan& {
+    auto it = prepared.find(n.id);
+    if (it == prepared.end()) {
+      it = prepared.emplace(n.id, matching::Prepare(*n.scan, options.matcher.model)).first;
+    }
+    return it->second;
+  };
+
+  for (const auto& [landmark, sightings] : EligibleSightings(data, options.min_node_gap)) {
+    ++report.landmarks;
+    const Sighting& first = sightings.front();
+    const graph::Node* a = data.FindNode(first.node);
+    int pairs = 0;
+    for (std::size_t k = 1; k < sightings.size() && pairs < options.max_pairs_per_landmark; ++k) {
+      const graph::Node* b = data.FindNode(sightings[k].node);
+      if (!a->scan || !b->scan) continue;
+      // Where b would be if it agreed with a about the landmark.
+      const geometry::Point2 from_a = a->world_T_node * first.node_p;
+      const geometry::Point2 from_b = b->world_T_node * sightings[k].node_p;
+      const geometry::Point2 shift = from_a - from_b;
+      if (shift.Norm() > options.max_correction_m) continue;
+      const SE2 world_T_b(b->world_T_node.x() + shift.x, b->world_T_node.y() + shift.y,
+                          b->world_T_node.theta());
+      if ((world_T_b.translation() - a->world_T_node.translation()).Norm() >
+          options.max_node_distance_m) {
+        continue;
+      }
+      ++pairs;
+      ++report.candidates;
+      const SE2 guess = a->world_T_node.Inverse() * world_T_b;
+      const matching::MatchResult m = matcher.Match(prepare(*a), prepare(*b), guess);
+      if (!m.ok() || m.degenerate() || m.quality.overlap_ratio < options.min_overlap_ratio) {
+        continue;
+      }
+      graph::Link link{a->id, b->id, m.reference_T_current, m.covariance,
+                       graph::LinkKind::kLoopClosure};
+      if (work.AddLink(link)) ++report.links;
+    }
+  }
+
+  // Refit every component that got a loop link.
+  auto linked = work.Snapshot();
+  std::unordered_map<NodeId, SE2> poses;
+  for (const graph::Component& c : linked->components()) {
+    bool has_loop = false;
+    for (const graph::Link* l : linked->LinksOf(c.id)) {
+      has_loop = has_loop || l->kind == graph::LinkKind::kLoopClosure;
+    }
+    if (!has_loop) continue;
+    auto pg = graph::ToPoseGraph(*linked, c.id);
+    if (!pg) return pg.error();
+    optimization::OptimizerOptions oo;
+    if (options.loss_scale > 0.0) {
+      oo.loss = optimization::RobustLoss::kCauchy;
+      oo.loss_scale = options.loss_scale;
+    }
+    // Every robot's first node is where the server spawned it, known exactly: all are held,
+    // and the refit starts from the current poses (drift is small, no initialisation needed).
+    oo.initialization = optimization::Initialization::kNone;
+    for (std::size_t k = 0; k < pg->node_ids.size(); ++k) {
+      if (pg->node_ids[k].index == 0) {
+        if (!oo.fixed_vertex_id) {
+          oo.fixed_vertex_id = pg->graph.vertices[k].id;
+        } else {
+          oo.also_fixed_vertex_ids.push_back(pg->graph.vertices[k].id);
+        }
+      }
+    }
+    auto solved = optimization::OptimizePoseGraph(pg->graph, oo);
+    if (!solved) return solved.error();
+    report.chi2_before += solved->summary.chi2_initial;
+    report.chi2_after += solved->summary.chi2_final;
+    if (!solved->summary.usable) continue;
+    for (const auto& [id, pose] : graph::ToNodePoses(*pg, solved->poses)) poses[id] = pose;
+  }
+  if (!poses.empty()) {
+    if (Status st = work.SetPoses(poses); !st) return st.error();
+  }
+  result.graph = work.Snapshot();
+  report.components_after = result.graph->components().size();
+  report.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace manifold::slam

@@ -1,0 +1,114 @@
+// Loop closing through landmarks: two robots' tracks that drifted apart see the same RFID tag;
+// the tag's guess plus scan matching links them and the refit puts the drifted node back.
+#include "slam/loop_closure.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "graph/graph.h"
+#include "synthetic_world.h"
+
+namespace manifold::slam {
+namespace {
+
+using geometry::SE2;
+namespace synth = matching::testing;
+
+std::shared_ptr<const scan::LaserScan> ScanAt(const synth::World& w, const SE2& pose, int seed) {
+  return std::make_shared<const scan::LaserScan>(synth::Cast(w, pose, synth::LaserSpec{}, seed));
+}
+
+// Robot 0 walks along x from its known start; robot 1 starts at a known pose too, walks the
+// same stretch, but its estimate drifted by (0.4, -0.25) m by the time it sees the tag.
+struct Scene {
+  graph::Graph graph;
+  SE2 truth_b;      // robot 1's last node, true pose
+  NodeId a, b;      // the nodes that see the tag
+};
+
+std::unique_ptr<Scene> MakeScene(const synth::World& world) {
+  auto s = std::make_unique<Scene>();
+  const Eigen::Matrix3d cov = Eigen::Vector3d(1e-4, 1e-4, 1e-5).asDiagonal();
+  // Robot 0: nodes at x = 0, 0.5, ..., 2.0 (estimates exact).
+  NodeId prev = *s->graph.AddNode({RobotId{0}, 0.0, SE2(0, 0, 0), ScanAt(world, SE2(0, 0, 0), 1),
+                                   std::nullopt});
+  for (int i = 1; i <= 4; ++i) {
+    const SE2 pose(0.5 * i, 0, 0);
+    prev = *s->graph.AddLinkedNode({RobotId{0}, 1.0 * i, pose, ScanAt(world, pose, 1 + i), {}},
+                                   prev, SE2(0.5, 0, 0), cov);
+  }
+  s->a = prev;  // at x = 2.0
+  // Robot 1: starts at (0, 0.5), true path to (2.0, 0.5); its last estimate is off.
+  NodeId p1 = *s->graph.AddNode({RobotId{1}, 0.0, SE2(0, 0.5, 0), ScanAt(world, SE2(0, 0.5, 0), 20),
+                                 std::nullopt});
+  for (int i = 1; i <= 4; ++i) {
+    const SE2 truth(0.5 * i, 0.5, 0);
+    const double drift = i / 4.0;
+    const SE2 estimate(truth.x() + 0.4 * drift, truth.y() - 0.25 * drift, 0.0);
+    p1 = *s->graph.AddLinkedNode({RobotId{1}, 1.0 * i, estimate, ScanAt(world, truth, 20 + i), {}},
+                                 p1, SE2(0.5 + 0.1, -0.0625, 0), cov);
+    s->truth_b = truth;
+  }
+  s->b = p1;
+  // The tag at (2.5, 0.5): seen from a (robot frame) and from b (true relative position).
+  const geometry::Point2 tag{2.5, 0.5};
+  EXPECT_TRUE(s->graph.AddObservation({LandmarkId{LandmarkType::kRfid, 7}, s->a,
+                                       SE2(2.0, 0, 0).Inverse() * tag, std::nullopt, 4.0, ""}).ok());
+  EXPECT_TRUE(s->graph.AddObservation({LandmarkId{LandmarkType::kRfid, 7}, s->b,
+                                       s->truth_b.Inverse() * tag, std::nullopt, 4.0, ""}).ok());
+  return s;
+}
+
+TEST(LoopClosure, ATagSeenByTwoRobotsLinksAndRefitsTheDriftedTrack) {
+  const synth::World world = synth::RoomWithBoxes();
+  auto scene = MakeScene(world);
+  const auto before = scene->graph.Snapshot();
+  ASSERT_EQ(before->components().size(), 2u);
+  const double error_before =
+      (before->FindNode(scene->b)->world_T_node.translation() - scene->truth_b.translation()).Norm();
+  EXPECT_GT(error_before, 0.4);
+
+  auto closed = CloseLoops(*before);
+  ASSERT_TRUE(closed.ok()) << closed.error().Message();
+  EXPECT_EQ(closed->report.landmarks, 1u);
+  EXPECT_EQ(closed->report.links, 1u);
+  EXPECT_EQ(closed->graph->components().size(), 1u);  // the two robots' maps merged
+  // The refit weighs the loop link against robot 1's four (biased) links by their covariances:
+  // it must move the drifted node most of the way back, not necessarily all of it.
+  const SE2 refit = closed->graph->FindNode(scene->b)->world_T_node;
+  const double error_after = (refit.translation() - scene->truth_b.translation()).Norm();
+  EXPECT_LT(error_after, 0.6 * error_before);
+  EXPECT_GT(closed->report.chi2_before, closed->report.chi2_after);
+  // Both robots' first nodes are known starts: they stay put.
+  EXPECT_NEAR(closed->graph->FindNode(NodeId{RobotId{1}, 0})->world_T_node.y(), 0.5, 1e-9);
+  EXPECT_NEAR(closed->graph->FindNode(NodeId{RobotId{0}, 0})->world_T_node.x(), 0.0, 1e-9);
+  // The live graph is untouched.
+  EXPECT_EQ(scene->graph.Snapshot()->links().size(), before->links().size());
+}
+
+TEST(LoopClosure, NeighboursOnOneTrackAndImplausibleCorrectionsAreNotLinked) {
+  const synth::World world = synth::RoomWithBoxes();
+  graph::Graph g;
+  const Eigen::Matrix3d cov = Eigen::Matrix3d::Identity() * 1e-4;
+  NodeId n0 = *g.AddNode({RobotId{0}, 0.0, SE2(), ScanAt(world, SE2(), 1), std::nullopt});
+  NodeId n1 = *g.AddLinkedNode({RobotId{0}, 1.0, SE2(0.5, 0, 0), ScanAt(world, SE2(0.5, 0, 0), 2), {}},
+                               n0, SE2(0.5, 0, 0), cov);
+  for (NodeId n : {n0, n1}) {
+    ASSERT_TRUE(g.AddObservation({LandmarkId{LandmarkType::kRfid, 1}, n, {1, 0}, std::nullopt, 0, ""}).ok());
+  }
+  auto closed = CloseLoops(*g.Snapshot());
+  ASSERT_TRUE(closed.ok());
+  EXPECT_EQ(closed->report.landmarks, 0u);  // one track, 1 node apart: not a loop
+  EXPECT_EQ(closed->report.links, 0u);
+
+  // Two robots whose sightings disagree by 5 m: the landmark is not believed.
+  NodeId m0 = *g.AddNode({RobotId{1}, 0.0, SE2(0, 1, 0), ScanAt(world, SE2(0, 1, 0), 3), std::nullopt});
+  ASSERT_TRUE(g.AddObservation({LandmarkId{LandmarkType::kRfid, 1}, m0, {6, 0}, std::nullopt, 0, ""}).ok());
+  closed = CloseLoops(*g.Snapshot());
+  ASSERT_TRUE(closed.ok());
+  EXPECT_EQ(closed->report.links, 0u);
+}
+
+}  // namespace
+}  // namespace manifold::slam
