@@ -1,7 +1,5 @@
 #include "optimization/pose_graph_optimizer.h"
 
-#include <algorithm>
-
 #include <ceres/ceres.h>
 
 #include <Eigen/Cholesky>
