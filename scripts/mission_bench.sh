@@ -29,7 +29,8 @@ run() {
   /usr/bin/time -f "%U %S %e" -o "$d/mission.time" "$bin" mission \
     --server "127.0.0.1:$(cat "$d/port")" --robots "$robots" --duration "$duration" \
     --out "$d/out" >"$d/mission.log" 2>&1
-  kill -INT "$sim"; wait "$sim" || true
+  pkill -INT -P "$sim" || true  # GNU time ignores SIGINT: stop the simulator under it
+  wait "$sim" || true
 }
 
 cpu() { awk '{printf "%.0f%%", 100 * ($1 + $2) / $3}' "$1"; }  # share of one core

@@ -1,7 +1,9 @@
 #include "graph/pose_graph.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cassert>
+#include <tuple>
 
 namespace manifold::graph {
 
@@ -77,6 +79,12 @@ Result<ComponentPoseGraph> ToPoseGraph(const GraphData& data,
     out.graph.edges.push_back(
         {i->second, j->second, link.from_T_to, llt.solve(Eigen::Matrix3d::Identity())});
   }
+  // Links arrive in the order the robots' threads added them, which differs between a live
+  // mission and its replay; a canonical edge order makes files and refits identical.
+  std::stable_sort(out.graph.edges.begin(), out.graph.edges.end(),
+                   [](const PoseGraph::Edge& a, const PoseGraph::Edge& b) {
+                     return std::tie(a.from, a.to) < std::tie(b.from, b.to);
+                   });
   return out;
 }
 

@@ -111,6 +111,7 @@ Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
                       {"search_window_m", &lc.search_window_m, 0.0, 10.0, true},
                       {"search_window_rad", &lc.search_window_rad, 0.0, 3.2, true},
                       {"min_overlap_ratio", &lc.min_overlap_ratio, 0.0, 1.0},
+                      {"max_match_from_guess_m", &lc.max_match_from_guess_m, 0.0, 100.0, true},
                       {"max_pairs_per_landmark", &lc.max_pairs_per_landmark, 1, 1000},
                       {"loss_scale", &lc.loss_scale, 0.0, 1e6}},
                      {}};

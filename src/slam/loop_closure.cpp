@@ -74,28 +74,40 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
 
   for (const auto& [landmark, sightings] : EligibleSightings(data, options.min_node_gap)) {
     ++report.landmarks;
-    const Sighting& first = sightings.front();
-    const graph::Node* a = data.FindNode(first.node);
     int pairs = 0;
+    // Each later sighting is paired with the earlier one whose node, after the landmark's
+    // correction, lies nearest: the two scans then overlap most.
     for (std::size_t k = 1; k < sightings.size() && pairs < options.max_pairs_per_landmark; ++k) {
       const graph::Node* b = data.FindNode(sightings[k].node);
-      if (!a->scan || !b->scan) continue;
-      // Where b would be if it agreed with a about the landmark.
-      const geometry::Point2 from_a = a->world_T_node * first.node_p;
       const geometry::Point2 from_b = b->world_T_node * sightings[k].node_p;
-      const geometry::Point2 shift = from_a - from_b;
-      if (shift.Norm() > options.max_correction_m) continue;
-      const SE2 world_T_b(b->world_T_node.x() + shift.x, b->world_T_node.y() + shift.y,
-                          b->world_T_node.theta());
-      if ((world_T_b.translation() - a->world_T_node.translation()).Norm() >
-          options.max_node_distance_m) {
-        continue;
+      const graph::Node* a = nullptr;
+      SE2 world_T_b;
+      double best = options.max_node_distance_m;
+      for (std::size_t j = 0; j < k; ++j) {
+        const graph::Node* cand = data.FindNode(sightings[j].node);
+        const bool same_track = cand->id.robot == b->id.robot &&
+                                b->id.index < cand->id.index + options.min_node_gap;
+        if (same_track || !cand->scan || !b->scan) continue;
+        // Where b would be if it agreed with cand about the landmark.
+        const geometry::Point2 shift = cand->world_T_node * sightings[j].node_p - from_b;
+        if (shift.Norm() > options.max_correction_m) continue;
+        const SE2 moved(b->world_T_node.x() + shift.x, b->world_T_node.y() + shift.y,
+                        b->world_T_node.theta());
+        const double d = (moved.translation() - cand->world_T_node.translation()).Norm();
+        if (d <= best) {
+          best = d;
+          a = cand;
+          world_T_b = moved;
+        }
       }
+      if (a == nullptr) continue;
       ++pairs;
       ++report.candidates;
       const SE2 guess = a->world_T_node.Inverse() * world_T_b;
       const matching::MatchResult m = matcher.Match(prepare(*a), prepare(*b), guess);
-      if (!m.ok() || m.degenerate() || m.quality.overlap_ratio < options.min_overlap_ratio) {
+      if (!m.ok() || m.degenerate() || m.quality.overlap_ratio < options.min_overlap_ratio ||
+          (m.reference_T_current.translation() - guess.translation()).Norm() >
+              options.max_match_from_guess_m) {
         continue;
       }
       graph::Link link{a->id, b->id, m.reference_T_current, m.covariance,

@@ -27,6 +27,9 @@ struct LoopClosureOptions {
   double search_window_m = 0.6;     // correlative search around the landmark's guess
   double search_window_rad = 0.12;
   double min_overlap_ratio = 0.55;
+  // The match must land this close to the landmark's guess: a correlative search near the edge
+  // of its window is more likely an alias (a parallel wall, the next doorway) than the truth.
+  double max_match_from_guess_m = 0.35;
   int max_pairs_per_landmark = 6;
   matching::WeightedScanMatcherOptions matcher;
   // Cauchy loss scale in whitened residual units; 0 = no robust loss. Off by default: WSM's

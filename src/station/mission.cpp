@@ -106,6 +106,7 @@ class MissionRun {
   void StartAutosave();
   void JoinAutosave();
   double SimTime() const;
+  double SlamTime() const;
 
   MissionOptions options_;
   io::MissionConfig config_;
@@ -127,7 +128,16 @@ class MissionRun {
   std::atomic<bool> autosave_busy_{false};
   std::size_t autosaves_ = 0;
   double max_lag_s_ = 0.0;
+  // Where the control thread's time goes (wall seconds).
+  double live_map_s_ = 0.0, planner_s_ = 0.0, final_outputs_s_ = 0.0;
+  std::atomic<double> autosave_s_{0.0};
 };
+
+double MissionRun::SlamTime() const {
+  double t = 0.0;
+  for (const auto& s : statuses_) t += s.slam_time_s;
+  return t;
+}
 
 double MissionRun::SimTime() const {
   double t = -1.0;
@@ -254,7 +264,9 @@ void MissionRun::ControlStep(bool plan) {
       robots_now.push_back({workers_[i]->id(), statuses_[i].world_T_robot->translation()});
     }
   }
+  auto t_map = Clock::now();
   live_map_.Update(*snapshot, robots_now);
+  live_map_s_ += Elapsed(t_map);
   const std::size_t n = workers_.size();
   std::vector<geometry::SE2> poses(n);
   std::vector<const scan::LaserScan*> scans(n, nullptr);
@@ -272,7 +284,9 @@ void MissionRun::ControlStep(bool plan) {
     if (live) scans[i] = s.last_scan.get();
   }
   const double sim_t = SimTime();
+  const auto t_plan = Clock::now();
   const auto commands = planner_->Update(live_map_.grid(), poses, scans, sim_t);
+  planner_s_ += Elapsed(t_plan);
   for (std::size_t i = 0; i < n; ++i) {
     if (scans[i] == nullptr) continue;  // not connected or no scan yet: no command
     control_[i].state = commands[i].state;
@@ -302,7 +316,8 @@ void DebugExploration(const grid::OccupancyGrid& map, const exploration::Explore
                        " at " + Num(fr.centroid_world.x, 1) + "," + Num(fr.centroid_world.y, 1) +
                        (fr.goal_cell ? "" : " NO GOAL CELL") + " cost";
     for (const auto& m : maps) {
-      line += " " + (m && fr.goal_cell ? Num(m->Cost(*fr.goal_cell), 1) : std::string("-"));
+      line += ' ';
+      line += m && fr.goal_cell ? Num(m->Cost(*fr.goal_cell), 1) : std::string("-");
     }
     say(line);
   }
@@ -369,6 +384,10 @@ std::string MissionRun::SummaryYaml(const std::string& stop_reason, const graph:
       {"landmarks", std::to_string(EstimateLandmarks(data).size())},
       {"explored_area_m2", Num(explored_m2, 1)},
       {"max_lag_s", Num(max_lag_s_, 3)},
+      {"time_slam_threads_s", Num(SlamTime(), 3)},
+      {"time_live_map_s", Num(live_map_s_, 3)},
+      {"time_planner_s", Num(planner_s_, 3)},
+      {"time_autosaves_s", Num(autosave_s_.load(), 3)},
       {"session_records", std::to_string(recorder_->records())}};
   std::string out = FormatSummaryYaml(f);
   out += "per_robot:\n";
@@ -384,6 +403,7 @@ std::string MissionRun::SummaryYaml(const std::string& stop_reason, const graph:
            ", tags_released: " + std::to_string(s.tags_released) +
            ", malformed_lines: " + std::to_string(s.malformed_lines) +
            ", max_lag_s: " + Num(s.max_lag_s, 3) + ", late_scans: " + std::to_string(s.late_scans) +
+           ", slam_time_s: " + Num(s.slam_time_s, 3) +
            "}\n";
   }
   return out;
@@ -427,11 +447,13 @@ void MissionRun::StartAutosave() {
   autosave_busy_ = true;
   ++autosaves_;
   autosave_ = std::thread([this, job = std::move(job)] {
+    const auto t = Clock::now();
     if (job.graph->num_nodes() > 0) {
       if (auto st = WriteOutputs(options_.out_dir, job, config_.slam); !st) {
         spdlog::warn("autosave: {}", st.error().Message());
       }
     }
+    autosave_s_ = autosave_s_ + Elapsed(t);
     autosave_busy_ = false;
   });
 }

@@ -176,6 +176,7 @@ void RobotWorker::SlamLoop() {
     lock.unlock();
 
     const bool is_scan = std::holds_alternative<ScanEventIn>(q.event);
+    const auto work_start = std::chrono::steady_clock::now();
     if (is_scan) {
       mapper_.OnScan(std::get<ScanEventIn>(q.event));
     } else {
@@ -184,9 +185,12 @@ void RobotWorker::SlamLoop() {
     MapperStats stats = mapper_.stats();
     const slam::TrajectoryEntry* entry = is_scan ? mapper_.last_entry() : nullptr;
     const double lag = recorder_ != nullptr ? recorder_->Now() - q.receive_s : 0.0;
+    const double work_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - work_start).count();
 
     lock.lock();
     status_.mapper = stats;
+    status_.slam_time_s += work_s;
     if (is_scan) {
       ++status_.scans_processed;
       status_.last_lag_s = lag;

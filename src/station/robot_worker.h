@@ -62,6 +62,7 @@ struct WorkerStatus {
   std::size_t tags_released = 0, releases_failed = 0;
   MapperStats mapper;
   double last_lag_s = 0.0, max_lag_s = 0.0;  // receipt -> processed, wall seconds
+  double slam_time_s = 0.0;  // wall time the SLAM thread spent processing (not waiting)
   std::size_t late_scans = 0;
   double last_scan_receive_s = -1.0;  // mission clock
   double sim_time_s = -1.0;           // latest sensor time
