@@ -501,7 +501,18 @@ def make_large(rng):
         b.rubble(x, y, 0.7, 6, (x - 0.95, x + 0.95, True))
     corridors = [(1, 14.3, 80, 16.2), (1, 43.8, 80, 45.7), (14.3, 1, 16.2, 60),
                  (40.3, 1, 42.2, 60), (64.3, 1, 66.2, 60)]
-    starts = [(2.0 + 1.0 * (i % 4), 14.7 + 1.1 * (i // 4), 0.0) for i in range(8)]
+    # 32 start poses for the scale runs: two rows along the south corridor from its west end,
+    # skipping spots the debris leaves too little room at.
+    def roomy(x, y, clearance=ROBOT_RADIUS + 0.3):
+        return all(m.free_at(x + r * math.cos(a * math.pi / 8), y + r * math.sin(a * math.pi / 8))
+                   for a in range(16) for r in (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, clearance))
+    starts = []
+    x = 2.0
+    while len(starts) < 32:
+        for y in (14.78, 15.72):
+            if roomy(x, y) and len(starts) < 32:
+                starts.append((round(x, 2), y, 0.0))
+        x += 1.0
     tags, victims = populate(m, rng, starts, rooms_regions, corridors, 30, 16)
     return m, starts, tags, victims
 

@@ -2,7 +2,7 @@
 # Live-mission benchmark (the station issue's figures), simulator included, on this machine:
 #   scripts/mission_bench.sh office   4 robots on the office world for 300 simulated s at
 #                                     time-scale 5: coverage, precision, per-robot RMSE
-#   scripts/mission_bench.sh scale    the large world at time-scale 1 and 2 with growing teams:
+#   scripts/mission_bench.sh scale    the large world at time-scale 1 and 2 with 8-32 robots:
 #                                     max SLAM lag, late and dropped scans, CPU of each process;
 #                                     the largest team that keeps every SLAM thread under 1 s
 # Every run is a `manifold sim` and a `manifold mission` on 127.0.0.1 (ephemeral port), scored
@@ -28,7 +28,7 @@ run() {
   [ -s "$d/port" ] || { echo "mission_bench: the simulator did not start ($d/sim.log)" >&2; exit 1; }
   /usr/bin/time -f "%U %S %e" -o "$d/mission.time" "$bin" mission \
     --server "127.0.0.1:$(cat "$d/port")" --robots "$robots" --duration "$duration" \
-    --out "$d/out" >"$d/mission.log" 2>&1
+    --out "$d/out" >"$d/mission.log" 2>&1 || echo "mission_bench: $name failed ($d/mission.log)" >&2
   pkill -INT -P "$sim" || true  # GNU time ignores SIGINT: stop the simulator under it
   wait "$sim" || true
 }
@@ -49,9 +49,10 @@ case "$what" in
     printf '%-6s %-6s %-9s %-10s %-10s %-8s %-12s %-10s\n' scale robots max_lag_s late_scans \
       dropped scans station_cpu sim_cpu
     for ts in 1 2; do
-      for robots in 8 12 16; do
+      for robots in 8 16 24 32; do
         run "scale-$ts-$robots" "$world" "$robots" "$scale_s" "$ts"
         s="$out/scale-$ts-$robots/out/summary.yaml"
+        [ -f "$s" ] || { echo "$ts $robots: no summary (see $out/scale-$ts-$robots/mission.log)"; continue; }
         lag=$(awk '/^max_lag_s:/ {print $2}' "$s")
         late=$(grep -o 'late_scans: [0-9]*' "$s" | awk '{n += $2} END {print n + 0}')
         dropped=$(grep -o 'scans_dropped: [0-9]*' "$s" | awk '{n += $2} END {print n + 0}')

@@ -8,14 +8,38 @@ occupied_thresh: 0.65
 free_thresh: 0.196
 mode: trinary
 start_poses:
-  - {tag: Start1, x: 2.00, y: 14.70, yaw: 0.0000}
-  - {tag: Start2, x: 3.00, y: 14.70, yaw: 0.0000}
-  - {tag: Start3, x: 4.00, y: 14.70, yaw: 0.0000}
-  - {tag: Start4, x: 5.00, y: 14.70, yaw: 0.0000}
-  - {tag: Start5, x: 2.00, y: 15.80, yaw: 0.0000}
-  - {tag: Start6, x: 3.00, y: 15.80, yaw: 0.0000}
-  - {tag: Start7, x: 4.00, y: 15.80, yaw: 0.0000}
-  - {tag: Start8, x: 5.00, y: 15.80, yaw: 0.0000}
+  - {tag: Start1, x: 2.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start2, x: 2.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start3, x: 3.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start4, x: 3.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start5, x: 4.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start6, x: 4.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start7, x: 5.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start8, x: 5.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start9, x: 6.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start10, x: 6.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start11, x: 7.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start12, x: 7.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start13, x: 8.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start14, x: 8.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start15, x: 9.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start16, x: 10.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start17, x: 10.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start18, x: 11.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start19, x: 11.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start20, x: 12.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start21, x: 12.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start22, x: 13.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start23, x: 13.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start24, x: 14.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start25, x: 14.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start26, x: 15.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start27, x: 15.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start28, x: 16.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start29, x: 16.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start30, x: 17.00, y: 14.78, yaw: 0.0000}
+  - {tag: Start31, x: 17.00, y: 15.72, yaw: 0.0000}
+  - {tag: Start32, x: 18.00, y: 14.78, yaw: 0.0000}
 rfid_tags:
   - {id: 1, x: 15.50, y: 44.60}
   - {id: 2, x: 41.87, y: 54.37}
