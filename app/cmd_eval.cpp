@@ -18,7 +18,6 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -28,12 +27,11 @@
 
 #include "command.h"
 #include "io/carmen_log.h"
-#include "io/map_server.h"
-#include "io/world_file.h"
 #include "mapping/map_quality.h"
 #include "io/relations.h"
 #include "io/tum.h"
 #include "slam/evaluation.h"
+#include "station/scoring.h"
 
 namespace manifold::app {
 namespace {
@@ -177,24 +175,12 @@ struct MapArgs {
 
 int RunMap() {
   const MapArgs& a = map_args;
-  auto world = io::LoadWorld(a.world);
-  if (!world.ok()) {
-    spdlog::error("cannot read world: {}", world.error().Message());
+  const auto quality = station::ScoreMap(a.map, a.world, a.wall_tolerance_m);
+  if (!quality.ok()) {
+    spdlog::error("{}", quality.error().Message());
     return kExitBadInput;
   }
-  auto truth = io::ReadMapServer(a.world);
-  if (!truth.ok()) {
-    spdlog::error("cannot read world map: {}", truth.error().Message());
-    return kExitBadInput;
-  }
-  auto estimate = io::ReadMapServer(a.map);
-  if (!estimate.ok()) {
-    spdlog::error("cannot read map: {}", estimate.error().Message());
-    return kExitBadInput;
-  }
-  std::vector<geometry::Point2> starts;
-  for (const auto& s : world->start_poses) starts.push_back(s.pose.translation());
-  const auto q = mapping::Compare(estimate->grid, truth->grid, starts, a.wall_tolerance_m);
+  const mapping::MapQuality& q = *quality;
   std::printf("map   %s\nworld %s\n", a.map.c_str(), a.world.c_str());
   std::printf("coverage    %.4f  (%zu of %zu reachable free cells known free)\n", q.coverage,
               q.covered_free_cells, q.reachable_free_cells);
@@ -212,26 +198,6 @@ struct TrajectoryArgs {
   bool align = false;
 } trajectory_args;
 
-// The TUM files to score: `path` itself, or the *.tum of a folder (of its trajectories/
-// subfolder when the folder holds none, so a mission's output folder works too), sorted.
-Result<std::vector<std::filesystem::path>> TrajectoryFiles(const std::filesystem::path& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_regular_file(path, ec)) return std::vector<fs::path>{path};
-  if (!fs::is_directory(path, ec)) return Error{"no such file or folder", path.string()};
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(path, ec)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".tum") files.push_back(entry);
-  }
-  if (ec) return Error{"cannot list the folder: " + ec.message(), path.string()};
-  if (files.empty() && fs::is_directory(path / "trajectories", ec)) {
-    return TrajectoryFiles(path / "trajectories");
-  }
-  if (files.empty()) return Error{"no .tum files in the folder", path.string()};
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 // The worst RMSE so far and whose it is.
 struct Worst {
   double rmse_m = -1.0;
@@ -245,46 +211,37 @@ struct Worst {
 };
 
 // One robot's line(s); kExitFailure when it has no truth or no matched pose.
-int ScoreRobot(const std::filesystem::path& file, Worst* worst, Worst* worst_aligned) {
+int ScoreRobot(const std::string& file, Worst* worst, Worst* worst_aligned) {
   const TrajectoryArgs& a = trajectory_args;
-  const std::string robot = file.stem().string();
-  const std::filesystem::path truth_file = std::filesystem::path(a.truth) / file.filename();
-  std::error_code ec;
-  if (!std::filesystem::exists(truth_file, ec)) {
-    std::printf("%-10s no truth (%s missing)\n", robot.c_str(), truth_file.string().c_str());
-    return kExitFailure;
-  }
-  auto est = LoadTrajectory(file.string(), "tum");
-  if (!est.ok()) {
-    spdlog::error("cannot read trajectory: {}", est.error().Message());
+  auto r = station::ScoreTrajectory(file, a.truth, a.max_time_diff_s, a.align);
+  if (!r.ok()) {
+    spdlog::error("{}", r.error().Message());
     return kExitBadInput;
   }
-  auto ref = LoadTrajectory(truth_file.string(), "tum");
-  if (!ref.ok()) {
-    spdlog::error("cannot read truth: {}", ref.error().Message());
-    return kExitBadInput;
-  }
-  const auto raw = slam::ComparePoses(*est, *ref, {a.max_time_diff_s, false});
-  if (raw.matched == 0) {
-    std::printf("%-10s no pose within %.3f s of a truth pose (same time base?)\n", robot.c_str(),
-                a.max_time_diff_s);
+  if (!r->has_truth) {
+    const auto truth_file = std::filesystem::path(a.truth) / std::filesystem::path(file).filename();
+    std::printf("%-10s no truth (%s missing)\n", r->name.c_str(), truth_file.string().c_str());
     return kExitFailure;
   }
-  PrintAgreement(robot, raw,
-                 "; " + std::to_string(raw.matched) + " of " + std::to_string(ref->size()) +
-                     " truth poses matched");
-  worst->Update(robot, raw.ate_rmse_m);
-  if (a.align) {
-    const auto aligned = slam::ComparePoses(*est, *ref, {a.max_time_diff_s, true});
-    PrintAgreement(robot + " aligned", aligned);
-    worst_aligned->Update(robot, aligned.ate_rmse_m);
+  if (r->agreement.matched == 0) {
+    std::printf("%-10s no pose within %.3f s of a truth pose (same time base?)\n",
+                r->name.c_str(), a.max_time_diff_s);
+    return kExitFailure;
+  }
+  PrintAgreement(r->name, r->agreement,
+                 "; " + std::to_string(r->agreement.matched) + " of " +
+                     std::to_string(r->truth_poses) + " truth poses matched");
+  worst->Update(r->name, r->agreement.ate_rmse_m);
+  if (r->aligned) {
+    PrintAgreement(r->name + " aligned", *r->aligned);
+    worst_aligned->Update(r->name, r->aligned->ate_rmse_m);
   }
   return kExitOk;
 }
 
 int RunTrajectory() {
   const TrajectoryArgs& a = trajectory_args;
-  auto files = TrajectoryFiles(a.trajectories);
+  auto files = station::TrajectoryFiles(a.trajectories);
   if (!files.ok()) {
     spdlog::error("cannot read trajectories: {}", files.error().Message());
     return kExitBadInput;

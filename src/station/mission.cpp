@@ -15,9 +15,7 @@
 #include "exploration/explorer.h"
 #include "graph/graph.h"
 #include "io/atomic_file.h"
-#include "io/image_file.h"
-#include "io/map_server.h"
-#include <opencv2/imgproc.hpp>
+#include "station/exploration_debug.h"
 #include "station/live_map.h"
 #include "station/outputs.h"
 #include "station/robot_worker.h"
@@ -96,7 +94,7 @@ class MissionRun {
     }
   }
   Result<std::map<std::string, geometry::SE2>> WaitForStartPoses(std::vector<std::string>* tags);
-  void ControlStep(bool plan);
+  void ControlStep();
   void HandleLostRobots();
   void DropTags(const graph::GraphData& data);
   void PrintStatus();
@@ -131,6 +129,9 @@ class MissionRun {
   // Where the control thread's time goes (wall seconds).
   double live_map_s_ = 0.0, planner_s_ = 0.0, final_outputs_s_ = 0.0;
   std::atomic<double> autosave_s_{0.0};
+  // MANIFOLD_DEBUG_EXPLORE set: every status also dumps the planner's view (exploration_debug.h).
+  bool debug_explore_ = std::getenv("MANIFOLD_DEBUG_EXPLORE") != nullptr;
+  int debug_index_ = 0;
 };
 
 double MissionRun::SlamTime() const {
@@ -149,7 +150,7 @@ Result<std::map<std::string, geometry::SE2>> MissionRun::WaitForStartPoses(
     std::vector<std::string>* tags) {
   RobotWorker& first = *workers_.front();
   if (Status st = first.Connect(); !st) return st.error();
-  if (Status st = first.Send(usarsim::Encode(usarsim::GetStartPoses{})); !st) return st.error();
+  if (Status st = first.Send(usarsim::GetStartPoses{}); !st) return st.error();
   usarsim::client::ConnectionOptions where;
   where.host = config_.host;
   where.port = config_.port;
@@ -173,7 +174,7 @@ Result<std::map<std::string, geometry::SE2>> MissionRun::WaitForStartPoses(
       // Lost before the NFO arrived (the server went away): start again.
       first.JoinEnded();
       if (Status st = first.Connect(); !st) return st.error();
-      if (Status st = first.Send(usarsim::Encode(usarsim::GetStartPoses{})); !st) {
+      if (Status st = first.Send(usarsim::GetStartPoses{}); !st) {
         return st.error();
       }
     }
@@ -248,15 +249,14 @@ void MissionRun::DropTags(const graph::GraphData& data) {
     });
     if (near_tag) continue;
     usarsim::Set set{"RFIDReleaser", "Gun", "Release", std::nullopt};
-    if (workers_[i]->Send(usarsim::Encode(set))) {
+    if (workers_[i]->Send(set)) {
       ++c.drops_requested;
       c.distance_at_last_drop = s.mapper.distance_m;
     }
   }
 }
 
-void MissionRun::ControlStep(bool plan) {
-  if (!plan) return;
+void MissionRun::ControlStep() {
   const auto snapshot = graph_.Snapshot();
   std::vector<std::pair<RobotId, geometry::Point2>> robots_now;
   for (std::size_t i = 0; i < workers_.size(); ++i) {
@@ -293,60 +293,21 @@ void MissionRun::ControlStep(bool plan) {
     usarsim::Drive drive;
     drive.left = commands[i].wheels.left_radps;
     drive.right = commands[i].wheels.right_radps;
-    static_cast<void>(workers_[i]->Send(usarsim::Encode(drive)));
+    static_cast<void>(workers_[i]->Send(drive));
   }
   DropTags(*snapshot);
 }
 
-// MANIFOLD_DEBUG_EXPLORE=1: the frontiers as this station sees them, and each robot's cost.
-void DebugExploration(const grid::OccupancyGrid& map, const exploration::ExplorerOptions& o,
-                      const std::vector<WorkerStatus>& statuses,
-                      const std::function<void(const std::string&)>& say) {
-  const auto cost = exploration::CostGrid::Build(map, o.cost_grid);
-  const auto frontiers = exploration::FindFrontiers(cost, o.frontier);
-  std::vector<std::optional<exploration::CostMap>> maps;
-  for (const auto& s : statuses) {
-    if (!s.world_T_robot) { maps.emplace_back(); continue; }
-    auto m = exploration::CostMap::Compute(cost, s.world_T_robot->translation(), o.plan);
-    if (m) maps.emplace_back(std::move(*m)); else maps.emplace_back();
-  }
-  for (std::size_t f = 0; f < frontiers.size(); ++f) {
-    const auto& fr = frontiers[f];
-    std::string line = "    frontier " + std::to_string(f) + " size " + Num(fr.size_m, 1) +
-                       " at " + Num(fr.centroid_world.x, 1) + "," + Num(fr.centroid_world.y, 1) +
-                       (fr.goal_cell ? "" : " NO GOAL CELL") + " cost";
-    for (const auto& m : maps) {
-      line += ' ';
-      line += m && fr.goal_cell ? Num(m->Cost(*fr.goal_cell), 1) : std::string("-");
-    }
-    say(line);
-  }
-}
-
 void MissionRun::PrintStatus() {
-  if (std::getenv("MANIFOLD_DEBUG_EXPLORE") != nullptr) {
-    DebugExploration(live_map_.grid(), config_.exploration, statuses_,
+  if (debug_explore_) {
+    std::vector<std::optional<geometry::Point2>> robots;
+    for (const auto& st : statuses_) {
+      robots.push_back(st.world_T_robot ? std::optional(st.world_T_robot->translation())
+                                        : std::nullopt);
+    }
+    DebugExploration(live_map_.grid(), config_.exploration, robots,
+                     options_.out_dir + "/debug_live_" + std::to_string(debug_index_++),
                      [this](const std::string& l) { Say(l); });
-    static int k = 0;
-    const auto cost = exploration::CostGrid::Build(live_map_.grid(), config_.exploration.cost_grid);
-    cv::Mat img(cost.height(), cost.width(), CV_8UC3);
-    for (int y = 0; y < cost.height(); ++y) {
-      for (int x = 0; x < cost.width(); ++x) {
-        const grid::CellIndex c{x, y};
-        cv::Vec3b v(128, 128, 128);
-        if (cost.State(c) == grid::CellState::kOccupied) v = cv::Vec3b(0, 0, 0);
-        else if (cost.State(c) == grid::CellState::kFree) v = cost.Traversable(c) ? cv::Vec3b(255, 255, 255) : cv::Vec3b(200, 200, 255);
-        img.at<cv::Vec3b>(cost.height() - 1 - y, x) = v;
-      }
-    }
-    for (const auto& s : statuses_) {
-      if (!s.world_T_robot) continue;
-      const auto c = cost.WorldToCell(s.world_T_robot->translation());
-      img.at<cv::Vec3b>(cost.height() - 1 - c.y, c.x) = cv::Vec3b(0, 160, 0);
-    }
-    static_cast<void>(io::WriteMapServer(live_map_.grid(), options_.out_dir + "/debug_live_" + std::to_string(k)));
-    cv::resize(img, img, cv::Size(), 4, 4, cv::INTER_NEAREST);
-    static_cast<void>(io::WritePng(img, options_.out_dir + "/debug_live_" + std::to_string(k++) + ".png"));
   }
   const double sim_t = SimTime();
   const double now = recorder_->Now();
@@ -499,33 +460,26 @@ Result<MissionSummary> MissionRun::Run() {
   control_.resize(workers_.size());
   statuses_.resize(workers_.size());
 
-  auto poses = WaitForStartPoses(&tags);
-  if (!poses) {
+  auto fail = [this](const Error& error) -> Result<MissionSummary> {
     for (auto& w : workers_) w->StopSession();
     static_cast<void>(recorder_->Close());
-    return poses.error();
-  }
+    return error;
+  };
+  auto poses = WaitForStartPoses(&tags);
+  if (!poses) return fail(poses.error());
   start_poses_ = *poses;
   auto resolved = ResolveRobots(config_, tags);
-  if (!resolved) {
-    for (auto& w : workers_) w->StopSession();
-    static_cast<void>(recorder_->Close());
-    return resolved.error();
-  }
+  if (!resolved) return fail(resolved.error());
   Say("server " + config_.host + ":" + std::to_string(config_.port) + " has " +
       std::to_string(tags.size()) + " start poses; spawning " + std::to_string(workers_.size()) +
       " robots");
   for (std::size_t i = 0; i < workers_.size(); ++i) {
+    // The resolved spawn fills in the start tags; the first robot is connected already (it
+    // asked for the start poses).
     const io::MissionRobot& r = (*resolved)[i];
-    // Re-create with the resolved spawn (start tag filled in); nothing has run on it but the
-    // first robot's start-pose request, which stays on its connection.
-    RobotSpawn spawn{r.name, r.class_name, r.start_tag, r.world_T_start};
+    workers_[i]->set_spawn({r.name, r.class_name, r.start_tag, r.world_T_start});
     if (i > 0) {
-      workers_[i] = std::make_unique<RobotWorker>(RobotId{static_cast<std::uint32_t>(i)}, spawn,
-                                                  wo, &graph_, config_.slam.slam, recorder_.get());
-      if (Status st = workers_[i]->Connect(); !st) return st.error();
-    } else {
-      workers_[0]->set_spawn(spawn);
+      if (Status st = workers_[i]->Connect(); !st) return fail(st.error());
     }
     if (Status st = workers_[i]->Spawn(start_poses_); !st) {
       Say(r.name + ": " + st.error().Message());
@@ -560,7 +514,7 @@ Result<MissionSummary> MissionRun::Run() {
     HandleLostRobots();
     const bool plan = sim_t >= 0 && sim_t - last_plan_sim_s_ >= options_.plan_period_sim_s;
     if (plan) last_plan_sim_s_ = sim_t;
-    ControlStep(plan);
+    if (plan) ControlStep();
     if (Elapsed(last_flush) >= 0.5) {
       if (Status st = recorder_->Flush(); !st) spdlog::warn("{}", st.error().Message());
       last_flush = Clock::now();
@@ -580,7 +534,7 @@ Result<MissionSummary> MissionRun::Run() {
   // Stop the robots, let the DRIVE reach the server, then end every session (each SLAM thread
   // drains its queue) and write the final outputs.
   Say("stopping (" + stop_reason + ")");
-  for (auto& w : workers_) static_cast<void>(w->Send(usarsim::Encode(usarsim::Drive{})));
+  for (auto& w : workers_) static_cast<void>(w->Send(usarsim::Drive{}));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   for (auto& w : workers_) w->StopSession();
   JoinAutosave();

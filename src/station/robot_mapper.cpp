@@ -70,16 +70,4 @@ std::vector<slam::TrajectoryEntry> RobotMapper::TrajectoryEntries() const {
   return out;
 }
 
-std::vector<std::pair<double, geometry::SE2>> RobotMapper::Trajectory(
-    const graph::GraphData& data) const {
-  std::vector<std::pair<double, geometry::SE2>> out;
-  auto append = [&](const slam::RobotSlam& s) {
-    auto t = slam::WorldTrajectory(s.trajectory(), data);
-    out.insert(out.end(), t.begin(), t.end());
-  };
-  for (const auto& f : finished_) append(*f);
-  if (slam_) append(*slam_);
-  return out;
-}
-
 }  // namespace manifold::station

@@ -45,8 +45,6 @@ class RobotMapper {
   const slam::TrajectoryEntry* last_entry() const;
   // Every scan's pose relative to its node (all tracks, in order).
   std::vector<slam::TrajectoryEntry> TrajectoryEntries() const;
-  // Every scan's pose, world frame, at the nodes' poses in `data` (all tracks, in order).
-  std::vector<std::pair<double, geometry::SE2>> Trajectory(const graph::GraphData& data) const;
 
  private:
   RobotId robot_;

@@ -76,23 +76,24 @@ Status RobotWorker::Spawn(const std::map<std::string, geometry::SE2>& start_pose
     init.location = wire.location;
     init.rotation = wire.orientation;
   }
-  if (Status st = Send(usarsim::Encode(init)); !st) return st;
-  if (Status st = Send(usarsim::Encode(usarsim::GetConf{"RangeScanner", std::nullopt})); !st) {
-    return st;
-  }
-  return Send(usarsim::Encode(usarsim::GetGeo{"RangeScanner", std::nullopt}));
+  if (Status st = Send(init); !st) return st;
+  if (Status st = Send(usarsim::GetConf{"RangeScanner", std::nullopt}); !st) return st;
+  return Send(usarsim::GetGeo{"RangeScanner", std::nullopt});
 }
 
-Status RobotWorker::Send(std::string_view raw) {
-  const std::string_view line = StripLineEnd(raw);
+Status RobotWorker::Send(const usarsim::Message& message) {
   usarsim::client::Connection* connection = connection_.get();
   if (connection == nullptr || SessionEnded()) {
     return Error{"no session", spawn_.name};
   }
+  const std::string encoded = usarsim::Encode(message);
+  const std::string_view line = StripLineEnd(encoded);
   std::vector<StreamEvent> events;
   {
     std::lock_guard lock(stream_mu_);
     if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kSent, line);
+    // The decoder gets the line as the replay will read it back (numbers rounded as sent),
+    // not `message`: a location spawn must give the same start pose live and in replay.
     static_cast<void>(decoder_.Feed(spawn_.name, line, &events));
   }
   // Sent lines yield no events (INIT only changes the decoder's state).
@@ -104,13 +105,12 @@ void RobotWorker::OnLine(std::string_view line) {
   std::lock_guard stream(stream_mu_);
   if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kReceived, line);
   decoded_.clear();
-  const Status st = decoder_.Feed(spawn_.name, line, &decoded_);
+  auto message = usarsim::Decode(line);
+  Status st = message ? decoder_.Feed(spawn_.name, *message, &decoded_) : Status(message.error());
   bool res_ok = false, res_failed = false;
-  if (st && line.starts_with("RES")) {
-    if (auto m = usarsim::Decode(line); m) {
-      if (const auto* res = std::get_if<usarsim::Res>(&*m); res && res->type == "RFIDReleaser") {
-        (res->status == "OK" ? res_ok : res_failed) = true;
-      }
+  if (message) {
+    if (const auto* res = std::get_if<usarsim::Res>(&*message); res && res->type == "RFIDReleaser") {
+      (res->status == "OK" ? res_ok : res_failed) = true;
     }
   }
   {
@@ -266,14 +266,5 @@ std::vector<slam::TrajectoryEntry> RobotWorker::TrajectoryEntries() const {
   return trajectory_;
 }
 
-std::vector<std::pair<double, geometry::SE2>> RobotWorker::Trajectory(
-    const graph::GraphData& data) const {
-  std::vector<slam::TrajectoryEntry> entries;
-  {
-    std::lock_guard lock(mu_);
-    entries = trajectory_;
-  }
-  return slam::WorldTrajectory(entries, data);
-}
 
 }  // namespace manifold::station

@@ -4,7 +4,7 @@
 //   connection thread: line -> session log -> StreamDecoder -> queue (bounded; when full the
 //                      oldest scan is dropped and counted, so memory never grows without bound)
 //   SLAM thread:       queue -> RobotMapper (slam::RobotSlam + landmark sightings) -> graph
-//   any thread:        Send() (recorded and decoded like received lines), status() (a copy)
+//   any thread:        Send() (recorded and fed to the decoder like received lines), status() (a copy)
 //
 // Every line is recorded and decoded under one per-robot lock, so the decoder sees this robot's
 // lines in exactly the order of the session log, and a replay rebuilds the same track.
@@ -84,8 +84,9 @@ class RobotWorker {
   // Sends INIT at the spawn (after the decoder learnt `start_poses`), then asks for the laser's
   // CONF and GEO. The lines wait in the send queue until the connection is up.
   Status Spawn(const std::map<std::string, geometry::SE2>& start_poses);
-  // Records, decodes and queues one line for the server. An error when no session runs.
-  Status Send(std::string_view line);
+  // Encodes, records and queues one message for the server; the decoder reads the encoded line
+  // too (INIT sets the start pose), in the session log's order. An error when no session runs.
+  Status Send(const usarsim::Message& message);
   // Ends the session: closes the connection, lets the SLAM thread drain the queue, joins it.
   void StopSession();
 
@@ -101,8 +102,6 @@ class RobotWorker {
   WorkerStatus status() const;
   // Every processed scan's pose relative to its node (all tracks), a copy.
   std::vector<slam::TrajectoryEntry> TrajectoryEntries() const;
-  // Every processed scan's pose at the nodes' poses in `data` (all tracks).
-  std::vector<std::pair<double, geometry::SE2>> Trajectory(const graph::GraphData& data) const;
 
   RobotId id() const { return id_; }
   const RobotSpawn& spawn() const { return spawn_; }

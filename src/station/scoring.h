@@ -4,6 +4,7 @@
 // trajectory RMSE against its true poses, matched by timestamp (slam/evaluation.h).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,10 +15,25 @@
 namespace manifold::station {
 
 struct RobotScore {
-  std::string name;
-  bool has_truth = false;
-  slam::PoseAgreement agreement;
+  std::string name;       // the TUM file's stem
+  bool has_truth = false;  // TRUTH/<same file name> exists
+  std::size_t truth_poses = 0;
+  slam::PoseAgreement agreement;                // as given
+  std::optional<slam::PoseAgreement> aligned;   // after a rigid alignment, when asked for
 };
+
+// The TUM files a trajectories argument names: the file itself, or the *.tum of a folder (of its
+// trajectories/ subfolder when it holds none, so a mission's output folder works too), sorted.
+Result<std::vector<std::string>> TrajectoryFiles(const std::string& path);
+
+// A map_server map against a simulator world (mapping::Compare with the world's start poses).
+Result<mapping::MapQuality> ScoreMap(const std::string& map_yaml, const std::string& world_yaml,
+                                     double wall_tolerance_m = 0.10);
+
+// One trajectory against the truth file of the same name in truth_dir, matched by timestamp.
+// A missing truth file is has_truth = false, not an error; unreadable files are errors.
+Result<RobotScore> ScoreTrajectory(const std::string& file, const std::string& truth_dir,
+                                   double max_time_diff_s = 0.1, bool align = false);
 
 struct MissionScore {
   mapping::MapQuality map;

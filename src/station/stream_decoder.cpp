@@ -34,10 +34,14 @@ Status StreamDecoder::Feed(const std::string& robot_name, std::string_view line,
                            std::vector<StreamEvent>* out) {
   auto decoded = usarsim::Decode(line);
   if (!decoded) return decoded.error();
+  return Feed(robot_name, *decoded, out);
+}
+
+Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message& m,
+                         std::vector<StreamEvent>* out) {
   auto& slot = robots_[robot_name];
   if (!slot) slot = std::make_unique<Robot>();
   Robot& robot = *slot;
-  const usarsim::Message& m = *decoded;
 
   if (const auto* poses = std::get_if<usarsim::NfoStartPoses>(&m)) {
     start_tags_.clear();

@@ -18,10 +18,7 @@
 #include "common/result.h"
 #include "geometry/se2.h"
 #include "scan/laser_scan.h"
-
-namespace manifold::usarsim {
-struct LaserScanOptions;
-}
+#include "usarsim/messages.h"
 
 namespace manifold::station {
 
@@ -55,6 +52,9 @@ class StreamDecoder {
   // Decodes one protocol line of `robot` (either direction) and appends what it yields to
   // `out`. An undecodable line is an Error (what only) and changes nothing.
   Status Feed(const std::string& robot, std::string_view line, std::vector<StreamEvent>* out);
+  // The same for a line already decoded (the live station decodes once and looks at RES too).
+  Status Feed(const std::string& robot, const usarsim::Message& message,
+            std::vector<StreamEvent>* out);
 
   // Start poses learnt elsewhere (the live station asks on one robot's connection only).
   void SetStartPoses(const std::map<std::string, geometry::SE2>& poses) { start_poses_ = poses; }

@@ -39,7 +39,8 @@ grid::OccupancyGrid AllAtOnce(const graph::GraphData& data) {
 TEST(LiveMap, IncrementalUpdatesEqualOneFullRender) {
   graph::Graph graph;
   LiveMap map(Options());
-  EXPECT_FALSE(map.Update(*graph.Snapshot()) && map.nodes_inserted() > 0);
+  map.Update(*graph.Snapshot());  // an empty graph inserts nothing
+  EXPECT_EQ(map.nodes_inserted(), 0u);
   auto first = graph.AddNode({RobotId{0}, 0.0, geometry::SE2(0, 0, 0), Ring(3.0), std::nullopt});
   ASSERT_TRUE(first.ok());
   EXPECT_TRUE(map.Update(*graph.Snapshot()));
