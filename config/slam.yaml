@@ -27,6 +27,13 @@ slam:
     window_m: 0.6
     window_rad: 0.7
   lost_after_failures: 8    # consecutive failed matches before a new component starts
+  odometry_bridge:          # with the odometry prior: a scan that does not match becomes a
+    enabled: false          # node linked by the odometry increment instead (never lost);
+    sigma_floor_m: 0.02     # its sigma = floor + per_m * distance (+ per_rad * |turn|)
+    sigma_per_m: 0.1
+    sigma_floor_rad: 0.01
+    sigma_rad_per_rad: 0.1
+    sigma_rad_per_m: 0.05
   matcher:                  # Weighted Scan Matcher (Pfister et al. 2002)
     range_sigma_m: 0.01
     max_iterations: 30
@@ -34,6 +41,28 @@ slam:
     final_gate_m: 0.12
     min_correspondences: 20
     min_overlap_ratio: 0.25
+loop_closure:               # before the outputs, on a copy of the graph (slam/loop_closure.h)
+  enabled: true
+  min_node_gap: 30          # landmark pairs on one track: nodes at least this far apart
+  max_node_distance_m: 4.0
+  max_correction_m: 1.5     # landmark-implied drift beyond this is not believed
+  search_window_m: 0.6      # correlative search around the landmark's guess
+  search_window_rad: 0.12
+  min_overlap_ratio: 0.55
+  max_match_from_guess_m: 0.35
+  max_pairs_per_landmark: 6
+  proximity: true           # also match nearby nodes without a landmark (other robots', or
+  proximity_stride: 3       # the own track's proximity_min_node_gap back), every 3rd node,
+  proximity_min_node_gap: 30
+  proximity_radius_m: 1.0   # within this distance and heading of the node
+  proximity_max_heading_rad: 0.8
+  proximity_window_m: 0.3   # a narrow search around the current estimates
+  proximity_window_rad: 0.08
+  proximity_max_match_from_guess_m: 0.25
+  proximity_passes: 1
+  covariance_floor_m: 0.01  # added to every link's sigma before the refit: WSM's own
+  covariance_floor_rad: 0.003  # covariance is over-confident along its strong directions
+  loss_scale: 0.0           # Cauchy scale (whitened units); 0 = no robust loss
 map:
   resolution_m: 0.05
   max_range_m: 30.0

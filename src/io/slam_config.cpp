@@ -50,6 +50,13 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
                     {"window_m", &s.correlative_window_m, 0.0, 10.0, true},
                     {"window_rad", &s.correlative_window_rad, 0.0, kPi, true}},
                    {}};
+  Section bridge{{{"enabled", &s.odometry_bridges_failures},
+                  {"sigma_floor_m", &s.odometry_sigma_floor_m, 0.0, 10.0, true},
+                  {"sigma_per_m", &s.odometry_sigma_per_m, 0.0, 10.0},
+                  {"sigma_floor_rad", &s.odometry_sigma_floor_rad, 0.0, kPi, true},
+                  {"sigma_rad_per_rad", &s.odometry_sigma_rad_per_rad, 0.0, 10.0},
+                  {"sigma_rad_per_m", &s.odometry_sigma_rad_per_m, 0.0, 10.0}},
+                 {}};
   return Section{
       {{"motion_prior", &prior, 0, 0, false, {"none", "constant_velocity", "odometry"}},
        {"lost_after_failures", &s.lost_after_failures, 1, 100000},
@@ -57,7 +64,8 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
       {{"matcher", matcher},
        {"new_node", new_node},
        {"relocalization", reloc},
-       {"correlative_fallback", fallback}}};
+       {"correlative_fallback", fallback},
+       {"odometry_bridge", bridge}}};
 }
 
 Section MapSection(SlamConfig& c) {
@@ -113,7 +121,19 @@ Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
                       {"min_overlap_ratio", &lc.min_overlap_ratio, 0.0, 1.0},
                       {"max_match_from_guess_m", &lc.max_match_from_guess_m, 0.0, 100.0, true},
                       {"max_pairs_per_landmark", &lc.max_pairs_per_landmark, 1, 1000},
-                      {"loss_scale", &lc.loss_scale, 0.0, 1e6}},
+                      {"loss_scale", &lc.loss_scale, 0.0, 1e6},
+                      {"covariance_floor_m", &lc.covariance_floor_m, 0.0, 10.0},
+                      {"covariance_floor_rad", &lc.covariance_floor_rad, 0.0, 3.2},
+                      {"proximity", &lc.proximity},
+                      {"proximity_stride", &lc.proximity_stride, 1, 1000},
+                      {"proximity_passes", &lc.proximity_passes, 1, 100},
+                      {"proximity_min_node_gap", &lc.proximity_min_node_gap, 1, 1000000},
+                      {"proximity_radius_m", &lc.proximity_radius_m, 0.0, 100.0, true},
+                      {"proximity_max_heading_rad", &lc.proximity_max_heading_rad, 0.0, 3.2},
+                      {"proximity_window_m", &lc.proximity_window_m, 0.0, 10.0, true},
+                      {"proximity_window_rad", &lc.proximity_window_rad, 0.0, 3.2, true},
+                      {"proximity_max_match_from_guess_m", &lc.proximity_max_match_from_guess_m,
+                       0.0, 100.0, true}},
                      {}};
   const std::vector<std::pair<std::string, Section>> top{{"slam", SlamSection(c.slam, prior)},
                                                           {"map", MapSection(c)},

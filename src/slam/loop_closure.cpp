@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <set>
 #include <unordered_map>
 #include <vector>
+
+#include <Eigen/LU>
 
 #include "graph/graph.h"
 #include "graph/pose_graph.h"
@@ -46,6 +49,106 @@ std::map<LandmarkId, std::vector<Sighting>> EligibleSightings(const graph::Graph
     if (kept.size() >= 2) out[id] = std::move(kept);
   }
   return out;
+}
+
+using NodePair = std::pair<NodeId, NodeId>;  // ordered: first < second
+
+NodePair Ordered(NodeId a, NodeId b) { return a < b ? NodePair{a, b} : NodePair{b, a}; }
+
+// For every proximity_stride-th node b of each track: per robot, the nearest node a that is
+// not b's neighbour on its own track (min_node_gap), lies within the radius and heading limit
+// and is not yet linked to b. Ordered by b, then a's robot: deterministic.
+std::vector<NodePair> ProximityPairs(const graph::GraphData& data, const LoopClosureOptions& o,
+                                     const std::set<NodePair>& linked) {
+  std::map<RobotId, std::vector<const graph::Node*>> by_robot;
+  data.ForEachNode([&](const graph::Node& n) {
+    if (n.scan) by_robot[n.id.robot].push_back(&n);
+  });
+  std::vector<NodePair> pairs;
+  std::set<NodePair> seen = linked;
+  const int stride = std::max(1, o.proximity_stride);
+  for (const auto& [robot_b, nodes_b] : by_robot) {
+    for (std::size_t k = 0; k < nodes_b.size(); k += static_cast<std::size_t>(stride)) {
+      const graph::Node& b = *nodes_b[k];
+      for (const auto& [robot_a, nodes_a] : by_robot) {
+        const graph::Node* best = nullptr;
+        double best_d = o.proximity_radius_m;
+        for (const graph::Node* a : nodes_a) {
+          if (robot_a == robot_b &&
+              a->id.index + static_cast<std::uint32_t>(o.proximity_min_node_gap) > b.id.index) {
+            continue;  // own track: only nodes well before b
+          }
+          if (!o.components_share_frame && a->component != b.component) continue;
+          const double d = (a->world_T_node.translation() - b.world_T_node.translation()).Norm();
+          if (d > best_d) continue;
+          const double dtheta =
+              geometry::NormalizeAngle(a->world_T_node.theta() - b.world_T_node.theta());
+          if (std::abs(dtheta) > o.proximity_max_heading_rad) continue;
+          if (seen.count(Ordered(a->id, b.id)) > 0) continue;
+          best = a;
+          best_d = d;
+        }
+        if (best == nullptr) continue;
+        seen.insert(Ordered(best->id, b.id));
+        pairs.emplace_back(best->id, b.id);
+      }
+    }
+  }
+  return pairs;
+}
+
+// Refits every component of `work` that has a loop link, from its current poses, and writes
+// the poses back. report.chi2_before is taken on the first pass, chi2_after on every pass.
+Status Refit(graph::Graph& work, const LoopClosureOptions& options, LoopClosureReport& report,
+             bool first_pass) {
+  const auto linked = work.Snapshot();
+  std::unordered_map<NodeId, SE2> poses;
+  double chi2_before = 0.0, chi2_after = 0.0;
+  const Eigen::Vector3d floor(options.covariance_floor_m * options.covariance_floor_m,
+                              options.covariance_floor_m * options.covariance_floor_m,
+                              options.covariance_floor_rad * options.covariance_floor_rad);
+  for (const graph::Component& c : linked->components()) {
+    bool has_loop = false;
+    for (const graph::Link* l : linked->LinksOf(c.id)) {
+      has_loop = has_loop || l->kind == graph::LinkKind::kLoopClosure;
+    }
+    if (!has_loop) continue;
+    auto pg = graph::ToPoseGraph(*linked, c.id);
+    if (!pg) return pg.error();
+    if (floor.sum() > 0.0) {
+      for (auto& e : pg->graph.edges) {
+        const Eigen::Matrix3d cov = e.information.inverse();
+        e.information = (cov + floor.asDiagonal().toDenseMatrix()).inverse();
+      }
+    }
+    optimization::OptimizerOptions oo;
+    if (options.loss_scale > 0.0) {
+      oo.loss = optimization::RobustLoss::kCauchy;
+      oo.loss_scale = options.loss_scale;
+    }
+    // Every robot's first node is where the server spawned it, known exactly: all are held,
+    // and the refit starts from the current poses (drift is small, no initialisation needed).
+    oo.initialization = optimization::Initialization::kNone;
+    for (std::size_t k = 0; k < pg->node_ids.size(); ++k) {
+      if (pg->node_ids[k].index == 0) {
+        if (!oo.fixed_vertex_id) {
+          oo.fixed_vertex_id = pg->graph.vertices[k].id;
+        } else {
+          oo.also_fixed_vertex_ids.push_back(pg->graph.vertices[k].id);
+        }
+      }
+    }
+    auto solved = optimization::OptimizePoseGraph(pg->graph, oo);
+    if (!solved) return solved.error();
+    chi2_before += solved->summary.chi2_initial;
+    chi2_after += solved->summary.chi2_final;
+    if (!solved->summary.usable) continue;
+    for (const auto& [id, pose] : graph::ToNodePoses(*pg, solved->poses)) poses[id] = pose;
+  }
+  if (first_pass) report.chi2_before = chi2_before;
+  report.chi2_after = chi2_after;
+  if (poses.empty()) return OkStatus();
+  return work.SetPoses(poses);
 }
 
 }  // namespace
@@ -116,43 +219,36 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
     }
   }
 
-  // Refit every component that got a loop link.
-  auto linked = work.Snapshot();
-  std::unordered_map<NodeId, SE2> poses;
-  for (const graph::Component& c : linked->components()) {
-    bool has_loop = false;
-    for (const graph::Link* l : linked->LinksOf(c.id)) {
-      has_loop = has_loop || l->kind == graph::LinkKind::kLoopClosure;
-    }
-    if (!has_loop) continue;
-    auto pg = graph::ToPoseGraph(*linked, c.id);
-    if (!pg) return pg.error();
-    optimization::OptimizerOptions oo;
-    if (options.loss_scale > 0.0) {
-      oo.loss = optimization::RobustLoss::kCauchy;
-      oo.loss_scale = options.loss_scale;
-    }
-    // Every robot's first node is where the server spawned it, known exactly: all are held,
-    // and the refit starts from the current poses (drift is small, no initialisation needed).
-    oo.initialization = optimization::Initialization::kNone;
-    for (std::size_t k = 0; k < pg->node_ids.size(); ++k) {
-      if (pg->node_ids[k].index == 0) {
-        if (!oo.fixed_vertex_id) {
-          oo.fixed_vertex_id = pg->graph.vertices[k].id;
-        } else {
-          oo.also_fixed_vertex_ids.push_back(pg->graph.vertices[k].id);
+  // Proximity closures from the current estimates, then the refit; later passes start from
+  // the refitted poses, where closures the drift had hidden come within reach.
+  matching::CorrelativeMatcherOptions near = search;
+  near.linear_window_m = options.proximity_window_m;
+  near.angular_window_rad = options.proximity_window_rad;
+  const matching::CorrelativeMatcher near_matcher(near);
+  const int passes = options.proximity ? std::max(1, options.proximity_passes) : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    const auto current = work.Snapshot();
+    if (options.proximity) {
+      std::set<NodePair> linked;
+      current->links().ForEach(
+          [&](const graph::Link& l) { linked.insert(Ordered(l.from, l.to)); });
+      for (const auto& [ida, idb] : ProximityPairs(*current, options, linked)) {
+        const graph::Node* a = current->FindNode(ida);
+        const graph::Node* b = current->FindNode(idb);
+        ++report.proximity_candidates;
+        const SE2 guess = a->world_T_node.Inverse() * b->world_T_node;
+        const matching::MatchResult m = near_matcher.Match(prepare(*a), prepare(*b), guess);
+        if (!m.ok() || m.degenerate() || m.quality.overlap_ratio < options.min_overlap_ratio ||
+            (m.reference_T_current.translation() - guess.translation()).Norm() >
+                options.proximity_max_match_from_guess_m) {
+          continue;
         }
+        graph::Link link{a->id, b->id, m.reference_T_current, m.covariance,
+                         graph::LinkKind::kLoopClosure};
+        if (work.AddLink(link)) ++report.proximity_links;
       }
     }
-    auto solved = optimization::OptimizePoseGraph(pg->graph, oo);
-    if (!solved) return solved.error();
-    report.chi2_before += solved->summary.chi2_initial;
-    report.chi2_after += solved->summary.chi2_final;
-    if (!solved->summary.usable) continue;
-    for (const auto& [id, pose] : graph::ToNodePoses(*pg, solved->poses)) poses[id] = pose;
-  }
-  if (!poses.empty()) {
-    if (Status st = work.SetPoses(poses); !st) return st.error();
+    if (Status st = Refit(work, options, report, pass == 0); !st) return st.error();
   }
   result.graph = work.Snapshot();
   report.components_after = result.graph->components().size();

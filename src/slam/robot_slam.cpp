@@ -17,6 +17,7 @@ const char* ToString(ScanEvent e) {
     case ScanEvent::kNewNode: return "new_node";
     case ScanEvent::kRelocalized: return "relocalized";
     case ScanEvent::kMatchFailed: return "match_failed";
+    case ScanEvent::kBridged: return "bridged";
     case ScanEvent::kLost: return "lost";
   }
   return "?";
@@ -108,6 +109,14 @@ ScanEvent RobotSlam::AddNodeHere(std::shared_ptr<const scan::LaserScan> scan,
   ++stats_.nodes;
   ++stats_.links;
   return ScanEvent::kNewNode;
+}
+
+Eigen::Matrix3d RobotSlam::OdometryCovariance(const SE2& d) const {
+  const double dist = d.translation().Norm(), turn = std::abs(d.theta());
+  const double s_t = options_.odometry_sigma_floor_m + options_.odometry_sigma_per_m * dist;
+  const double s_r = options_.odometry_sigma_floor_rad + options_.odometry_sigma_rad_per_rad * turn +
+                     options_.odometry_sigma_rad_per_m * dist;
+  return Eigen::Vector3d(s_t * s_t, s_t * s_t, s_r * s_r).asDiagonal();
 }
 
 // Step 4: continue from an existing node of the own component when the robot is back near it.
@@ -242,8 +251,25 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     SE2 guess = Predict(odom);
     matching::PreparedScan prepared = matcher_.Prepare(*scan);
     const matching::MatchResult m = MatchCurrent(prepared, &guess);
+    const bool with_odometry = options_.motion_prior == MotionPrior::kOdometry && odom && last_odom_;
     if (m.ok()) {
       event = Track(scan, std::move(prepared), m);
+    } else if (options_.odometry_bridges_failures && with_odometry) {
+      ++stats_.failures;
+      node_T_robot_ = guess;
+      event = ScanEvent::kMatchFailed;
+      const bool anchors =
+          prepared.points.size() >= static_cast<std::size_t>(options_.matcher.min_points);
+      if (anchors) {
+        matching::MatchResult bridge;
+        bridge.status = matching::MatchStatus::kOk;
+        bridge.reference_T_current = guess;
+        bridge.covariance = OdometryCovariance(guess);
+        last_good_.reset();
+        AddNodeHere(scan, std::move(prepared), bridge);
+        ++stats_.bridges;
+        event = ScanEvent::kBridged;
+      }
     } else {
       ++stats_.failures;
       node_T_robot_ = guess;

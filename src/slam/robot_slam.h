@@ -65,6 +65,17 @@ struct SlamOptions {
   bool degenerate_keeps_prediction = false;
   // Consecutive failed matches after which the robot is lost: a new component starts.
   int lost_after_failures = 8;
+  // With the odometry prior and odometry at hand, a robot whose scan does not match is not
+  // lost: the scan (when it has enough points to anchor matches) becomes a node linked by the
+  // odometry increment, with a covariance that grows with the motion
+  // (sigma = floor + per-metre * distance + per-radian * |turn|). The component stays whole
+  // and loop closing can later tie the bridged stretch back to the map.
+  bool odometry_bridges_failures = false;
+  double odometry_sigma_floor_m = 0.02;
+  double odometry_sigma_per_m = 0.1;
+  double odometry_sigma_floor_rad = 0.01;
+  double odometry_sigma_rad_per_rad = 0.1;
+  double odometry_sigma_rad_per_m = 0.05;
 };
 
 // What one scan did.
@@ -74,6 +85,7 @@ enum class ScanEvent {
   kNewNode,       // a node and a link were added
   kRelocalized,   // continued from an existing node
   kMatchFailed,   // no trustworthy match: the estimate is the prediction
+  kBridged,       // no match, but odometry carried the robot to a new node (linked by it)
   kLost,          // too many failures: a new component was started
 };
 const char* ToString(ScanEvent event);
@@ -89,6 +101,7 @@ struct SlamStats {
   std::size_t scans = 0, nodes = 0, links = 0, relocalizations = 0, failures = 0, lost = 0;
   std::size_t fallbacks = 0;  // matches rescued by the correlative search
   std::size_t reloc_searches = 0;  // correlative searches against old nodes
+  std::size_t bridges = 0;         // nodes linked by odometry alone (odometry_bridges_failures)
 };
 
 class RobotSlam {
@@ -127,6 +140,8 @@ class RobotSlam {
                      const matching::MatchResult& from_current);
   ScanEvent AddNodeHere(std::shared_ptr<const scan::LaserScan> scan, matching::PreparedScan prepared,
                         const matching::MatchResult& m);
+  // Covariance of an odometry-only link over the displacement d.
+  Eigen::Matrix3d OdometryCovariance(const geometry::SE2& d) const;
   void Record(double timestamp_s);
 
   RobotId robot_;

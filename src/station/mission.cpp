@@ -383,7 +383,7 @@ OutputJob MissionRun::MakeJob(const std::string& stop_reason) {
 // Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file.
 Result<slam::LoopClosureReport> WriteOutputs(const std::string& dir, const OutputJob& job,
                                              const io::SlamConfig& slam) {
-  auto final_graph = Finalize(job.graph, job.tracks, slam);
+  auto final_graph = Finalize(job.graph, job.tracks, slam, true);
   if (!final_graph) return final_graph.error();
   const slam::LoopClosureReport& loops = final_graph->loops;
   MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
@@ -394,6 +394,9 @@ Result<slam::LoopClosureReport> WriteOutputs(const std::string& dir, const Outpu
   std::string summary = job.summary;
   summary += FormatSummaryYaml({{"loop_closure_links", std::to_string(loops.links)},
                                 {"loop_closure_candidates", std::to_string(loops.candidates)},
+                                {"proximity_closure_links", std::to_string(loops.proximity_links)},
+                                {"proximity_closure_candidates",
+                                 std::to_string(loops.proximity_candidates)},
                                 {"components_after_loop_closing",
                                  std::to_string(final_graph->graph->components().size())},
                                 {"loop_closure_time_s", Num(loops.time_s, 3)}});
@@ -560,7 +563,7 @@ Result<MissionSummary> MissionRun::Run() {
   summary.components = job.graph->components().size();
   summary.landmarks = EstimateLandmarks(*job.graph).size();
   summary.autosaves = autosaves_;
-  summary.loop_links = loops.links;
+  summary.loop_links = loops.links + loops.proximity_links;
   summary.components_after_loop_closing =
       loops.components_after > 0 ? loops.components_after : summary.components;
   summary.session_records = recorder_->records();

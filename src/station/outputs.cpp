@@ -70,12 +70,14 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
 }
 
 Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snapshot,
-                            const std::vector<TrackEntries>& tracks, const io::SlamConfig& config) {
+                            const std::vector<TrackEntries>& tracks, const io::SlamConfig& config,
+                            bool starts_known) {
   FinalGraph out;
   out.graph = snapshot;
-  if (config.close_loops && !snapshot->observations().empty()) {
+  if (config.close_loops) {
     slam::LoopClosureOptions lc = config.loop_closure;
     lc.matcher = config.slam.matcher;
+    lc.components_share_frame = starts_known;
     auto closed = slam::CloseLoops(*snapshot, lc);
     if (!closed) return closed.error();
     out.graph = closed->graph;

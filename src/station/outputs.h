@@ -49,14 +49,18 @@ struct TrackEntries {
 };
 
 // The graph the outputs are written from: the snapshot, refitted by loop closing when the
-// config enables it, and every robot's track at its nodes' poses there.
+// config enables it, and every robot's track at its nodes' poses there. With starts_known
+// (a mission: every track begins at a server start pose) all components share the world frame
+// and nearby nodes of different components may be linked; otherwise (a CARMEN log, whose lost
+// tracks restart in frames of their own) proximity closures stay within a component.
 struct FinalGraph {
   std::shared_ptr<const graph::GraphData> graph;
   std::vector<RobotTrack> tracks;  // robots without a pose are left out
   slam::LoopClosureReport loops;
 };
 Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snapshot,
-                            const std::vector<TrackEntries>& tracks, const io::SlamConfig& config);
+                            const std::vector<TrackEntries>& tracks, const io::SlamConfig& config,
+                            bool starts_known);
 
 struct MapOptions {
   grid::GridOptions grid;

@@ -39,11 +39,15 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"match_failures", std::to_string(s.match_failures)},
                             {"lost", std::to_string(s.lost)},
                             {"fallback_matches", std::to_string(s.fallback_matches)},
+                            {"odometry_bridges", std::to_string(s.odometry_bridges)},
                             {"reloc_searches", std::to_string(s.reloc_searches)},
                             {"landmarks", std::to_string(s.landmarks)},
                             {"loop_closure_landmarks", std::to_string(s.loop_landmarks)},
                             {"loop_closure_candidates", std::to_string(s.loop_candidates)},
                             {"loop_closure_links", std::to_string(s.loop_links)},
+                            {"proximity_closure_candidates",
+                             std::to_string(s.proximity_candidates)},
+                            {"proximity_closure_links", std::to_string(s.proximity_links)},
                             {"landmark_sightings", std::to_string(s.landmark_sightings)},
                             {"lines_skipped", std::to_string(s.lines_skipped)},
                             {"data_duration_s", Num(s.data_duration_s)},
@@ -98,16 +102,19 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     s.match_failures += st.failures;
     s.lost += st.lost;
     s.fallback_matches += st.fallbacks;
+    s.odometry_bridges += st.bridges;
     s.reloc_searches += st.reloc_searches;
     s.landmark_sightings += robot->stats().sightings;
   }
-  auto final_graph = Finalize(graph.Snapshot(), entries, options.config);
+  auto final_graph = Finalize(graph.Snapshot(), entries, options.config, (*source)->StartsKnown());
   if (!final_graph) return final_graph.error();
   const auto& snapshot = final_graph->graph;
   const std::vector<RobotTrack>& tracks = final_graph->tracks;
   s.loop_links = final_graph->loops.links;
   s.loop_candidates = final_graph->loops.candidates;
   s.loop_landmarks = final_graph->loops.landmarks;
+  s.proximity_candidates = final_graph->loops.proximity_candidates;
+  s.proximity_links = final_graph->loops.proximity_links;
   const SourceStats& in = (*source)->stats();
   s.robots = tracks.size();
   s.landmarks = EstimateLandmarks(*snapshot).size();

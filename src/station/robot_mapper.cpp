@@ -57,6 +57,7 @@ MapperStats RobotMapper::stats() const {
     s.slam.lost += t.lost;
     s.slam.fallbacks += t.fallbacks;
     s.slam.reloc_searches += t.reloc_searches;
+    s.slam.bridges += t.bridges;
   };
   for (const auto& f : finished_) add(f->stats());
   if (slam_) add(slam_->stats());

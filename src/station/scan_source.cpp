@@ -34,14 +34,23 @@ class CarmenSource final : public ScanSource {
   explicit CarmenSource(io::CarmenLog log) : log_(std::move(log)) {
     for (const auto& w : log_.warnings) Warn(stats_, w.line_no, w.what);
   }
-  // The odometry of a scan: the latest ODOM record when the log has them (GMapping's
-  // corrected logs write the corrected pose into FLASER's odom fields, the raw odometry into
-  // ODOM), else FLASER's own odom fields (raw logs such as the Radish ones).
+  // The odometry of a scan: the ODOM records when the log has them, else FLASER's own odom
+  // fields (raw logs such as the Radish ones). GMapping's corrected logs write the corrected
+  // pose into FLASER's odom fields, and after each scan an ODOM record with ipc_timestamp 0
+  // that resets the raw odometry to the corrected pose; the raw ODOM records in between carry
+  // on from there. Such a reset is a jump of the odometry frame, not motion: it is skipped,
+  // and the increments of the raw records are chained, so the prior is the raw odometry.
   std::optional<StreamEvent> Next() override {
     while (next_ < log_.records.size()) {
       auto& record = log_.records[next_++];
       if (const auto* odom = std::get_if<io::OdomRecord>(&record)) {
-        last_odom_ = odom->pose;
+        const bool reset = odom->timestamp_s == 0.0 && last_raw_.has_value();
+        if (!last_odom_) {
+          last_odom_ = odom->pose;
+        } else if (!reset) {
+          last_odom_ = *last_odom_ * last_raw_->Inverse() * odom->pose;
+        }
+        last_raw_ = odom->pose;
         continue;
       }
       auto& laser = std::get<io::LaserRecord>(record);
@@ -63,7 +72,8 @@ class CarmenSource final : public ScanSource {
  private:
   io::CarmenLog log_;
   std::size_t next_ = 0;
-  std::optional<geometry::SE2> last_odom_;
+  std::optional<geometry::SE2> last_odom_;  // the chained odometry
+  std::optional<geometry::SE2> last_raw_;   // the last ODOM record's pose
   std::optional<geometry::SE2> start_;
   SourceStats stats_;
 };
@@ -106,6 +116,7 @@ class SessionSource final : public ScanSource {
     return total_ == 0 ? 1.0 : std::min(1.0, static_cast<double>(done_) / total_);
   }
   const SourceStats& stats() const override { return stats_; }
+  bool StartsKnown() const override { return true; }
   std::vector<std::string> RobotOrder() const override {
     std::vector<std::string> out;
     for (const auto& [key, value] : reader_.metadata()) {

@@ -36,6 +36,9 @@ class ScanSource {
   // The robots in the order the recording numbered them (a session log's "# robots a,b,..."
   // header), so a replay gives every robot the RobotId it had live; empty when unknown.
   virtual std::vector<std::string> RobotOrder() const { return {}; }
+  // Whether every track starts at a known world pose (a session log: the server's start poses),
+  // so all components share one frame and nearby nodes may be matched across them.
+  virtual bool StartsKnown() const { return false; }
 };
 
 // Opens a CARMEN log (plain or .gz) or a session log, told apart by the session log's header.

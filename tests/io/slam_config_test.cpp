@@ -25,6 +25,16 @@ TEST(SlamConfig, ShippedFileLoadsAndEqualsTheBuiltInDefaults) {
   EXPECT_EQ(c->slam.matcher.max_iterations, d.slam.matcher.max_iterations);
   EXPECT_DOUBLE_EQ(c->map.max_range_m, d.map.max_range_m);
   EXPECT_EQ(c->map.clear_no_echo_beams, d.map.clear_no_echo_beams);
+  EXPECT_EQ(c->slam.odometry_bridges_failures, d.slam.odometry_bridges_failures);
+  EXPECT_DOUBLE_EQ(c->slam.odometry_sigma_per_m, d.slam.odometry_sigma_per_m);
+  EXPECT_EQ(c->close_loops, d.close_loops);
+  EXPECT_EQ(c->loop_closure.proximity, d.loop_closure.proximity);
+  EXPECT_EQ(c->loop_closure.proximity_stride, d.loop_closure.proximity_stride);
+  EXPECT_DOUBLE_EQ(c->loop_closure.proximity_radius_m, d.loop_closure.proximity_radius_m);
+  EXPECT_DOUBLE_EQ(c->loop_closure.proximity_window_m, d.loop_closure.proximity_window_m);
+  EXPECT_DOUBLE_EQ(c->loop_closure.covariance_floor_m, d.loop_closure.covariance_floor_m);
+  EXPECT_DOUBLE_EQ(c->loop_closure.covariance_floor_rad, d.loop_closure.covariance_floor_rad);
+  EXPECT_EQ(c->loop_closure.proximity_passes, d.loop_closure.proximity_passes);
 }
 
 TEST(SlamConfig, ReadsValuesAndChoices) {

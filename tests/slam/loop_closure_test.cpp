@@ -110,5 +110,59 @@ TEST(LoopClosure, NeighboursOnOneTrackAndImplausibleCorrectionsAreNotLinked) {
   EXPECT_EQ(closed->report.links, 0u);
 }
 
+// No landmark at all: robot 1 walks beside robot 0 (0.5 m apart) with a drifting estimate.
+// Its nodes lie near robot 0's, so proximity matching links them and the refit corrects it.
+TEST(LoopClosure, NearbyNodesOfTwoRobotsAreLinkedWithoutALandmark) {
+  const synth::World world = synth::RoomWithBoxes();
+  graph::Graph g;
+  const Eigen::Matrix3d cov = Eigen::Vector3d(1e-4, 1e-4, 1e-5).asDiagonal();
+  NodeId prev = *g.AddNode({RobotId{0}, 0.0, SE2(), ScanAt(world, SE2(), 1), std::nullopt});
+  for (int i = 1; i <= 4; ++i) {
+    const SE2 pose(0.5 * i, 0, 0);
+    prev = *g.AddLinkedNode({RobotId{0}, 1.0 * i, pose, ScanAt(world, pose, 1 + i), {}}, prev,
+                            SE2(0.5, 0, 0), cov);
+  }
+  // Robot 1's links each claim 0.55 m where it moved 0.5 m: 0.05 m of drift per node.
+  NodeId p1 = *g.AddNode({RobotId{1}, 0.0, SE2(0, 0.5, 0), ScanAt(world, SE2(0, 0.5, 0), 20),
+                          std::nullopt});
+  for (int i = 1; i <= 4; ++i) {
+    const SE2 truth(0.5 * i, 0.5, 0), estimate(0.55 * i, 0.5, 0);
+    p1 = *g.AddLinkedNode({RobotId{1}, 1.0 * i, estimate, ScanAt(world, truth, 20 + i), {}}, p1,
+                          SE2(0.55, 0, 0), cov);
+  }
+  const auto before = g.Snapshot();
+  ASSERT_EQ(before->components().size(), 2u);
+  ASSERT_TRUE(before->observations().empty());
+  const double error_before = std::abs(before->FindNode(p1)->world_T_node.x() - 2.0);
+  ASSERT_NEAR(error_before, 0.2, 1e-9);
+
+  LoopClosureOptions options;
+  options.proximity_stride = 1;
+  auto closed = CloseLoops(*before, options);
+  ASSERT_TRUE(closed.ok()) << closed.error().Message();
+  EXPECT_EQ(closed->report.links, 0u);  // no landmark links
+  EXPECT_GE(closed->report.proximity_links, 3u);
+  EXPECT_LE(closed->report.proximity_links, closed->report.proximity_candidates);
+  EXPECT_EQ(closed->graph->components().size(), 1u);
+  // The closures are matched scans (good to millimetres here) against links off by 5 cm each:
+  // with the covariance floor both weigh alike, so the last node comes well over half way back.
+  const double error_after = std::abs(closed->graph->FindNode(p1)->world_T_node.x() - 2.0);
+  EXPECT_LT(error_after, 0.5 * error_before);
+  EXPECT_NEAR(closed->graph->FindNode(NodeId{RobotId{1}, 0})->world_T_node.y(), 0.5, 1e-9);
+
+  // Components that do not share a frame (a log's lost tracks) are never linked by proximity.
+  options.components_share_frame = false;
+  closed = CloseLoops(*before, options);
+  ASSERT_TRUE(closed.ok());
+  EXPECT_EQ(closed->report.proximity_candidates, 0u);
+  EXPECT_EQ(closed->graph->components().size(), 2u);
+  // Nor with proximity closing off.
+  options.components_share_frame = true;
+  options.proximity = false;
+  closed = CloseLoops(*before, options);
+  ASSERT_TRUE(closed.ok());
+  EXPECT_EQ(closed->report.proximity_candidates, 0u);
+}
+
 }  // namespace
 }  // namespace manifold::slam

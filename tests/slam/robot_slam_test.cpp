@@ -138,5 +138,54 @@ TEST(RobotSlam, OdometryPriorSeedsTheMatch) {
   EXPECT_EQ(slam.stats().failures, 0u);
 }
 
+// With odometry bridging, a scan that matches nothing (the robot kidnapped: its scans come
+// from elsewhere while its odometry goes on) becomes a node linked by the odometry, and the
+// scans after it track against that node: one component, never lost. Without bridging the
+// same input loses the track.
+TEST(RobotSlam, OdometryBridgesAScanThatDoesNotMatch) {
+  const auto world = Loop();
+  const auto path = LoopPath(1);
+  auto run = [&](bool bridge, graph::Graph* graph, std::vector<ScanEvent>* events) {
+    SlamOptions options;
+    options.motion_prior = MotionPrior::kOdometry;
+    options.odometry_bridges_failures = bridge;
+    options.lost_after_failures = 3;
+    options.correlative_fallback = false;
+    auto slam = std::make_unique<RobotSlam>(RobotId{0}, graph, options, path.front());
+    for (int i = 0; i < 20; ++i) {
+      slam->AddScan(ScanAt(world, path[i], i, 0.2 * i), Between(path.front(), path[i]));
+    }
+    // From scan 20 on, the scans are taken 4 m and 1 rad away from where the odometry is.
+    const SE2 offset(4.0, 3.0, 1.0);
+    for (int i = 20; i < 26; ++i) {
+      events->push_back(slam->AddScan(ScanAt(world, path[i] * offset, i, 0.2 * i),
+                                      Between(path.front(), path[i])));
+    }
+    return slam;
+  };
+  graph::Graph graph;
+  std::vector<ScanEvent> events;
+  const auto slam = run(true, &graph, &events);
+  EXPECT_EQ(events.front(), ScanEvent::kBridged);
+  for (std::size_t k = 1; k < events.size(); ++k) {
+    EXPECT_TRUE(events[k] == ScanEvent::kTracked || events[k] == ScanEvent::kNewNode)
+        << k << ": " << ToString(events[k]);
+  }
+  EXPECT_EQ(slam->stats().bridges, 1u);
+  EXPECT_EQ(slam->stats().lost, 0u);
+  EXPECT_EQ(graph.Snapshot()->components().size(), 1u);
+  // The bridge put the robot where the odometry said: the 21st pose follows path[20].
+  const auto est = WorldTrajectory(slam->trajectory(), *graph.Snapshot());
+  ASSERT_EQ(est.size(), 26u);
+  EXPECT_LT((est[20].second.translation() - path[20].translation()).Norm(), 0.05);
+
+  graph::Graph plain_graph;
+  std::vector<ScanEvent> plain_events;
+  const auto plain = run(false, &plain_graph, &plain_events);
+  EXPECT_EQ(plain->stats().bridges, 0u);
+  EXPECT_EQ(plain->stats().lost, 1u);
+  EXPECT_EQ(plain_graph.Snapshot()->components().size(), 2u);
+}
+
 }  // namespace
 }  // namespace manifold::slam

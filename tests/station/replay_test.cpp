@@ -1,4 +1,5 @@
 #include "station/replay.h"
+#include "station/scan_source.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -94,6 +95,37 @@ TEST(Replay, CarmenLogGivesOutputsWithOnePosePerScanAndReportsCorruptLines) {
     EXPECT_LT(((*traj)[i].pose.translation() - path[i].translation()).Norm(), 0.05) << i;
   }
   EXPECT_NE(Slurp(dir / "out" / "summary.yaml").find("lines_skipped: 1"), std::string::npos);
+}
+
+// A GMapping-corrected log: after each scan an ODOM line with ipc_timestamp 0 resets the raw
+// odometry to the corrected pose; the raw lines after it go on from there. The scans' odometry
+// must chain the raw increments and skip the resets (a jump of frame, not motion).
+TEST(Replay, OdometryResetsOfCorrectedLogsAreNotMotion) {
+  const fs::path dir = TempDir("resets");
+  auto s = synth::Cast(Building(), SE2(), synth::LaserSpec{}, 3);
+  std::string text = "ODOM 0 0 0 0 0 0 0.100000 host 0.1\n";
+  text += FlaserLine(s, SE2(), 0.2);
+  text += "ODOM 5.0 5.0 1.0 0 0 0 0 host 0\n";                 // reset to a corrected pose
+  text += "ODOM 5.0 5.0 1.1 0 0 0 0.300000 host 0.3\n";        // raw: turned 0.1 rad
+  text += "ODOM 5.540302 5.841471 1.1 0 0 0 0.400000 host 0.4\n";  // raw: 1 m ahead at 1 rad
+  text += FlaserLine(s, SE2(5.5, 5.8, 1.1), 0.4);
+  ASSERT_TRUE(io::WriteFileAtomically((dir / "c.log").string(), text).ok());
+  auto source = OpenScanSource((dir / "c.log").string());
+  ASSERT_TRUE(source.ok()) << source.error().Message();
+  auto first = (*source)->Next();
+  auto second = (*source)->Next();
+  ASSERT_TRUE(first && second);
+  const auto& a = std::get<ScanEventIn>(*first);
+  const auto& b = std::get<ScanEventIn>(*second);
+  ASSERT_TRUE(a.odom_T_robot && b.odom_T_robot);
+  // Raw motion after the reset: a 0.1 rad turn (1.0 -> 1.1), then 1 m along raw heading 1.0,
+  // which is straight ahead of the first scan's heading: (1, 0, 0.1) from scan one. Taking the
+  // reset as motion would have moved the robot by (5, 5, 1) instead.
+  const SE2 d = Between(*a.odom_T_robot, *b.odom_T_robot);
+  EXPECT_NEAR(d.x(), 1.0, 1e-5);
+  EXPECT_NEAR(d.y(), 0.0, 1e-5);
+  EXPECT_NEAR(d.theta(), 0.1, 1e-6);
+  EXPECT_FALSE((*source)->StartsKnown());
 }
 
 TEST(Replay, SameInputGivesBitIdenticalOutputs) {
