@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SLAM benchmark table on the public logs in ../shared/datasets (skipped, saying why, when
 # absent): accuracy (Kümmerle relations on MIT CSAIL; agreement with GMapping-corrected poses
-# on Intel and ACES) and speed (real-time factor of the whole replay incl. map export, median of
+# on Intel and ACES; MIT CSAIL without and with loop closing) and speed (real-time factor of the whole replay incl. map export, median of
 # N runs). Needs a Release build in build/ (scripts/setup.sh).
 #   scripts/bench.sh [runs=3] [out=out/bench]
 set -euo pipefail
@@ -16,12 +16,17 @@ mkdir -p "$out"
 
 median() { sort -n | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
 
-# replay LOG NAME PRIOR -> prints "wall_s rtf" medians, leaves outputs in $out/NAME-PRIOR
+# The SLAM core issue's MIT CSAIL figure is "no loop closing yet": a config that turns it off.
+nolc="$out/no-loop-closing.yaml"
+printf 'loop_closure:\n  enabled: false\n' >"$nolc"
+
+# replay LOG NAME PRIOR [CONFIG] -> prints "wall_s rtf" medians, leaves outputs in $out/NAME-PRIOR
 replay() {
-  local log="$1" name="$2" prior="$3" dir="$out/$2-$3" walls=()
+  local log="$1" name="$2" prior="$3" config=() dir="$out/$2-$3" walls=()
+  [ -n "${4:-}" ] && config=(--config "$4")
   for _ in $(seq "$runs"); do
     rm -rf "$dir"
-    "$bin" --log-level warn replay "$log" --out "$dir" --motion-prior "$prior" >/dev/null
+    "$bin" --log-level warn replay "$log" --out "$dir" --motion-prior "$prior" "${config[@]}" >/dev/null
     walls+=("$(awk '/^wall_time_s:/ {print $2}' "$dir/summary.yaml")")
   done
   local wall dur
@@ -30,16 +35,18 @@ replay() {
   echo "$wall $(awk -v d="$dur" -v w="$wall" 'BEGIN {printf "%.0f", d / w}')"
 }
 
-printf '%-34s %-18s %10s %8s %9s %s\n' "log" "motion prior" "wall (s)" "x real" "nodes" "accuracy"
+printf '%-34s %-25s %10s %8s %9s %s\n' "log" "motion prior" "wall (s)" "x real" "nodes" "accuracy"
 csail="$data/mit-csail/mit-csail.clf"
 if [ -f "$csail" ]; then
-  for prior in none constant_velocity odometry; do
-    read -r wall rtf < <(replay "$csail" csail "$prior")
+  for variant in none constant_velocity odometry constant_velocity+lc odometry+lc; do
+    prior="${variant%+lc}"
+    if [ "$variant" = "$prior" ]; then cfg="$nolc"; label="$prior"; else cfg=""; label="$prior, loops"; fi
+    read -r wall rtf < <(replay "$csail" csail "$prior" "$cfg")
     acc=$("$bin" eval relations --relations "$data/mit-csail/mit-csail.relations" \
           --trajectory "$out/csail-$prior/trajectory.tum" |
           awk '/abs trans/ {t=$5" +/- "$7} /abs rot/ {r=$5" +/- "$7} END {print "trans " t " m, rot " r " deg (Kummerle)"}')
     nodes=$(awk '/^nodes:/ {print $2}' "$out/csail-$prior/summary.yaml")
-    printf '%-34s %-18s %10s %8s %9s %s\n' "mit-csail.clf (1988 scans)" "$prior" "$wall" "$rtf" "$nodes" "$acc"
+    printf '%-34s %-25s %10s %8s %9s %s\n' "mit-csail.clf (1988 scans)" "$label" "$wall" "$rtf" "$nodes" "$acc"
   done
 else
   echo "mit-csail: skipped: $csail is absent"
@@ -52,6 +59,6 @@ for name in intel aces; do
     acc=$("$bin" eval poses --trajectory "$out/$name-$prior/trajectory.tum" --reference "$log" --align |
           awk '/^aligned/ {$1=""; print "aligned" $0; exit}')
     nodes=$(awk '/^nodes:/ {print $2}' "$out/$name-$prior/summary.yaml")
-    printf '%-34s %-18s %10s %8s %9s %s\n' "$name-corrected (gfs keyframes)" "$prior" "$wall" "$rtf" "$nodes" "$acc"
+    printf '%-34s %-25s %10s %8s %9s %s\n' "$name-corrected (gfs keyframes)" "$prior" "$wall" "$rtf" "$nodes" "$acc"
   done
 done
