@@ -89,4 +89,15 @@ Result<std::string> ReadFile(const std::string& path) {
   return ss.str();
 }
 
+std::string SafeFileName(const std::string& name) {
+  std::string safe = name.empty() ? std::string("robot") : name;
+  for (char& c : safe) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '.' || c == '-';
+    if (!ok) c = '_';
+  }
+  if (safe == "." || safe == "..") safe = "_";
+  return safe;
+}
+
 }  // namespace manifold::io

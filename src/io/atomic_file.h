@@ -38,4 +38,9 @@ class AtomicFile {
 // Reads a whole file; a clear error naming the path when it cannot.
 Result<std::string> ReadFile(const std::string& path);
 
+// A name (a robot's) made safe as a file name: characters outside [A-Za-z0-9_.-] become '_',
+// "" becomes "robot", "." and ".." become "_". The simulator's truth files and the station's
+// trajectories use it alike, so scoring pairs them by file name.
+std::string SafeFileName(const std::string& name);
+
 }  // namespace manifold::io

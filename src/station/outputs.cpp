@@ -125,9 +125,14 @@ Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
 Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrack>& tracks,
                          bool single_file) {
   for (const auto& track : tracks) {
-    const std::string path = single_file && tracks.size() == 1
-                                 ? dir + "/trajectory.tum"
-                                 : dir + "/trajectories/" + track.name + ".tum";
+    std::string path = dir;
+    if (single_file && tracks.size() == 1) {
+      path += "/trajectory.tum";
+    } else {
+      path += "/trajectories/";
+      path += io::SafeFileName(track.name);
+      path += ".tum";
+    }
     if (Status st = WriteTrajectory(path, track); !st) return st;
   }
   return OkStatus();

@@ -55,5 +55,14 @@ TEST(AtomicFile, ReportsUnwritableAndUnreadablePaths) {
   EXPECT_NE(q.error().where.find("/definitely/not/here.txt"), std::string::npos);
 }
 
+TEST(SafeFileName, KeepsPlainNamesAndNeutralisesPathsAndOddCharacters) {
+  EXPECT_EQ(SafeFileName("Robot1"), "Robot1");
+  EXPECT_EQ(SafeFileName("alpha-2.b_c"), "alpha-2.b_c");
+  EXPECT_EQ(SafeFileName("../../etc/x"), ".._.._etc_x");  // no separator survives
+  EXPECT_EQ(SafeFileName("a\\b c"), "a_b_c");
+  EXPECT_EQ(SafeFileName(".."), "_");
+  EXPECT_EQ(SafeFileName(""), "robot");
+}
+
 }  // namespace
 }  // namespace manifold::io

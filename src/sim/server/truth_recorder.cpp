@@ -31,7 +31,7 @@ Status TruthRecorder::Write(const std::string& dir, const std::vector<TagInfo>& 
                             const std::vector<Victim>& victims) const {
   for (const auto& name : robots()) {
     const Status s =
-        io::WriteFileAtomically(dir + "/" + SafeFileName(name) + ".tum", TumText(name));
+        io::WriteFileAtomically(dir + "/" + io::SafeFileName(name) + ".tum", TumText(name));
     if (!s.ok()) return s.error().In("truth output");
   }
   const Status s = io::WriteFileAtomically(dir + "/landmarks.csv", LandmarksCsv(tags, victims));
@@ -50,17 +50,6 @@ std::string LandmarksCsv(const std::vector<TagInfo>& tags, const std::vector<Vic
                    victim.position.x, victim.position.y);
   }
   return text;
-}
-
-std::string SafeFileName(const std::string& name) {
-  std::string safe = name.empty() ? std::string("robot") : name;
-  for (char& c : safe) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '.' || c == '-';
-    if (!ok) c = '_';
-  }
-  if (safe == "." || safe == "..") safe = "_";
-  return safe;
 }
 
 }  // namespace manifold::sim::server

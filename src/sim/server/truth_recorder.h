@@ -36,7 +36,5 @@ class TruthRecorder {
 
 // landmarks.csv text: header `type,id,x,y`, tags then victims.
 std::string LandmarksCsv(const std::vector<TagInfo>& tags, const std::vector<Victim>& victims);
-// A robot name made safe as a file name: characters outside [A-Za-z0-9_.-] become '_'.
-std::string SafeFileName(const std::string& name);
 
 }  // namespace manifold::sim::server
