@@ -66,11 +66,11 @@ int Run() {
       "replayed %zu scans (%.1f s of data) in %.3f s (SLAM %.3f s): %.1fx real time\n"
       "graph: %zu nodes, %zu links, %zu components; %zu relocalizations, %zu failed matches, "
       "%zu lost, %zu correlative fallbacks, %zu old-node searches; %zu lines skipped; "
-      "%zu loop-closure links\n"
+      "%zu loop-closure links (landmarks), %zu (nearby nodes)\n"
       "outputs in %s\n",
       s.scans, s.data_duration_s, s.wall_time_s, s.slam_time_s, s.real_time_factor, s.nodes,
       s.links, s.components, s.relocalizations, s.match_failures, s.lost, s.fallback_matches,
-      s.reloc_searches, s.lines_skipped, s.loop_links,
+      s.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
       args.out.c_str());
   return app::kExitOk;
 }

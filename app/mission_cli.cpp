@@ -28,7 +28,8 @@ void PrintMissionSummary(const station::MissionSummary& s, const std::string& ou
               "max SLAM lag %.3f s; %zu autosaves; %zu lines recorded\n",
               s.nodes, s.links, s.components, s.landmarks, s.explored_area_m2, s.max_lag_s,
               s.autosaves, s.session_records);
-  std::printf("loop closing through landmarks: %zu links, %zu component(s) after refitting\n",
+  std::printf("loop closing (landmarks and nearby nodes): %zu links, %zu component(s) after "
+              "refitting\n",
               s.loop_links, s.components_after_loop_closing);
   for (const auto& r : s.robots) {
     std::printf("  %-10s %7.1f m, %5zu scans (%zu dropped), %4zu nodes, %zu track(s), "
