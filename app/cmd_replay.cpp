@@ -5,9 +5,11 @@
 #include <cstdio>
 
 #include "command.h"
+#include "io/mission_config.h"
 #include "io/slam_config.h"
 #include "progress.h"
 #include "station/replay.h"
+#include "station/scan_source.h"
 
 namespace {
 
@@ -23,16 +25,19 @@ void Add(CLI::App& sub) {
                  "CARMEN log (FLASER/ROBOTLASER1/ODOM, plain or .gz) or manifold session.log")
       ->required();
   sub.add_option("--out", args.out, "output folder (created if missing)")->required();
-  sub.add_option("--config", args.config, "SLAM configuration YAML (default: built-in defaults, "
-                                          "as in config/slam.yaml)");
+  sub.add_option("--config", args.config,
+                 "SLAM configuration YAML (default: for a session log the live missions' settings, "
+                 "as in config/missions/slam-live.yaml; else the built-in defaults, as in "
+                 "config/slam.yaml)");
   sub.add_option("--motion-prior", args.motion_prior,
                  "override slam.motion_prior (default constant_velocity: the last scan-matched\n"
                  "displacement; none: the paper's way; odometry: the log's odometry)")
       ->check(CLI::IsMember({"none", "constant_velocity", "odometry"}));
   sub.footer(
       "Writes DIR/trajectory.tum (or trajectories/<robot>.tum for several robots), graph.g2o,\n"
-      "map.pgm + map.yaml (map_server), map.png and summary.yaml. Corrupt log lines are\n"
-      "reported with their line number and skipped.");
+      "map.pgm + map.yaml (map_server), map.png and summary.yaml. Loops are closed before\n"
+      "the outputs (loop_closure in the config; enabled: false turns it off). Corrupt log\n"
+      "lines are reported with their line number and skipped.");
 }
 
 int Run() {
@@ -45,6 +50,8 @@ int Run() {
       return app::kExitBadInput;
     }
     options.config = *c;
+  } else if (station::IsSessionLog(args.log)) {
+    options.config = io::DefaultMissionSlamConfig();  // reproduce the live mission
   }
   if (!args.motion_prior.empty()) {
     options.config.slam.motion_prior = *io::ParseMotionPrior(args.motion_prior);  // CLI-checked

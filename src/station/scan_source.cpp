@@ -149,14 +149,14 @@ std::uintmax_t FileBytes(const std::string& path) {
   return ec ? 0 : n;
 }
 
+}  // namespace
+
 bool IsSessionLog(const std::string& path) {
   auto lines = io::LineReader::Open(path);
   if (!lines) return false;
   auto first = lines->Next();
   return first && first->rfind("# manifold-session", 0) == 0;
 }
-
-}  // namespace
 
 Result<std::unique_ptr<ScanSource>> OpenScanSource(const std::string& path) {
   if (IsSessionLog(path)) {

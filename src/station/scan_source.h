@@ -41,6 +41,9 @@ class ScanSource {
   virtual bool StartsKnown() const { return false; }
 };
 
+// Whether the file starts with the session log's header ("# manifold-session").
+bool IsSessionLog(const std::string& path);
+
 // Opens a CARMEN log (plain or .gz) or a session log, told apart by the session log's header.
 // An unreadable or unrecognised file is an Error naming the path.
 Result<std::unique_ptr<ScanSource>> OpenScanSource(const std::string& path);

@@ -105,6 +105,15 @@ TEST_F(MissionCli, SigtermStopsTheRobotsWritesTheOutputsAndExitsZero) {
   // The recording ends with the DRIVE that stopped the robots.
   const std::string log = ReadText(out / "session.log");
   EXPECT_NE(log.rfind("> DRIVE {Left 0.0000} {Right 0.0000}"), std::string::npos);
+  // `manifold replay` of the recording, with no flags beyond the folder, uses the live SLAM
+  // settings and gives back the mission's trajectories and map, byte for byte.
+  const fs::path again = dir_ / "replay";
+  const pid_t replay = Spawn({"replay", (out / "session.log").string(), "--out", again.string()},
+                             dir_, "replay");
+  ASSERT_EQ(Wait(replay, 60s), 0) << ReadText(dir_ / "replay.err");
+  for (const char* f : {"trajectories/Robot1.tum", "trajectories/Robot2.tum", "map.pgm"}) {
+    EXPECT_EQ(ReadText(again / f), ReadText(out / f)) << f;
+  }
 }
 
 TEST_F(MissionCli, BadServerAndMissionFileAreExitTwoWithAMessage) {
