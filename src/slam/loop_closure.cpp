@@ -174,6 +174,20 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
     }
     return it->second;
   };
+  // Matches b's scan against a's from the guess; a match that holds (not degenerate, enough
+  // overlap, near the guess: a search near its window's edge is more likely an alias) becomes a
+  // loop-closure link. True when the link was added.
+  auto close = [&](const matching::CorrelativeMatcher& m, const graph::Node& a,
+                   const graph::Node& b, const SE2& guess, double max_from_guess_m) {
+    const matching::MatchResult r = m.Match(prepare(a), prepare(b), guess);
+    if (!r.ok() || r.degenerate() || r.quality.overlap_ratio < options.min_overlap_ratio ||
+        (r.reference_T_current.translation() - guess.translation()).Norm() > max_from_guess_m) {
+      return false;
+    }
+    return work.AddLink({a.id, b.id, r.reference_T_current, r.covariance,
+                         graph::LinkKind::kLoopClosure})
+        .ok();
+  };
 
   for (const auto& [landmark, sightings] : EligibleSightings(data, options.min_node_gap)) {
     ++report.landmarks;
@@ -207,15 +221,7 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
       ++pairs;
       ++report.candidates;
       const SE2 guess = a->world_T_node.Inverse() * world_T_b;
-      const matching::MatchResult m = matcher.Match(prepare(*a), prepare(*b), guess);
-      if (!m.ok() || m.degenerate() || m.quality.overlap_ratio < options.min_overlap_ratio ||
-          (m.reference_T_current.translation() - guess.translation()).Norm() >
-              options.max_match_from_guess_m) {
-        continue;
-      }
-      graph::Link link{a->id, b->id, m.reference_T_current, m.covariance,
-                       graph::LinkKind::kLoopClosure};
-      if (work.AddLink(link)) ++report.links;
+      if (close(matcher, *a, *b, guess, options.max_match_from_guess_m)) ++report.links;
     }
   }
 
@@ -237,15 +243,9 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
         const graph::Node* b = current->FindNode(idb);
         ++report.proximity_candidates;
         const SE2 guess = a->world_T_node.Inverse() * b->world_T_node;
-        const matching::MatchResult m = near_matcher.Match(prepare(*a), prepare(*b), guess);
-        if (!m.ok() || m.degenerate() || m.quality.overlap_ratio < options.min_overlap_ratio ||
-            (m.reference_T_current.translation() - guess.translation()).Norm() >
-                options.proximity_max_match_from_guess_m) {
-          continue;
+        if (close(near_matcher, *a, *b, guess, options.proximity_max_match_from_guess_m)) {
+          ++report.proximity_links;
         }
-        graph::Link link{a->id, b->id, m.reference_T_current, m.covariance,
-                         graph::LinkKind::kLoopClosure};
-        if (work.AddLink(link)) ++report.proximity_links;
       }
     }
     if (Status st = Refit(work, options, report, pass == 0); !st) return st.error();
