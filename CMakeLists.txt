@@ -16,7 +16,10 @@ option(MANIFOLD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MANIFOLD_SANITIZE)
-  add_compile_options(-fsanitize=${MANIFOLD_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1 -g1 (after the build type's -O2 -g, so they win): half the compile time of the sanitizer
+  # builds in CI (measured: mission.cpp 36 s -> 19 s under ASan), line numbers kept in reports.
+  add_compile_options(-fsanitize=${MANIFOLD_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -O1 -g1)
   add_link_options(-fsanitize=${MANIFOLD_SANITIZE})
 endif()
 
