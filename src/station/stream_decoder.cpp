@@ -99,7 +99,7 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
       if (!odo->time_s || *odo->time_s >= t) {
         // The odometry at the scan's time: this reading, or between the last one and this.
         const bool between = odo->time_s && *odo->time_s > t && robot.odom && robot.odom_time_s &&
-                             *robot.odom_time_s < t;
+                             *robot.odom_time_s <= t;
         robot.held->odom_T_robot =
             between ? Interpolate(*robot.odom, *robot.odom_time_s, pose, *odo->time_s, t) : pose;
         Release(robot.held, out);
@@ -123,10 +123,13 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
     if (!scan) return scan.error();
     robot.last_time_s = scan->timestamp_s;
     Release(robot.held, out);  // no odometry came for the previous one: it keeps the last
+    const double t = scan->timestamp_s;
     robot.held = ScanEventIn{robot_name, std::make_shared<const scan::LaserScan>(std::move(*scan)),
                              robot.odom, robot.world_T_start, robot.pending_new_track};
     robot.pending_new_track = false;
     robot.scanned = true;
+    // The odometry of this time came first (a server that sends it before the laser): no wait.
+    if (robot.odom_time_s && *robot.odom_time_s >= t) Release(robot.held, out);
   } else if (const auto* rfid = std::get_if<usarsim::RfidReading>(&m)) {
     const double t = rfid->time_s.value_or(robot.last_time_s);
     for (const auto& tag : rfid->tags) {

@@ -20,6 +20,12 @@ const std::string kScan =
     "SEN {Time 1.5} {Type RangeScanner} {Name Scanner1} {Resolution 0.7854} {FOV 3.1416} "
     "{Range 1.0,2.0,3.0,4.0,5.0}";
 
+// The same scan at another Time (the server's clock only goes forward).
+std::string ScanAt(const std::string& time) {
+  return "SEN {Time " + time + "} {Type RangeScanner} {Name Scanner1} {Resolution 0.7854} "
+         "{FOV 3.1416} {Range 1.0,2.0,3.0,4.0,5.0}";
+}
+
 // A scan as the server sends it: the laser line, then the odometry line of the same Time.
 std::vector<StreamEvent> ScanWithOdometry(StreamDecoder& d, const std::string& robot,
                                           const std::string& pose = "0,0,0") {
@@ -62,10 +68,19 @@ TEST(StreamDecoder, AScanGetsTheOdometryInterpolatedAtItsTimeOrIsReleasedWithout
   ASSERT_TRUE(scan.odom_T_robot.has_value());
   EXPECT_NEAR(scan.odom_T_robot->x(), 1.5, 1e-9);  // half way: Time 1.5
   // Two scans in a row: the first is released by the second, with the odometry it had.
-  EXPECT_TRUE(Feed(d, "A", kScan).empty());
-  events = Feed(d, "A", kScan);
+  EXPECT_TRUE(Feed(d, "A", ScanAt("1.7")).empty());
+  events = Feed(d, "A", ScanAt("1.8"));
   ASSERT_EQ(events.size(), 1u);
   EXPECT_NEAR(std::get<ScanEventIn>(events[0]).odom_T_robot->x(), 2.0, 1e-9);
+  // The odometry of 1.9 releases the scan of 1.8, interpolated from 1.6 (x 2) to 1.9 (x 3).
+  events = Feed(d, "A", "SEN {Time 1.9} {Type Odometry} {Name Odometry} {Pose 3.0,0.0,0.0}");
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(std::get<ScanEventIn>(events[0]).odom_T_robot->x(), 2.0 + 2.0 / 3.0, 1e-9);
+  // A server that sends the odometry of the scan's time first: the scan is not held.
+  events = Feed(d, "A", ScanAt("1.9"));
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(std::get<ScanEventIn>(events[0]).odom_T_robot->x(), 3.0, 1e-9);
+  EXPECT_TRUE(Feed(d, "A", ScanAt("2.0")).empty());
   // The end of the stream releases the last one; a robot without a held scan gives nothing.
   std::vector<StreamEvent> out;
   d.Flush("B", &out);
@@ -81,12 +96,12 @@ TEST(StreamDecoder, ASecondInitStartsANewTrackAtItsOwnPose) {
   d.SetStartPoses({{"S1", geometry::SE2(1, 1, 0)}});
   Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Start S1}");
   EXPECT_FALSE(std::get<ScanEventIn>(ScanWithOdometry(d, "A")[0]).new_track);
-  EXPECT_TRUE(Feed(d, "A", kScan).empty());
+  EXPECT_TRUE(Feed(d, "A", ScanAt("1.7")).empty());
   // The respawn releases the old track's held scan (as part of the old track).
   auto released = Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Location 5.0,-6.0,0.0} {Rotation 0,0,1.0}");
   ASSERT_EQ(released.size(), 1u);
   EXPECT_FALSE(std::get<ScanEventIn>(released[0]).new_track);
-  EXPECT_TRUE(Feed(d, "A", kScan).empty());
+  EXPECT_TRUE(Feed(d, "A", ScanAt("1.8")).empty());
   std::vector<StreamEvent> out;
   d.Flush("A", &out);
   ASSERT_EQ(out.size(), 1u);
