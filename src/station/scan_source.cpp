@@ -93,11 +93,7 @@ class SessionSource final : public ScanSource {
         if (flushed_) break;
         flushed_ = true;  // the end: the scans still held for their odometry
         decoder_.Flush(&decoded_);
-        for (auto& e : decoded_) {
-          if (const auto* scan = std::get_if<ScanEventIn>(&e)) CountScan(stats_, scan->scan->timestamp_s);
-          pending_.push_back(std::move(e));
-        }
-        decoded_.clear();
+        TakeDecoded();
         continue;
       }
       done_ += rec->robot.size() + rec->line.size() + kRecordOverheadBytes;
@@ -105,11 +101,7 @@ class SessionSource final : public ScanSource {
         Warn(stats_, reader_.line_no(), rec->robot + ": " + st.error().Message());
         continue;
       }
-      for (auto& e : decoded_) {
-        if (const auto* scan = std::get_if<ScanEventIn>(&e)) CountScan(stats_, scan->scan->timestamp_s);
-        pending_.push_back(std::move(e));
-      }
-      decoded_.clear();
+      TakeDecoded();
     }
     if (!pending_.empty()) {
       StreamEvent e = std::move(pending_.front());
@@ -147,6 +139,15 @@ class SessionSource final : public ScanSource {
   std::uintmax_t total_ = 0;
   std::uintmax_t done_ = 0;
   std::size_t reported_warnings_ = 0;
+  // Moves what the decoder yielded into pending_, counting the scans.
+  void TakeDecoded() {
+    for (auto& e : decoded_) {
+      if (const auto* scan = std::get_if<ScanEventIn>(&e)) CountScan(stats_, scan->scan->timestamp_s);
+      pending_.push_back(std::move(e));
+    }
+    decoded_.clear();
+  }
+
   StreamDecoder decoder_;
   bool flushed_ = false;
   std::vector<StreamEvent> decoded_;
