@@ -111,12 +111,6 @@ ScanEvent RobotSlam::AddNodeHere(std::shared_ptr<const scan::LaserScan> scan,
   return ScanEvent::kNewNode;
 }
 
-bool RobotSlam::DisagreesWithOdometry(const SE2& match, const SE2& prediction) const {
-  const SE2 d = Between(prediction, match);
-  return (options_.odometry_gate_m > 0.0 && d.translation().Norm() > options_.odometry_gate_m) ||
-         (options_.odometry_gate_rad > 0.0 && std::abs(d.theta()) > options_.odometry_gate_rad);
-}
-
 Eigen::Matrix3d RobotSlam::OdometryCovariance(const SE2& d) const {
   const double dist = d.translation().Norm(), turn = std::abs(d.theta());
   const double s_t = options_.odometry_sigma_floor_m + options_.odometry_sigma_per_m * dist;
@@ -256,35 +250,34 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     const SE2 before = world_T_robot();
     SE2 guess = Predict(odom);
     matching::PreparedScan prepared = matcher_.Prepare(*scan);
-    matching::MatchResult m = MatchCurrent(prepared, &guess);
+    const matching::MatchResult m = MatchCurrent(prepared, &guess);
     const bool with_odometry = options_.motion_prior == MotionPrior::kOdometry && odom && last_odom_;
-    if (m.ok() && with_odometry && DisagreesWithOdometry(m.reference_T_current, guess)) {
-      m.status = matching::MatchStatus::kDiverged;  // the odometry stands against the match
-      ++stats_.odometry_rejections;
-    }
     if (m.ok()) {
       event = Track(scan, std::move(prepared), m);
+    } else if (options_.odometry_bridges_failures && with_odometry) {
+      ++stats_.failures;
+      node_T_robot_ = guess;
+      event = ScanEvent::kMatchFailed;
+      const bool anchors =
+          prepared.points.size() >= static_cast<std::size_t>(options_.matcher.min_points);
+      if (anchors) {
+        matching::MatchResult bridge;
+        bridge.status = matching::MatchStatus::kOk;
+        bridge.reference_T_current = guess;
+        bridge.covariance = OdometryCovariance(guess);
+        last_good_.reset();
+        AddNodeHere(scan, std::move(prepared), bridge);
+        ++stats_.bridges;
+        event = ScanEvent::kBridged;
+      }
     } else {
       ++stats_.failures;
       node_T_robot_ = guess;
       event = ScanEvent::kMatchFailed;
-      // A scan with enough points can anchor a node: bridged by the odometry when so configured,
-      // else, after lost_after_failures, a new component from the dead-reckoned pose (lost). A
-      // blind scan anchors nothing: the robot stays on its node until one arrives.
-      const bool anchors =
-          prepared.points.size() >= static_cast<std::size_t>(options_.matcher.min_points);
-      if (options_.odometry_bridges_failures && with_odometry) {
-        if (anchors) {
-          matching::MatchResult bridge;
-          bridge.status = matching::MatchStatus::kOk;
-          bridge.reference_T_current = guess;
-          bridge.covariance = OdometryCovariance(guess);
-          last_good_.reset();
-          AddNodeHere(scan, std::move(prepared), bridge);
-          ++stats_.bridges;
-          event = ScanEvent::kBridged;
-        }
-      } else if (++failures_ >= options_.lost_after_failures && anchors) {
+      // Lost: a new component starts from the dead-reckoned pose, with a scan that can anchor
+      // it (a blind scan cannot; the robot stays on its node until one arrives).
+      const bool anchors = prepared.points.size() >= static_cast<std::size_t>(options_.matcher.min_points);
+      if (++failures_ >= options_.lost_after_failures && anchors) {
         event = StartComponent(scan, world_T_robot(), ScanEvent::kLost);
       }
     }

@@ -151,20 +151,7 @@ void RobotWorker::Push(StreamEvent event, double receive_s) {
   cv_.notify_one();
 }
 
-void RobotWorker::FlushDecoder() {
-  const double now = recorder_ != nullptr ? recorder_->Now() : 0.0;
-  std::vector<StreamEvent> held;
-  {
-    std::lock_guard stream(stream_mu_);
-    decoder_.Flush(spawn_.name, &held);
-  }
-  for (auto& e : held) Push(std::move(e), now);
-}
-
 void RobotWorker::OnState(ConnectionState state) {
-  // The session's last scan, held for its odometry, goes to this session's SLAM thread
-  // before it is told to end (the replay releases it at the robot's next INIT or the end).
-  if (state == ConnectionState::kDisconnected || state == ConnectionState::kFailed) FlushDecoder();
   {
     std::lock_guard lock(mu_);
     status_.connection = state;
@@ -236,7 +223,6 @@ void RobotWorker::JoinEnded() {
 
 void RobotWorker::StopSession() {
   if (connection_) connection_->Stop();
-  FlushDecoder();
   {
     std::lock_guard lock(mu_);
     connection_ended_ = true;

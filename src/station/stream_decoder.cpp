@@ -1,7 +1,5 @@
 #include "station/stream_decoder.h"
 
-#include <algorithm>
-
 #include "usarsim/frames.h"
 #include "usarsim/laser.h"
 #include "usarsim/messages.h"
@@ -11,11 +9,6 @@ namespace manifold::station {
 struct StreamDecoder::Robot {
   std::optional<geometry::SE2> world_T_start;
   std::optional<geometry::SE2> odom;
-  std::optional<double> odom_time_s;
-  // The last scan, held until the odometry of its time arrives (the server sends the laser
-  // line just before the odometry line of the same Time: without holding, every scan would
-  // carry the odometry of 0.1 s before).
-  std::optional<ScanEventIn> held;
   usarsim::LaserScanOptions laser;
   bool scanned = false;        // a scan was emitted since the last INIT
   bool pending_new_track = false;
@@ -35,30 +28,7 @@ geometry::Point2 RobotPoint(const usarsim::Vec3& wire) {
   return {p.x, p.y};
 }
 
-// Linear interpolation of a pose between a (time ta) and b (time tb) at t.
-geometry::SE2 Interpolate(const geometry::SE2& a, double ta, const geometry::SE2& b, double tb,
-                          double t) {
-  const double f = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 1.0;
-  const geometry::SE2 d = Between(a, b);
-  return a * geometry::SE2(f * d.x(), f * d.y(), f * d.theta());
-}
-
-void Release(std::optional<ScanEventIn>& held, std::vector<StreamEvent>* out) {
-  if (!held) return;
-  out->push_back(std::move(*held));
-  held.reset();
-}
-
 }  // namespace
-
-void StreamDecoder::Flush(std::vector<StreamEvent>* out) {
-  for (auto& [name, robot] : robots_) Release(robot->held, out);
-}
-
-void StreamDecoder::Flush(const std::string& robot, std::vector<StreamEvent>* out) {
-  auto it = robots_.find(robot);
-  if (it != robots_.end()) Release(it->second->held, out);
-}
 
 Status StreamDecoder::Feed(const std::string& robot_name, std::string_view line,
                            std::vector<StreamEvent>* out) {
@@ -80,7 +50,6 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
       start_poses_[p.tag] = usarsim::WireToWorldSE2(usarsim::Pose3{p.location, p.rotation});
     }
   } else if (const auto* init = std::get_if<usarsim::Init>(&m)) {
-    Release(robot.held, out);  // the old track's last scan
     robot.world_T_start.reset();
     if (init->start && start_poses_.count(*init->start)) {
       robot.world_T_start = start_poses_[*init->start];
@@ -89,24 +58,10 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
       robot.world_T_start = usarsim::WireToWorldSE2(usarsim::Pose3{*init->location, rot});
     }
     robot.odom.reset();
-    robot.odom_time_s.reset();
     if (robot.scanned) robot.pending_new_track = true;
     robot.scanned = false;
   } else if (const auto* odo = std::get_if<usarsim::OdometryReading>(&m)) {
-    const geometry::SE2 pose = usarsim::WireToWorldSE2(odo->x_m, odo->y_m, odo->theta_rad);
-    if (robot.held) {
-      const double t = robot.held->scan->timestamp_s;
-      if (!odo->time_s || *odo->time_s >= t) {
-        // The odometry at the scan's time: this reading, or between the last one and this.
-        const bool between = odo->time_s && *odo->time_s > t && robot.odom && robot.odom_time_s &&
-                             *robot.odom_time_s <= t;
-        robot.held->odom_T_robot =
-            between ? Interpolate(*robot.odom, *robot.odom_time_s, pose, *odo->time_s, t) : pose;
-        Release(robot.held, out);
-      }
-    }
-    robot.odom = pose;
-    robot.odom_time_s = odo->time_s;
+    robot.odom = usarsim::WireToWorldSE2(odo->x_m, odo->y_m, odo->theta_rad);
     if (odo->time_s) robot.last_time_s = *odo->time_s;
   } else if (const auto* conf = std::get_if<usarsim::RangeScannerConf>(&m)) {
     if (!conf->items.empty()) {
@@ -122,14 +77,11 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
     auto scan = usarsim::ToLaserScan(*laser, robot.laser);
     if (!scan) return scan.error();
     robot.last_time_s = scan->timestamp_s;
-    Release(robot.held, out);  // no odometry came for the previous one: it keeps the last
-    const double t = scan->timestamp_s;
-    robot.held = ScanEventIn{robot_name, std::make_shared<const scan::LaserScan>(std::move(*scan)),
-                             robot.odom, robot.world_T_start, robot.pending_new_track};
+    ScanEventIn e{robot_name, std::make_shared<const scan::LaserScan>(std::move(*scan)),
+                  robot.odom, robot.world_T_start, robot.pending_new_track};
     robot.pending_new_track = false;
     robot.scanned = true;
-    // The odometry of this time came first (a server that sends it before the laser): no wait.
-    if (robot.odom_time_s && *robot.odom_time_s >= t) Release(robot.held, out);
+    out->push_back(std::move(e));
   } else if (const auto* rfid = std::get_if<usarsim::RfidReading>(&m)) {
     const double t = rfid->time_s.value_or(robot.last_time_s);
     for (const auto& tag : rfid->tags) {

@@ -56,12 +56,6 @@ class StreamDecoder {
   Status Feed(const std::string& robot, const usarsim::Message& message,
             std::vector<StreamEvent>* out);
 
-  // A scan is held until the odometry reading of its time (the next line from our simulator)
-  // and then given the odometry at that time; Flush releases the held scans at the end of a
-  // stream (all robots, or one whose session ended), with the latest odometry they have.
-  void Flush(std::vector<StreamEvent>* out);
-  void Flush(const std::string& robot, std::vector<StreamEvent>* out);
-
   // Start poses learnt elsewhere (the live station asks on one robot's connection only).
   void SetStartPoses(const std::map<std::string, geometry::SE2>& poses) { start_poses_ = poses; }
   // The tags of the last NFO StartPoses in the server's order.
