@@ -151,7 +151,20 @@ void RobotWorker::Push(StreamEvent event, double receive_s) {
   cv_.notify_one();
 }
 
+void RobotWorker::FlushDecoder() {
+  const double now = recorder_ != nullptr ? recorder_->Now() : 0.0;
+  std::vector<StreamEvent> held;
+  {
+    std::lock_guard stream(stream_mu_);
+    decoder_.Flush(spawn_.name, &held);
+  }
+  for (auto& e : held) Push(std::move(e), now);
+}
+
 void RobotWorker::OnState(ConnectionState state) {
+  // Readings still held for the laser's CONF / GEO go to this session's SLAM thread before it
+  // is told to end (the replay releases them at the robot's next INIT or the end of the log).
+  if (state == ConnectionState::kDisconnected || state == ConnectionState::kFailed) FlushDecoder();
   {
     std::lock_guard lock(mu_);
     status_.connection = state;
@@ -223,6 +236,7 @@ void RobotWorker::JoinEnded() {
 
 void RobotWorker::StopSession() {
   if (connection_) connection_->Stop();
+  FlushDecoder();
   {
     std::lock_guard lock(mu_);
     connection_ended_ = true;

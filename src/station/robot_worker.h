@@ -116,6 +116,8 @@ class RobotWorker {
   void OnLine(std::string_view line);
   void OnState(usarsim::client::ConnectionState state);
   void Push(StreamEvent event, double receive_s);
+  // Releases the decoder's held readings of this robot into the queue (end of a session).
+  void FlushDecoder();
   void SlamLoop();
 
   RobotId id_;

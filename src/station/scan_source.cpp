@@ -89,17 +89,19 @@ class SessionSource final : public ScanSource {
   std::optional<StreamEvent> Next() override {
     while (pending_.empty()) {
       auto rec = reader_.Next();
-      if (!rec) break;
+      if (!rec) {
+        if (flushed_) break;
+        flushed_ = true;  // the end: readings still held for a laser's CONF / GEO
+        decoder_.Flush(&decoded_);
+        TakeDecoded();
+        continue;
+      }
       done_ += rec->robot.size() + rec->line.size() + kRecordOverheadBytes;
       if (Status st = decoder_.Feed(rec->robot, rec->line, &decoded_); !st) {
         Warn(stats_, reader_.line_no(), rec->robot + ": " + st.error().Message());
         continue;
       }
-      for (auto& e : decoded_) {
-        if (const auto* scan = std::get_if<ScanEventIn>(&e)) CountScan(stats_, scan->scan->timestamp_s);
-        pending_.push_back(std::move(e));
-      }
-      decoded_.clear();
+      TakeDecoded();
     }
     if (!pending_.empty()) {
       StreamEvent e = std::move(pending_.front());
@@ -137,7 +139,17 @@ class SessionSource final : public ScanSource {
   std::uintmax_t total_ = 0;
   std::uintmax_t done_ = 0;
   std::size_t reported_warnings_ = 0;
+  // Moves what the decoder yielded into pending_, counting the scans.
+  void TakeDecoded() {
+    for (auto& e : decoded_) {
+      if (const auto* scan = std::get_if<ScanEventIn>(&e)) CountScan(stats_, scan->scan->timestamp_s);
+      pending_.push_back(std::move(e));
+    }
+    decoded_.clear();
+  }
+
   StreamDecoder decoder_;
+  bool flushed_ = false;
   std::vector<StreamEvent> decoded_;
   std::deque<StreamEvent> pending_;
   SourceStats stats_;

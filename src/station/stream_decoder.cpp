@@ -13,6 +13,10 @@ struct StreamDecoder::Robot {
   bool scanned = false;        // a scan was emitted since the last INIT
   bool pending_new_track = false;
   double last_time_s = 0.0;    // latest sensor time, for readings without {Time}
+  bool conf_pending = false;   // a GETCONF {Type RangeScanner} sent and not answered yet
+  bool geo_pending = false;    // the same for GETGEO
+  std::vector<usarsim::Message> held;  // readings that came while a reply was pending
+  int held_scans = 0;
 };
 
 StreamDecoder::StreamDecoder() = default;
@@ -38,11 +42,70 @@ Status StreamDecoder::Feed(const std::string& robot_name, std::string_view line,
 }
 
 Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message& m,
-                         std::vector<StreamEvent>* out) {
+                           std::vector<StreamEvent>* out) {
   auto& slot = robots_[robot_name];
   if (!slot) slot = std::make_unique<Robot>();
   Robot& robot = *slot;
 
+  if (const auto* get = std::get_if<usarsim::GetConf>(&m); get && get->type == "RangeScanner") {
+    robot.conf_pending = true;
+    return OkStatus();
+  }
+  if (const auto* get = std::get_if<usarsim::GetGeo>(&m); get && get->type == "RangeScanner") {
+    robot.geo_pending = true;
+    return OkStatus();
+  }
+  const bool reading = std::holds_alternative<usarsim::RangeScannerReading>(m) ||
+                       std::holds_alternative<usarsim::OdometryReading>(m) ||
+                       std::holds_alternative<usarsim::RfidReading>(m) ||
+                       std::holds_alternative<usarsim::VictRfidReading>(m);
+  if (robot.conf_pending || robot.geo_pending) {
+    if (reading) {
+      if (const auto* laser = std::get_if<usarsim::RangeScannerReading>(&m)) {
+        // Checked now, so a bad line is reported as it comes and never held.
+        if (auto scan = usarsim::ToLaserScan(*laser, robot.laser); !scan) return scan.error();
+        if (++robot.held_scans > kMaxHeldScans) {
+          Release(robot_name, robot, out);  // the server does not answer: go on without
+          return Decode(robot_name, robot, m, out);
+        }
+      }
+      robot.held.push_back(m);
+      return OkStatus();
+    }
+    // A new spawn: what was held belongs to the one before.
+    if (std::holds_alternative<usarsim::Init>(m)) Release(robot_name, robot, out);
+  }
+  Status st = Decode(robot_name, robot, m, out);
+  if (std::holds_alternative<usarsim::RangeScannerConf>(m)) robot.conf_pending = false;
+  const auto* geo = std::get_if<usarsim::SensorGeo>(&m);
+  if (geo != nullptr && geo->type == "RangeScanner") robot.geo_pending = false;
+  if (!robot.held.empty() && !robot.conf_pending && !robot.geo_pending) {
+    Release(robot_name, robot, out);
+  }
+  return st;
+}
+
+void StreamDecoder::Release(const std::string& robot_name, Robot& robot,
+                            std::vector<StreamEvent>* out) {
+  robot.conf_pending = robot.geo_pending = false;
+  robot.held_scans = 0;
+  std::vector<usarsim::Message> held = std::move(robot.held);
+  robot.held.clear();
+  // Each was decodable when it was held and the laser settings only change its mount and
+  // limits, so none fails here.
+  for (const auto& m : held) static_cast<void>(Decode(robot_name, robot, m, out));
+}
+
+void StreamDecoder::Flush(std::vector<StreamEvent>* out) {
+  for (auto& [name, robot] : robots_) Release(name, *robot, out);
+}
+
+void StreamDecoder::Flush(const std::string& robot_name, std::vector<StreamEvent>* out) {
+  if (auto it = robots_.find(robot_name); it != robots_.end()) Release(robot_name, *it->second, out);
+}
+
+Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
+                             const usarsim::Message& m, std::vector<StreamEvent>* out) {
   if (const auto* poses = std::get_if<usarsim::NfoStartPoses>(&m)) {
     start_tags_.clear();
     for (const auto& p : poses->poses) {

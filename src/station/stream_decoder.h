@@ -4,6 +4,16 @@
 // Per robot it keeps the laser's CONF (range limits) and GEO (mount), the latest odometry and
 // where the robot was spawned (INIT by start tag, looked up in the NFO StartPoses, or by
 // location). A second INIT of a robot starts a new track. Pure: no threads, no I/O.
+//
+// The laser's CONF and GEO are replies to the station's GETCONF / GETGEO, and a server may send
+// the first readings before them (it streams sensors as soon as the robot is spawned; seen with
+// our simulator under load). A scan decoded then would have no mount: the next scans, with the
+// mount, would seem to have moved by it (0.144 m on a P2AT) and the whole track would be off by
+// that much. So while a robot's GETCONF or GETGEO {Type RangeScanner} is unanswered, its
+// readings (laser, odometry, tags, victims) are held and decoded in order once both replies are
+// in, as if they had come first. A server that never answers releases them after
+// kMaxHeldScans scans, with the laser settings known by then; Flush releases them at the end of
+// a stream.
 #pragma once
 
 #include <map>
@@ -56,6 +66,14 @@ class StreamDecoder {
   Status Feed(const std::string& robot, const usarsim::Message& message,
             std::vector<StreamEvent>* out);
 
+  // Releases every held reading (all robots, or one whose session ended) with the laser
+  // settings known now.
+  void Flush(std::vector<StreamEvent>* out);
+  void Flush(const std::string& robot, std::vector<StreamEvent>* out);
+
+  // Readings held for an unanswered GETCONF / GETGEO at most (5 s of a 5 Hz laser).
+  static constexpr int kMaxHeldScans = 25;
+
   // Start poses learnt elsewhere (the live station asks on one robot's connection only).
   void SetStartPoses(const std::map<std::string, geometry::SE2>& poses) { start_poses_ = poses; }
   // The tags of the last NFO StartPoses in the server's order.
@@ -65,6 +83,11 @@ class StreamDecoder {
 
  private:
   struct Robot;
+  // Decodes one message with the robot's current settings (never holds).
+  Status Decode(const std::string& robot_name, Robot& robot, const usarsim::Message& message,
+                std::vector<StreamEvent>* out);
+  // Decodes the robot's held readings in order and stops waiting for replies.
+  void Release(const std::string& robot_name, Robot& robot, std::vector<StreamEvent>* out);
   std::map<std::string, geometry::SE2> start_poses_;
   std::vector<std::string> start_tags_;
   std::map<std::string, std::unique_ptr<Robot>> robots_;

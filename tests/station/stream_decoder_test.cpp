@@ -1,5 +1,6 @@
 // The one decoder of the live station and the replay: start poses by tag, a respawn starts a
-// new track, RFID/victim locations come out in the REP-103 robot frame, bad lines are errors.
+// new track, RFID/victim locations come out in the REP-103 robot frame, bad lines are errors;
+// readings that come before the laser's CONF / GEO replies wait for them.
 #include "station/stream_decoder.h"
 
 #include <gtest/gtest.h>
@@ -86,6 +87,92 @@ TEST(StreamDecoder, AnUndecodableLineIsAnErrorAndChangesNothing) {
   EXPECT_FALSE(d.Feed("A", "GARBAGE {", &out).ok());
   EXPECT_TRUE(out.empty());
   EXPECT_TRUE(d.start_poses().empty());
+}
+
+const std::string kGeo =
+    "GEO {Type RangeScanner} {Name Scanner1} {Location 0.1440,0.0000,-0.2000} "
+    "{Orientation 0.0000,0.0000,0.0000} {Mount HARD}";
+const std::string kConf =
+    "CONF {Type RangeScanner} {Name Scanner1} {MaxRange 20.0000} {MinRange 0.1000} "
+    "{Resolution 0.7854} {Fov 3.1416} {Panning False} {Tilting False}";
+
+void SpawnAndAsk(StreamDecoder& d) {
+  d.SetStartPoses({{"S1", geometry::SE2(1, 1, 0)}});
+  Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Start S1}");
+  Feed(d, "A", "GETCONF {Type RangeScanner}");
+  Feed(d, "A", "GETGEO {Type RangeScanner}");
+}
+
+// Seen live: the server streamed the first scan before its GEO reply; that scan, decoded
+// without the mount, put the whole track 0.144 m behind the truth.
+TEST(StreamDecoder, ReadingsBeforeTheLaserRepliesWaitForThemAndGetTheMount) {
+  StreamDecoder d;
+  SpawnAndAsk(d);
+  EXPECT_TRUE(Feed(d, "A", kConf).empty());  // GEO still unanswered
+  EXPECT_TRUE(Feed(d, "A", kScan).empty());
+  EXPECT_TRUE(Feed(d, "A", "SEN {Time 1.5} {Type Odometry} {Name Odometry} {Pose 0.5,0,0}").empty());
+  EXPECT_TRUE(Feed(d, "A", "SEN {Time 1.5} {Type RFID} {Name RFID} {ID 7} {Location 1,0,0}").empty());
+  const auto released = Feed(d, "A", kGeo);
+  ASSERT_EQ(released.size(), 2u);  // the scan, then the tag, in their order
+  const auto& first = std::get<ScanEventIn>(released[0]);
+  EXPECT_NEAR(first.scan->robot_T_laser.x(), 0.144, 1e-9);
+  EXPECT_NEAR(first.scan->range_max_m, 20.0, 1e-9);
+  EXPECT_FALSE(first.odom_T_robot.has_value());  // the odometry line came after the scan
+  EXPECT_TRUE(std::holds_alternative<SightingIn>(released[1]));
+  // From now on nothing waits, and the odometry held above is the scans' odometry.
+  const auto next = Feed(d, "A", kScan);
+  ASSERT_EQ(next.size(), 1u);
+  const auto& scan = std::get<ScanEventIn>(next[0]);
+  EXPECT_NEAR(scan.scan->robot_T_laser.x(), 0.144, 1e-9);
+  ASSERT_TRUE(scan.odom_T_robot.has_value());
+  EXPECT_NEAR(scan.odom_T_robot->x(), 0.5, 1e-9);
+}
+
+TEST(StreamDecoder, AServerThatNeverAnswersHoldsNoScanForever) {
+  StreamDecoder d;
+  SpawnAndAsk(d);
+  for (int i = 0; i < StreamDecoder::kMaxHeldScans; ++i) EXPECT_TRUE(Feed(d, "A", kScan).empty());
+  const auto released = Feed(d, "A", kScan);
+  EXPECT_EQ(released.size(), static_cast<std::size_t>(StreamDecoder::kMaxHeldScans) + 1u);
+  for (const auto& e : released) {
+    EXPECT_NEAR(std::get<ScanEventIn>(e).scan->robot_T_laser.x(), 0.0, 1e-12);  // no mount known
+  }
+  EXPECT_EQ(Feed(d, "A", kScan).size(), 1u);
+}
+
+TEST(StreamDecoder, FlushAndANewSpawnReleaseWhatWasHeld) {
+  StreamDecoder d;
+  SpawnAndAsk(d);
+  Feed(d, "A", kScan);
+  Feed(d, "A", kScan);
+  std::vector<StreamEvent> out;
+  d.Flush("B", &out);  // another robot's: nothing
+  EXPECT_TRUE(out.empty());
+  d.Flush("A", &out);
+  EXPECT_EQ(out.size(), 2u);
+  out.clear();
+  d.Flush(&out);
+  EXPECT_TRUE(out.empty());  // released once
+
+  SpawnAndAsk(d);  // a respawn: its scans start a new track
+  Feed(d, "A", kScan);
+  const auto before_init = Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Start S1}");
+  ASSERT_EQ(before_init.size(), 1u);  // released before the INIT: it belongs to the old spawn
+  EXPECT_TRUE(std::get<ScanEventIn>(before_init[0]).new_track);
+}
+
+TEST(StreamDecoder, ABadScanIsAnErrorWhenItComesEvenWhileReadingsWait) {
+  StreamDecoder d;
+  SpawnAndAsk(d);
+  std::vector<StreamEvent> out;
+  // Decodable, but a scan of one beam.
+  EXPECT_FALSE(d.Feed("A",
+                      "SEN {Time 1.5} {Type RangeScanner} {Name Scanner1} {Resolution 0.7854} "
+                      "{FOV 3.1416} {Range 1.0}",
+                      &out)
+                   .ok());
+  d.Flush(&out);
+  EXPECT_TRUE(out.empty());
 }
 
 }  // namespace
