@@ -57,6 +57,10 @@ bool ExplorationPlanner::NeedsReplan(const grid::OccupancyGrid& map, double time
     if (r.follower.recoveries() != r.recoveries_seen) {
       r.recoveries_seen = r.follower.recoveries();
       needed = true;
+      if (r.goal && ++r.goal_recoveries >= options_.max_recoveries_per_goal) {
+        blacklist_.push_back(*r.goal);  // stuck on the way there again: give it up
+        r.goal.reset();
+      }
     }
     if (!r.goal) {
       // A robot without a goal (none could be planned) retries, but not at every update.
@@ -132,7 +136,11 @@ void ExplorationPlanner::Replan(const grid::OccupancyGrid& map,
     robot.done = false;
     robot.scan_until_s = -1.0;
     robot.frontier = index[k];
-    robot.goal = frontiers_[index[k]].goal_world;
+    const Point2 goal = frontiers_[index[k]].goal_world;
+    if (!robot.goal || (goal - *robot.goal).Norm() > options_.blacklist_radius_m) {
+      robot.goal_recoveries = 0;  // a new goal: its own count of recoveries
+    }
+    robot.goal = goal;
     robot.follower.SetPath(SimplifyPath(cost, *path));
   }
 }

@@ -32,6 +32,9 @@ struct ExplorerOptions {
   double retry_period_s = 1.0;
   // Goals reached (or unreachable) are not chosen again within this radius.
   double blacklist_radius_m = 0.5;
+  // A goal the robot got stuck on this many times (each a back-up-and-turn recovery) is given
+  // up and blacklisted like a reached one: its path leads through a gap the robot cannot pass.
+  int max_recoveries_per_goal = 2;
   // Keeping one's current goal is cheaper by this much (hysteresis against flip-flopping).
   double current_goal_bonus_m = 1.5;
   // A goal with no unknown map cell within this radius is explored: replan.
@@ -78,6 +81,7 @@ class ExplorationPlanner {
     bool done = false;
     bool no_path = false;
     int recoveries_seen = 0;
+    int goal_recoveries = 0;  // recoveries since the current goal was set
     double scan_until_s = -1.0;
     std::optional<geometry::Point2> scan_position;
   };

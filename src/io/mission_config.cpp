@@ -67,6 +67,7 @@ Section ExplorationSection(exploration::ExplorerOptions& e) {
   return Section{{{"replan_period_s", &e.replan_period_s, 0.0, 3600.0, true},
                   {"retry_period_s", &e.retry_period_s, 0.0, 3600.0, true},
                   {"blacklist_radius_m", &e.blacklist_radius_m, 0.0, 100.0},
+                  {"max_recoveries_per_goal", &e.max_recoveries_per_goal, 1, 1000},
                   {"current_goal_bonus_m", &e.current_goal_bonus_m, 0.0, 1000.0},
                   {"goal_explored_radius_m", &e.goal_explored_radius_m, 0.0, 10.0},
                   {"scan_turn_radps", &e.scan_turn_radps, 0.0, 10.0, true}},

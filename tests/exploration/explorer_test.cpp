@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "grid/ray_insertion.h"
 #include "test_world.h"
@@ -188,6 +190,36 @@ TEST(ExplorerTest, TwoRobotsTakeDifferentFrontiers) {
   EXPECT_LT(c[0].goal_world->x, 1.0);  // the left robot goes left
   EXPECT_GT(c[1].goal_world->x, 9.0);
   EXPECT_EQ(c[0].state, "going to frontier " + std::to_string(c[0].frontier));
+}
+
+// A robot that cannot move (something the map does not show holds it) gets stuck on the way
+// to the nearer end of a corridor; after max_recoveries_per_goal recoveries it gives that
+// goal up and heads for the other end.
+TEST(ExplorerTest, AGoalTheRobotKeepsGettingStuckOnIsGivenUp) {
+  const auto map = testing::MakeGrid({-1.0, -1.0}, 12.0, 4.0, [](Point2 p) {
+    if (p.y < 0.0 || p.y > 2.0) return grid::CellState::kOccupied;
+    return p.x > 0.0 && p.x < 10.0 ? grid::CellState::kFree : grid::CellState::kUnknown;
+  });
+  ExplorerOptions options;
+  ExplorationPlanner planner(1, options);
+  const SE2 held(3.5, 1.0, 3.14159);  // facing the left end, 3.5 m away; the right end is 6.5 m
+  std::vector<std::string> states;
+  std::optional<Point2> first_goal, last_goal;
+  for (int step = 0; step < 600; ++step) {
+    const auto c = planner.Update(map, {held}, {nullptr}, 0.1 * step);
+    if (states.empty() || states.back() != c[0].state) states.push_back(c[0].state);
+    if (c[0].goal_world) {
+      if (!first_goal) first_goal = c[0].goal_world;
+      last_goal = c[0].goal_world;
+    }
+  }
+  std::string trace;
+  for (const auto& s : states) trace += s + " | ";
+  ASSERT_TRUE(first_goal && last_goal) << trace;
+  EXPECT_LT(first_goal->x, 1.0) << trace;  // the nearer end first
+  EXPECT_GT(last_goal->x, 9.0) << trace;   // given up after the recoveries: the other end
+  EXPECT_GE(std::count(states.begin(), states.end(), "recovering"), options.max_recoveries_per_goal)
+      << trace;
 }
 
 }  // namespace
