@@ -57,9 +57,11 @@ struct RfidDropPolicy {
   int max_tags = 20;           // per robot (the server's releaser holds 20)
 };
 
-// Measured on recorded office missions (replayed with each variant; closing note of the
+// Measured on recorded office missions (replayed with each variant; closing notes of the
 // station issue): the odometry prior, other robots left out of matching, the prediction kept
-// along corridors, and no wide correlative searches (they alias along corridors).
+// along corridors, no wide correlative searches (they alias along corridors), and a match more
+// than 0.3 m from the odometry's step refused (a rotation gate refused hundreds of good matches
+// in turns on the spot: the odometry lags the scans there).
 inline SlamConfig DefaultMissionSlamConfig() {
   SlamConfig c = DefaultSlamConfig();
   c.slam.motion_prior = slam::MotionPrior::kOdometry;
@@ -68,6 +70,7 @@ inline SlamConfig DefaultMissionSlamConfig() {
   c.slam.correlative_fallback = false;
   c.slam.reloc_old_window_m = 0.3;
   c.slam.reloc_old_window_rad = 0.1;
+  c.slam.odometry_gate_m = 0.3;
   return c;
 }
 

@@ -57,6 +57,9 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
                   {"sigma_rad_per_rad", &s.odometry_sigma_rad_per_rad, 0.0, 10.0},
                   {"sigma_rad_per_m", &s.odometry_sigma_rad_per_m, 0.0, 10.0}},
                  {}};
+  Section gate{{{"translation_m", &s.odometry_gate_m, 0.0, 100.0},
+                {"rotation_rad", &s.odometry_gate_rad, 0.0, kPi}},
+               {}};
   return Section{
       {{"motion_prior", &prior, 0, 0, false, {"none", "constant_velocity", "odometry"}},
        {"lost_after_failures", &s.lost_after_failures, 1, 100000},
@@ -65,7 +68,8 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
        {"new_node", new_node},
        {"relocalization", reloc},
        {"correlative_fallback", fallback},
-       {"odometry_bridge", bridge}}};
+       {"odometry_bridge", bridge},
+       {"odometry_gate", gate}}};
 }
 
 Section MapSection(SlamConfig& c) {

@@ -111,6 +111,12 @@ ScanEvent RobotSlam::AddNodeHere(std::shared_ptr<const scan::LaserScan> scan,
   return ScanEvent::kNewNode;
 }
 
+bool RobotSlam::DisagreesWithOdometry(const SE2& match, const SE2& prediction) const {
+  const SE2 d = Between(prediction, match);
+  return (options_.odometry_gate_m > 0.0 && d.translation().Norm() > options_.odometry_gate_m) ||
+         (options_.odometry_gate_rad > 0.0 && std::abs(d.theta()) > options_.odometry_gate_rad);
+}
+
 Eigen::Matrix3d RobotSlam::OdometryCovariance(const SE2& d) const {
   const double dist = d.translation().Norm(), turn = std::abs(d.theta());
   const double s_t = options_.odometry_sigma_floor_m + options_.odometry_sigma_per_m * dist;
@@ -250,8 +256,12 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     const SE2 before = world_T_robot();
     SE2 guess = Predict(odom);
     matching::PreparedScan prepared = matcher_.Prepare(*scan);
-    const matching::MatchResult m = MatchCurrent(prepared, &guess);
+    matching::MatchResult m = MatchCurrent(prepared, &guess);
     const bool with_odometry = options_.motion_prior == MotionPrior::kOdometry && odom && last_odom_;
+    if (m.ok() && with_odometry && DisagreesWithOdometry(m.reference_T_current, guess)) {
+      m.status = matching::MatchStatus::kDiverged;  // the odometry stands against the match
+      ++stats_.odometry_rejections;
+    }
     if (m.ok()) {
       event = Track(scan, std::move(prepared), m);
     } else if (options_.odometry_bridges_failures && with_odometry) {

@@ -76,6 +76,13 @@ struct SlamOptions {
   double odometry_sigma_floor_rad = 0.01;
   double odometry_sigma_rad_per_rad = 0.1;
   double odometry_sigma_rad_per_m = 0.05;
+  // With the odometry prior: a match that lands farther than this from the odometry's
+  // prediction (translation, rotation; 0 = no gate) is not believed and the scan counts as
+  // failed. For robots whose odometry is good between two scans (the simulator's): a scan slid
+  // 0.8 m along a corridor during a turn on the spot was once accepted. Off for logs, whose raw
+  // odometry between keyframes is off by degrees (Intel: median 2.5 deg).
+  double odometry_gate_m = 0.0;
+  double odometry_gate_rad = 0.0;
 };
 
 // What one scan did.
@@ -102,6 +109,7 @@ struct SlamStats {
   std::size_t fallbacks = 0;  // matches rescued by the correlative search
   std::size_t reloc_searches = 0;  // correlative searches against old nodes
   std::size_t bridges = 0;         // nodes linked by odometry alone (odometry_bridges_failures)
+  std::size_t odometry_rejections = 0;  // matches refused by the odometry gate
 };
 
 class RobotSlam {
@@ -140,6 +148,7 @@ class RobotSlam {
                      const matching::MatchResult& from_current);
   ScanEvent AddNodeHere(std::shared_ptr<const scan::LaserScan> scan, matching::PreparedScan prepared,
                         const matching::MatchResult& m);
+  bool DisagreesWithOdometry(const geometry::SE2& match, const geometry::SE2& prediction) const;
   // Covariance of an odometry-only link over the displacement d.
   Eigen::Matrix3d OdometryCovariance(const geometry::SE2& d) const;
   void Record(double timestamp_s);

@@ -40,6 +40,7 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"lost", std::to_string(s.lost)},
                             {"fallback_matches", std::to_string(s.fallback_matches)},
                             {"odometry_bridges", std::to_string(s.odometry_bridges)},
+                            {"odometry_rejections", std::to_string(s.odometry_rejections)},
                             {"reloc_searches", std::to_string(s.reloc_searches)},
                             {"landmarks", std::to_string(s.landmarks)},
                             {"loop_closure_landmarks", std::to_string(s.loop_landmarks)},
@@ -103,6 +104,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     s.lost += st.lost;
     s.fallback_matches += st.fallbacks;
     s.odometry_bridges += st.bridges;
+    s.odometry_rejections += st.odometry_rejections;
     s.reloc_searches += st.reloc_searches;
     s.landmark_sightings += robot->stats().sightings;
   }

@@ -21,6 +21,7 @@ struct ReplaySummary {
   std::size_t scans = 0, nodes = 0, links = 0, components = 0, robots = 0;
   std::size_t relocalizations = 0, match_failures = 0, lost = 0, lines_skipped = 0;
   std::size_t fallback_matches = 0, reloc_searches = 0, odometry_bridges = 0;
+  std::size_t odometry_rejections = 0;
   std::size_t landmarks = 0, landmark_sightings = 0, loop_links = 0;
   std::size_t loop_candidates = 0, loop_landmarks = 0;
   std::size_t proximity_candidates = 0, proximity_links = 0;  // loop closing without landmarks

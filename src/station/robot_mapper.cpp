@@ -58,6 +58,7 @@ MapperStats RobotMapper::stats() const {
     s.slam.fallbacks += t.fallbacks;
     s.slam.reloc_searches += t.reloc_searches;
     s.slam.bridges += t.bridges;
+    s.slam.odometry_rejections += t.odometry_rejections;
   };
   for (const auto& f : finished_) add(f->stats());
   if (slam_) add(slam_->stats());

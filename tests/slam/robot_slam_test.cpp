@@ -187,5 +187,33 @@ TEST(RobotSlam, OdometryBridgesAScanThatDoesNotMatch) {
   EXPECT_EQ(plain_graph.Snapshot()->components().size(), 2u);
 }
 
+// The odometry gate: when the odometry jumps 0.45 m ahead of where the scans say the robot is,
+// WSM still finds the true pose, 0.45 m from the odometry's prediction; with a 0.3 m gate that
+// match is refused (the scan counts as failed), without the gate it is taken.
+TEST(RobotSlam, OdometryGateRefusesAMatchFarFromTheOdometry) {
+  const auto world = Loop();
+  const auto path = LoopPath(1);
+  auto run = [&](double gate_m) {
+    graph::Graph graph;
+    SlamOptions options;
+    options.motion_prior = MotionPrior::kOdometry;
+    options.correlative_fallback = false;
+    options.odometry_gate_m = gate_m;
+    RobotSlam slam(RobotId{0}, &graph, options, path.front());
+    for (int i = 0; i < 20; ++i) {
+      slam.AddScan(ScanAt(world, path[i], i, 0.2 * i), Between(path.front(), path[i]));
+    }
+    const SE2 jumped = path[20] * SE2(0.45, 0.0, 0.0);
+    const ScanEvent e = slam.AddScan(ScanAt(world, path[20], 20, 4.0), Between(path.front(), jumped));
+    return std::make_pair(e, slam.stats().odometry_rejections);
+  };
+  const auto [gated, rejections] = run(0.3);
+  EXPECT_EQ(gated, ScanEvent::kMatchFailed);
+  EXPECT_EQ(rejections, 1u);
+  const auto [open, none] = run(0.0);
+  EXPECT_NE(open, ScanEvent::kMatchFailed);
+  EXPECT_EQ(none, 0u);
+}
+
 }  // namespace
 }  // namespace manifold::slam
