@@ -162,8 +162,9 @@ void RobotWorker::FlushDecoder() {
 }
 
 void RobotWorker::OnState(ConnectionState state) {
-  // Readings still held for the laser's CONF / GEO go to this session's SLAM thread before it
-  // is told to end (the replay releases them at the robot's next INIT or the end of the log).
+  // Readings still held for the laser's CONF / GEO, and the last scan held for its odometry,
+  // go to this session's SLAM thread before it is told to end (the replay releases them at the
+  // robot's next INIT or the end of the log).
   if (state == ConnectionState::kDisconnected || state == ConnectionState::kFailed) FlushDecoder();
   {
     std::lock_guard lock(mu_);

@@ -91,7 +91,7 @@ class SessionSource final : public ScanSource {
       auto rec = reader_.Next();
       if (!rec) {
         if (flushed_) break;
-        flushed_ = true;  // the end: readings still held for a laser's CONF / GEO
+        flushed_ = true;  // the end: what the decoder still holds (stream_decoder.h)
         decoder_.Flush(&decoded_);
         TakeDecoded();
         continue;

@@ -1,5 +1,7 @@
 #include "station/stream_decoder.h"
 
+#include <algorithm>
+
 #include "usarsim/frames.h"
 #include "usarsim/laser.h"
 #include "usarsim/messages.h"
@@ -9,14 +11,19 @@ namespace manifold::station {
 struct StreamDecoder::Robot {
   std::optional<geometry::SE2> world_T_start;
   std::optional<geometry::SE2> odom;
+  std::optional<double> odom_time_s;
+  // The last scan, held until the odometry of its time arrives (the server sends the laser
+  // line just before the odometry line of the same Time: without holding, every scan would
+  // carry the odometry of 0.1 s before).
+  std::optional<ScanEventIn> scan_held;
   usarsim::LaserScanOptions laser;
   bool scanned = false;        // a scan was emitted since the last INIT
   bool pending_new_track = false;
   double last_time_s = 0.0;    // latest sensor time, for readings without {Time}
   bool conf_pending = false;   // a GETCONF {Type RangeScanner} sent and not answered yet
   bool geo_pending = false;    // the same for GETGEO
-  std::vector<usarsim::Message> held;  // readings that came while a reply was pending
-  int held_scans = 0;
+  std::vector<usarsim::Message> waiting;  // readings that came while a reply was pending
+  int waiting_scans = 0;
 };
 
 StreamDecoder::StreamDecoder() = default;
@@ -30,6 +37,20 @@ namespace {
 geometry::Point2 RobotPoint(const usarsim::Vec3& wire) {
   const usarsim::Vec3 p = usarsim::WireToWorldPoint(wire);
   return {p.x, p.y};
+}
+
+// Linear interpolation of a pose between a (time ta) and b (time tb) at t.
+geometry::SE2 Interpolate(const geometry::SE2& a, double ta, const geometry::SE2& b, double tb,
+                          double t) {
+  const double f = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 1.0;
+  const geometry::SE2 d = Between(a, b);
+  return a * geometry::SE2(f * d.x(), f * d.y(), f * d.theta());
+}
+
+void ReleaseScan(std::optional<ScanEventIn>& held, std::vector<StreamEvent>* out) {
+  if (!held) return;
+  out->push_back(std::move(*held));
+  held.reset();
 }
 
 }  // namespace
@@ -64,12 +85,12 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
       if (const auto* laser = std::get_if<usarsim::RangeScannerReading>(&m)) {
         // Checked now, so a bad line is reported as it comes and never held.
         if (auto scan = usarsim::ToLaserScan(*laser, robot.laser); !scan) return scan.error();
-        if (++robot.held_scans > kMaxHeldScans) {
+        if (++robot.waiting_scans > kMaxHeldScans) {
           Release(robot_name, robot, out);  // the server does not answer: go on without
           return Decode(robot_name, robot, m, out);
         }
       }
-      robot.held.push_back(m);
+      robot.waiting.push_back(m);
       return OkStatus();
     }
     // A new spawn: what was held belongs to the one before.
@@ -79,7 +100,7 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
   if (std::holds_alternative<usarsim::RangeScannerConf>(m)) robot.conf_pending = false;
   const auto* geo = std::get_if<usarsim::SensorGeo>(&m);
   if (geo != nullptr && geo->type == "RangeScanner") robot.geo_pending = false;
-  if (!robot.held.empty() && !robot.conf_pending && !robot.geo_pending) {
+  if (!robot.waiting.empty() && !robot.conf_pending && !robot.geo_pending) {
     Release(robot_name, robot, out);
   }
   return st;
@@ -88,20 +109,26 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
 void StreamDecoder::Release(const std::string& robot_name, Robot& robot,
                             std::vector<StreamEvent>* out) {
   robot.conf_pending = robot.geo_pending = false;
-  robot.held_scans = 0;
-  std::vector<usarsim::Message> held = std::move(robot.held);
-  robot.held.clear();
+  robot.waiting_scans = 0;
+  std::vector<usarsim::Message> waiting = std::move(robot.waiting);
+  robot.waiting.clear();
   // Each was decodable when it was held and the laser settings only change its mount and
   // limits, so none fails here.
-  for (const auto& m : held) static_cast<void>(Decode(robot_name, robot, m, out));
+  for (const auto& m : waiting) static_cast<void>(Decode(robot_name, robot, m, out));
 }
 
 void StreamDecoder::Flush(std::vector<StreamEvent>* out) {
-  for (auto& [name, robot] : robots_) Release(name, *robot, out);
+  for (auto& [name, robot] : robots_) {
+    Release(name, *robot, out);
+    ReleaseScan(robot->scan_held, out);
+  }
 }
 
 void StreamDecoder::Flush(const std::string& robot_name, std::vector<StreamEvent>* out) {
-  if (auto it = robots_.find(robot_name); it != robots_.end()) Release(robot_name, *it->second, out);
+  if (auto it = robots_.find(robot_name); it != robots_.end()) {
+    Release(robot_name, *it->second, out);
+    ReleaseScan(it->second->scan_held, out);
+  }
 }
 
 Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
@@ -113,6 +140,7 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
       start_poses_[p.tag] = usarsim::WireToWorldSE2(usarsim::Pose3{p.location, p.rotation});
     }
   } else if (const auto* init = std::get_if<usarsim::Init>(&m)) {
+    ReleaseScan(robot.scan_held, out);  // the old track's last scan
     robot.world_T_start.reset();
     if (init->start && start_poses_.count(*init->start)) {
       robot.world_T_start = start_poses_[*init->start];
@@ -121,10 +149,24 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
       robot.world_T_start = usarsim::WireToWorldSE2(usarsim::Pose3{*init->location, rot});
     }
     robot.odom.reset();
+    robot.odom_time_s.reset();
     if (robot.scanned) robot.pending_new_track = true;
     robot.scanned = false;
   } else if (const auto* odo = std::get_if<usarsim::OdometryReading>(&m)) {
-    robot.odom = usarsim::WireToWorldSE2(odo->x_m, odo->y_m, odo->theta_rad);
+    const geometry::SE2 pose = usarsim::WireToWorldSE2(odo->x_m, odo->y_m, odo->theta_rad);
+    if (robot.scan_held) {
+      const double t = robot.scan_held->scan->timestamp_s;
+      if (!odo->time_s || *odo->time_s >= t) {
+        // The odometry at the scan's time: this reading, or between the last one and this.
+        const bool between = odo->time_s && *odo->time_s > t && robot.odom && robot.odom_time_s &&
+                             *robot.odom_time_s <= t;
+        robot.scan_held->odom_T_robot =
+            between ? Interpolate(*robot.odom, *robot.odom_time_s, pose, *odo->time_s, t) : pose;
+        ReleaseScan(robot.scan_held, out);
+      }
+    }
+    robot.odom = pose;
+    robot.odom_time_s = odo->time_s;
     if (odo->time_s) robot.last_time_s = *odo->time_s;
   } else if (const auto* conf = std::get_if<usarsim::RangeScannerConf>(&m)) {
     if (!conf->items.empty()) {
@@ -140,11 +182,15 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
     auto scan = usarsim::ToLaserScan(*laser, robot.laser);
     if (!scan) return scan.error();
     robot.last_time_s = scan->timestamp_s;
-    ScanEventIn e{robot_name, std::make_shared<const scan::LaserScan>(std::move(*scan)),
-                  robot.odom, robot.world_T_start, robot.pending_new_track};
+    ReleaseScan(robot.scan_held, out);  // no odometry came for the previous one: it keeps the last
+    const double t = scan->timestamp_s;
+    robot.scan_held = ScanEventIn{robot_name,
+                                  std::make_shared<const scan::LaserScan>(std::move(*scan)),
+                                  robot.odom, robot.world_T_start, robot.pending_new_track};
     robot.pending_new_track = false;
     robot.scanned = true;
-    out->push_back(std::move(e));
+    // The odometry of this time came first (a server that sends it before the laser): no wait.
+    if (robot.odom_time_s && *robot.odom_time_s >= t) ReleaseScan(robot.scan_held, out);
   } else if (const auto* rfid = std::get_if<usarsim::RfidReading>(&m)) {
     const double t = rfid->time_s.value_or(robot.last_time_s);
     for (const auto& tag : rfid->tags) {

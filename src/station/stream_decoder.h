@@ -14,6 +14,11 @@
 // in, as if they had come first. A server that never answers releases them after
 // kMaxHeldScans scans, with the laser settings known by then; Flush releases them at the end of
 // a stream.
+//
+// The odometry of a scan is the odometry at the scan's Time: our simulator sends the laser line
+// just before the odometry line of the same Time, so a scan is held until that reading comes
+// (interpolated between readings when the times differ), or until the next scan, an INIT or
+// the end of the stream, which give it the latest odometry known.
 #pragma once
 
 #include <map>
@@ -66,8 +71,8 @@ class StreamDecoder {
   Status Feed(const std::string& robot, const usarsim::Message& message,
             std::vector<StreamEvent>* out);
 
-  // Releases every held reading (all robots, or one whose session ended) with the laser
-  // settings known now.
+  // Releases every held reading and scan (all robots, or one whose session ended) with the
+  // laser settings and odometry known now.
   void Flush(std::vector<StreamEvent>* out);
   void Flush(const std::string& robot, std::vector<StreamEvent>* out);
 

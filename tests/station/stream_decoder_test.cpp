@@ -1,6 +1,7 @@
 // The one decoder of the live station and the replay: start poses by tag, a respawn starts a
 // new track, RFID/victim locations come out in the REP-103 robot frame, bad lines are errors;
-// readings that come before the laser's CONF / GEO replies wait for them.
+// readings that come before the laser's CONF / GEO replies wait for them; a scan gets the odometry
+// of its own time.
 #include "station/stream_decoder.h"
 
 #include <gtest/gtest.h>
@@ -21,13 +22,27 @@ const std::string kScan =
     "SEN {Time 1.5} {Type RangeScanner} {Name Scanner1} {Resolution 0.7854} {FOV 3.1416} "
     "{Range 1.0,2.0,3.0,4.0,5.0}";
 
-TEST(StreamDecoder, AScanCarriesTheStartPoseOfItsInitTagAndTheLatestOdometry) {
+// The same scan at another Time (the server's clock only goes forward).
+std::string ScanAt(const std::string& time) {
+  return "SEN {Time " + time + "} {Type RangeScanner} {Name Scanner1} {Resolution 0.7854} "
+         "{FOV 3.1416} {Range 1.0,2.0,3.0,4.0,5.0}";
+}
+
+// A scan as the server sends it: the laser line, then the odometry line of the same Time.
+std::vector<StreamEvent> ScanWithOdometry(StreamDecoder& d, const std::string& robot,
+                                          const std::string& pose = "0,0,0") {
+  EXPECT_TRUE(Feed(d, robot, kScan).empty());  // held for its odometry
+  return Feed(d, robot, "SEN {Time 1.5} {Type Odometry} {Name Odometry} {Pose " + pose + "}");
+}
+
+TEST(StreamDecoder, AScanCarriesTheStartPoseOfItsInitTagAndTheOdometryOfItsTime) {
   StreamDecoder d;
   Feed(d, "A", "NFO {StartPoses 2} {S1 1.0,2.0,0.0 0.0,0.0,0.5 S2 -3.0,4.0,0.0 0.0,0.0,0.0}");
   ASSERT_EQ(d.start_tags(), (std::vector<std::string>{"S1", "S2"}));
   Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Start S1}");
-  Feed(d, "A", "SEN {Time 1.4} {Type Odometry} {Name Odometry} {Pose 0.5,0.25,0.1}");
-  auto events = Feed(d, "A", kScan);
+  Feed(d, "A", "SEN {Time 1.4} {Type Odometry} {Name Odometry} {Pose 0.1,0.05,0.0}");
+  // The laser of Time 1.5 comes before the odometry of Time 1.5: the scan waits for it.
+  auto events = ScanWithOdometry(d, "A", "0.5,0.25,0.1");
   ASSERT_EQ(events.size(), 1u);
   const auto& scan = std::get<ScanEventIn>(events[0]);
   EXPECT_EQ(scan.robot, "A");
@@ -43,21 +58,63 @@ TEST(StreamDecoder, AScanCarriesTheStartPoseOfItsInitTagAndTheLatestOdometry) {
   EXPECT_FALSE(scan.new_track);
 }
 
+// Odometry readings on both sides of the scan's time: it gets the interpolated pose. A scan
+// whose odometry never comes is released by the next scan, the next INIT or Flush.
+TEST(StreamDecoder, AScanGetsTheOdometryInterpolatedAtItsTimeOrIsReleasedWithout) {
+  StreamDecoder d;
+  Feed(d, "A", "SEN {Time 1.4} {Type Odometry} {Name Odometry} {Pose 1.0,0.0,0.0}");
+  EXPECT_TRUE(Feed(d, "A", kScan).empty());
+  auto events = Feed(d, "A", "SEN {Time 1.6} {Type Odometry} {Name Odometry} {Pose 2.0,0.0,0.0}");
+  ASSERT_EQ(events.size(), 1u);
+  const auto& scan = std::get<ScanEventIn>(events[0]);
+  ASSERT_TRUE(scan.odom_T_robot.has_value());
+  EXPECT_NEAR(scan.odom_T_robot->x(), 1.5, 1e-9);  // half way: Time 1.5
+  // Two scans in a row: the first is released by the second, with the odometry it had.
+  EXPECT_TRUE(Feed(d, "A", ScanAt("1.7")).empty());
+  events = Feed(d, "A", ScanAt("1.8"));
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(std::get<ScanEventIn>(events[0]).odom_T_robot->x(), 2.0, 1e-9);
+  // The odometry of 1.9 releases the scan of 1.8, interpolated from 1.6 (x 2) to 1.9 (x 3).
+  events = Feed(d, "A", "SEN {Time 1.9} {Type Odometry} {Name Odometry} {Pose 3.0,0.0,0.0}");
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(std::get<ScanEventIn>(events[0]).odom_T_robot->x(), 2.0 + 2.0 / 3.0, 1e-9);
+  // A server that sends the odometry of the scan's time first: the scan is not held.
+  events = Feed(d, "A", ScanAt("1.9"));
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(std::get<ScanEventIn>(events[0]).odom_T_robot->x(), 3.0, 1e-9);
+  EXPECT_TRUE(Feed(d, "A", ScanAt("2.0")).empty());
+  // The end of the stream releases the last one; a robot without a held scan gives nothing.
+  std::vector<StreamEvent> out;
+  d.Flush("B", &out);
+  EXPECT_TRUE(out.empty());
+  d.Flush(&out);
+  EXPECT_EQ(out.size(), 1u);
+  d.Flush(&out);
+  EXPECT_EQ(out.size(), 1u);
+}
+
 TEST(StreamDecoder, ASecondInitStartsANewTrackAtItsOwnPose) {
   StreamDecoder d;
   d.SetStartPoses({{"S1", geometry::SE2(1, 1, 0)}});
   Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Start S1}");
-  EXPECT_FALSE(std::get<ScanEventIn>(Feed(d, "A", kScan)[0]).new_track);
-  EXPECT_FALSE(std::get<ScanEventIn>(Feed(d, "A", kScan)[0]).new_track);
-  Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Location 5.0,-6.0,0.0} {Rotation 0,0,1.0}");
-  const auto again = std::get<ScanEventIn>(Feed(d, "A", kScan)[0]);
+  EXPECT_FALSE(std::get<ScanEventIn>(ScanWithOdometry(d, "A")[0]).new_track);
+  EXPECT_TRUE(Feed(d, "A", ScanAt("1.7")).empty());
+  // The respawn releases the old track's held scan (as part of the old track).
+  auto released = Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Location 5.0,-6.0,0.0} {Rotation 0,0,1.0}");
+  ASSERT_EQ(released.size(), 1u);
+  EXPECT_FALSE(std::get<ScanEventIn>(released[0]).new_track);
+  EXPECT_TRUE(Feed(d, "A", ScanAt("1.8")).empty());
+  std::vector<StreamEvent> out;
+  d.Flush("A", &out);
+  ASSERT_EQ(out.size(), 1u);
+  const auto again = std::get<ScanEventIn>(out[0]);
   EXPECT_TRUE(again.new_track);
   ASSERT_TRUE(again.world_T_start.has_value());
   EXPECT_NEAR(again.world_T_start->x(), 5.0, 1e-9);
   EXPECT_NEAR(again.world_T_start->y(), 6.0, 1e-9);
   EXPECT_NEAR(again.world_T_start->theta(), -1.0, 1e-9);
   EXPECT_FALSE(again.odom_T_robot.has_value());  // the old odometry belonged to the old track
-  EXPECT_FALSE(std::get<ScanEventIn>(Feed(d, "A", kScan)[0]).new_track);
+  EXPECT_FALSE(std::get<ScanEventIn>(ScanWithOdometry(d, "A")[0]).new_track);
 }
 
 TEST(StreamDecoder, TagsAndVictimsAreSightingsInTheRobotFrame) {
@@ -117,23 +174,25 @@ TEST(StreamDecoder, ReadingsBeforeTheLaserRepliesWaitForThemAndGetTheMount) {
   const auto& first = std::get<ScanEventIn>(released[0]);
   EXPECT_NEAR(first.scan->robot_T_laser.x(), 0.144, 1e-9);
   EXPECT_NEAR(first.scan->range_max_m, 20.0, 1e-9);
-  EXPECT_FALSE(first.odom_T_robot.has_value());  // the odometry line came after the scan
+  ASSERT_TRUE(first.odom_T_robot.has_value());  // the odometry of its time, held with it
+  EXPECT_NEAR(first.odom_T_robot->x(), 0.5, 1e-9);
   EXPECT_TRUE(std::holds_alternative<SightingIn>(released[1]));
-  // From now on nothing waits, and the odometry held above is the scans' odometry.
-  const auto next = Feed(d, "A", kScan);
+  // From now on nothing waits for the replies.
+  EXPECT_TRUE(Feed(d, "A", ScanAt("1.7")).empty());  // only for its odometry
+  const auto next = Feed(d, "A", "SEN {Time 1.7} {Type Odometry} {Name Odometry} {Pose 0.7,0,0}");
   ASSERT_EQ(next.size(), 1u);
   const auto& scan = std::get<ScanEventIn>(next[0]);
   EXPECT_NEAR(scan.scan->robot_T_laser.x(), 0.144, 1e-9);
-  ASSERT_TRUE(scan.odom_T_robot.has_value());
-  EXPECT_NEAR(scan.odom_T_robot->x(), 0.5, 1e-9);
+  EXPECT_NEAR(scan.odom_T_robot->x(), 0.7, 1e-9);
 }
 
 TEST(StreamDecoder, AServerThatNeverAnswersHoldsNoScanForever) {
   StreamDecoder d;
   SpawnAndAsk(d);
   for (int i = 0; i < StreamDecoder::kMaxHeldScans; ++i) EXPECT_TRUE(Feed(d, "A", kScan).empty());
+  // All but the last one: it waits for its odometry (released by the next scan here).
   const auto released = Feed(d, "A", kScan);
-  EXPECT_EQ(released.size(), static_cast<std::size_t>(StreamDecoder::kMaxHeldScans) + 1u);
+  EXPECT_EQ(released.size(), static_cast<std::size_t>(StreamDecoder::kMaxHeldScans));
   for (const auto& e : released) {
     EXPECT_NEAR(std::get<ScanEventIn>(e).scan->robot_T_laser.x(), 0.0, 1e-12);  // no mount known
   }
