@@ -264,30 +264,27 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     }
     if (m.ok()) {
       event = Track(scan, std::move(prepared), m);
-    } else if (options_.odometry_bridges_failures && with_odometry) {
-      ++stats_.failures;
-      node_T_robot_ = guess;
-      event = ScanEvent::kMatchFailed;
-      const bool anchors =
-          prepared.points.size() >= static_cast<std::size_t>(options_.matcher.min_points);
-      if (anchors) {
-        matching::MatchResult bridge;
-        bridge.status = matching::MatchStatus::kOk;
-        bridge.reference_T_current = guess;
-        bridge.covariance = OdometryCovariance(guess);
-        last_good_.reset();
-        AddNodeHere(scan, std::move(prepared), bridge);
-        ++stats_.bridges;
-        event = ScanEvent::kBridged;
-      }
     } else {
       ++stats_.failures;
       node_T_robot_ = guess;
       event = ScanEvent::kMatchFailed;
-      // Lost: a new component starts from the dead-reckoned pose, with a scan that can anchor
-      // it (a blind scan cannot; the robot stays on its node until one arrives).
-      const bool anchors = prepared.points.size() >= static_cast<std::size_t>(options_.matcher.min_points);
-      if (++failures_ >= options_.lost_after_failures && anchors) {
+      // A scan with enough points can anchor a node: bridged by the odometry when so configured,
+      // else, after lost_after_failures, a new component from the dead-reckoned pose (lost). A
+      // blind scan anchors nothing: the robot stays on its node until one arrives.
+      const bool anchors =
+          prepared.points.size() >= static_cast<std::size_t>(options_.matcher.min_points);
+      if (options_.odometry_bridges_failures && with_odometry) {
+        if (anchors) {
+          matching::MatchResult bridge;
+          bridge.status = matching::MatchStatus::kOk;
+          bridge.reference_T_current = guess;
+          bridge.covariance = OdometryCovariance(guess);
+          last_good_.reset();
+          AddNodeHere(scan, std::move(prepared), bridge);
+          ++stats_.bridges;
+          event = ScanEvent::kBridged;
+        }
+      } else if (++failures_ >= options_.lost_after_failures && anchors) {
         event = StartComponent(scan, world_T_robot(), ScanEvent::kLost);
       }
     }
