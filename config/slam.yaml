@@ -30,6 +30,7 @@ slam:
   odometry_gate:            # with the odometry prior: refuse a match this far from the
     translation_m: 0.0      # odometry's prediction (0 = off; the live missions use 0.3 m)
     rotation_rad: 0.0
+    unsettled: false        # also refuse a match that never settled (live missions: true)
   odometry_bridge:          # with the odometry prior: a scan that does not match becomes a
     enabled: false          # node linked by the odometry increment instead (never lost);
     sigma_floor_m: 0.02     # its sigma = floor + per_m * distance (+ per_rad * |turn|)

@@ -71,6 +71,7 @@ inline SlamConfig DefaultMissionSlamConfig() {
   c.slam.reloc_old_window_m = 0.3;
   c.slam.reloc_old_window_rad = 0.1;
   c.slam.odometry_gate_m = 0.3;
+  c.slam.odometry_gate_unsettled = true;
   return c;
 }
 

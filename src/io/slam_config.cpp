@@ -58,7 +58,8 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
                   {"sigma_rad_per_m", &s.odometry_sigma_rad_per_m, 0.0, 10.0}},
                  {}};
   Section gate{{{"translation_m", &s.odometry_gate_m, 0.0, 100.0},
-                {"rotation_rad", &s.odometry_gate_rad, 0.0, kPi}},
+                {"rotation_rad", &s.odometry_gate_rad, 0.0, kPi},
+                {"unsettled", &s.odometry_gate_unsettled}},
                {}};
   return Section{
       {{"motion_prior", &prior, 0, 0, false, {"none", "constant_velocity", "odometry"}},

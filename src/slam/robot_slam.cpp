@@ -258,7 +258,9 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     matching::PreparedScan prepared = matcher_.Prepare(*scan);
     matching::MatchResult m = MatchCurrent(prepared, &guess);
     const bool with_odometry = options_.motion_prior == MotionPrior::kOdometry && odom && last_odom_;
-    if (m.ok() && with_odometry && DisagreesWithOdometry(m.reference_T_current, guess)) {
+    if (m.ok() && with_odometry &&
+        (DisagreesWithOdometry(m.reference_T_current, guess) ||
+         (options_.odometry_gate_unsettled && !m.quality.converged))) {
       m.status = matching::MatchStatus::kDiverged;  // the odometry stands against the match
       ++stats_.odometry_rejections;
     }

@@ -83,6 +83,10 @@ struct SlamOptions {
   // odometry between keyframes is off by degrees (Intel: median 2.5 deg).
   double odometry_gate_m = 0.0;
   double odometry_gate_rad = 0.0;
+  // With the odometry prior: a match that never settled (WSM's last steps still moving when its
+  // iterations ran out, which it accepts when they are small) is refused too. Seen live: a
+  // nearly degenerate match crept 0.26 m along its weak direction in 30 steps of < 2 cm.
+  bool odometry_gate_unsettled = false;
 };
 
 // What one scan did.

@@ -245,6 +245,9 @@ TEST(MissionConfig, ShippedMissionsLoadAndStartAtTheirWorldsStartPoses) {
   EXPECT_NEAR(office->slam.slam.reloc_old_window_m, live.slam.reloc_old_window_m, 1e-12);
   EXPECT_NEAR(office->slam.slam.matcher.model.drop_blobs_narrower_than_m,
               live.slam.matcher.model.drop_blobs_narrower_than_m, 1e-12);
+  EXPECT_NEAR(office->slam.slam.odometry_gate_m, live.slam.odometry_gate_m, 1e-12);
+  EXPECT_EQ(office->slam.slam.odometry_gate_unsettled, live.slam.odometry_gate_unsettled);
+  EXPECT_TRUE(live.slam.odometry_gate_unsettled);
 }
 
 TEST(MissionConfig, ParsesHostPort) {

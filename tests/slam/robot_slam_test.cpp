@@ -215,5 +215,34 @@ TEST(RobotSlam, OdometryGateRefusesAMatchFarFromTheOdometry) {
   EXPECT_EQ(none, 0u);
 }
 
+// The gate's "unsettled": WSM accepts a match whose iterations ran out while its steps were
+// small (< 2 cm), which once let a nearly degenerate match creep 0.26 m. With one iteration
+// allowed, no match settles (the outlier gate has not shrunk yet): refused with the option,
+// taken without it.
+TEST(RobotSlam, OdometryGateRefusesAMatchThatNeverSettled) {
+  const auto world = Loop();
+  const auto path = LoopPath(1);
+  auto run = [&](bool unsettled) {
+    graph::Graph graph;
+    SlamOptions options;
+    options.motion_prior = MotionPrior::kOdometry;
+    options.correlative_fallback = false;
+    options.odometry_gate_m = 0.3;
+    options.odometry_gate_unsettled = unsettled;
+    options.matcher.max_iterations = 1;
+    RobotSlam slam(RobotId{0}, &graph, options, path.front());
+    slam.AddScan(ScanAt(world, path[0], 0, 0.0), SE2());
+    const SE2 odom = Between(path.front(), path[1] * SE2(0.005, 0.0, 0.0));
+    const ScanEvent e = slam.AddScan(ScanAt(world, path[1], 1, 0.2), odom);
+    return std::make_pair(e, slam.stats().odometry_rejections);
+  };
+  const auto [refused, rejections] = run(true);
+  EXPECT_EQ(refused, ScanEvent::kMatchFailed);
+  EXPECT_EQ(rejections, 1u);
+  const auto [taken, none] = run(false);
+  EXPECT_NE(taken, ScanEvent::kMatchFailed);
+  EXPECT_EQ(none, 0u);
+}
+
 }  // namespace
 }  // namespace manifold::slam
