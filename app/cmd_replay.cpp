@@ -28,7 +28,8 @@ void Add(CLI::App& sub) {
   sub.add_option("--config", args.config,
                  "SLAM configuration YAML (default: for a session log the live missions' settings, "
                  "as in config/missions/slam-live.yaml; else the built-in defaults, as in "
-                 "config/slam.yaml)");
+                 "config/slam.yaml; config/slam-keyframes.yaml for logs of sparse keyframes, "
+                 "such as the GMapping-corrected Intel and ACES logs)");
   sub.add_option("--motion-prior", args.motion_prior,
                  "override slam.motion_prior (default constant_velocity: the last scan-matched\n"
                  "displacement; none: the paper's way; odometry: the log's odometry)")
@@ -36,8 +37,9 @@ void Add(CLI::App& sub) {
   sub.footer(
       "Writes DIR/trajectory.tum (or trajectories/<robot>.tum for several robots), graph.g2o,\n"
       "map.pgm + map.yaml (map_server), map.png and summary.yaml. Loops are closed before\n"
-      "the outputs (loop_closure in the config; enabled: false turns it off). Corrupt log\n"
-      "lines are reported with their line number and skipped.");
+      "the outputs (loop_closure in the config; enabled: false turns it off), and also\n"
+      "while replaying when loop_closure.online_every_nodes > 0. Corrupt log lines are\n"
+      "reported with their line number and skipped.");
 }
 
 int Run() {
@@ -79,6 +81,10 @@ int Run() {
       s.links, s.components, s.relocalizations, s.match_failures, s.lost, s.fallback_matches,
       s.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
       args.out.c_str());
+  if (s.online_closings > 0) {
+    std::printf("online loop closing: %zu passes added %zu links\n", s.online_closings,
+                s.online_closure_links);
+  }
   return app::kExitOk;
 }
 

@@ -67,6 +67,9 @@ loop_closure:               # before the outputs, on a copy of the graph (slam/l
   covariance_floor_m: 0.01  # added to every link's sigma before the refit: WSM's own
   covariance_floor_rad: 0.003  # covariance is over-confident along its strong directions
   loss_scale: 0.0           # Cauchy scale (whitened units); 0 = no robust loss
+  online_every_nodes: 0     # offline logs: also close loops and refit the graph the SLAM goes
+                            # on from every this many new nodes (0 = only before the outputs;
+                            # a session log replayed so no longer reproduces its live mission)
 map:
   resolution_m: 0.05
   max_range_m: 30.0

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # SLAM benchmark table on the public logs in ../shared/datasets (skipped, saying why, when
 # absent): accuracy (Kümmerle relations on MIT CSAIL; agreement with GMapping-corrected poses
-# on Intel and ACES; MIT CSAIL without and with loop closing) and speed (real-time factor of the whole replay incl. map export, median of
-# N runs). Needs a Release build in build/ (scripts/setup.sh).
+# on Intel and ACES, with the default settings and with config/slam-keyframes.yaml, made for
+# such keyframe logs; MIT CSAIL without and with loop closing) and speed (real-time factor of
+# the whole replay incl. map export, median of N runs). Needs a Release build in build/
+# (scripts/setup.sh).
 #   scripts/bench.sh [runs=3] [out=out/bench]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -54,11 +56,14 @@ fi
 for name in intel aces; do
   log="$data/$name/$name-corrected.log.gz"
   if [ ! -f "$log" ]; then echo "$name: skipped: $log is absent"; continue; fi
-  for prior in constant_velocity odometry; do
-    read -r wall rtf < <(replay "$log" "$name" "$prior")
+  for variant in constant_velocity odometry odometry+keyframes; do
+    prior="${variant%+keyframes}" cfg="" label="$variant"
+    if [ "$variant" != "$prior" ]; then cfg="$root/config/slam-keyframes.yaml"; label="$prior, slam-keyframes"; fi
+    read -r wall rtf < <(replay "$log" "$name" "$prior" "$cfg")
     acc=$("$bin" eval poses --trajectory "$out/$name-$prior/trajectory.tum" --reference "$log" --align |
           awk '/^aligned/ {$1=""; print "aligned" $0; exit}')
     nodes=$(awk '/^nodes:/ {print $2}' "$out/$name-$prior/summary.yaml")
-    printf '%-34s %-25s %10s %8s %9s %s\n' "$name-corrected (gfs keyframes)" "$prior" "$wall" "$rtf" "$nodes" "$acc"
+    comps=$(awk '/^components:/ {print $2}' "$out/$name-$prior/summary.yaml")
+    printf '%-34s %-25s %10s %8s %9s %s, %s component(s)\n' "$name-corrected (gfs keyframes)" "$label" "$wall" "$rtf" "$nodes" "$acc" "$comps"
   done
 done

@@ -132,6 +132,7 @@ Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
                       {"proximity", &lc.proximity},
                       {"proximity_stride", &lc.proximity_stride, 1, 1000},
                       {"proximity_passes", &lc.proximity_passes, 1, 100},
+                      {"online_every_nodes", &c.close_loops_every_nodes, 0, 1000000},
                       {"proximity_min_node_gap", &lc.proximity_min_node_gap, 1, 1000000},
                       {"proximity_radius_m", &lc.proximity_radius_m, 0.0, 100.0, true},
                       {"proximity_max_heading_rad", &lc.proximity_max_heading_rad, 0.0, 3.2},

@@ -40,6 +40,9 @@ struct SlamConfig {
   // Before outputs are written, loop closing through landmarks refits a copy of the graph
   // (slam/loop_closure.h); its matcher is slam.matcher.
   bool close_loops = true;
+  // Offline replays only: also close loops (and refit the graph the SLAM goes on from) every
+  // this many new nodes, while the drift is still small; 0 = only before the outputs.
+  int close_loops_every_nodes = 0;
   slam::LoopClosureOptions loop_closure;
 };
 

@@ -184,9 +184,11 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
         (r.reference_T_current.translation() - guess.translation()).Norm() > max_from_guess_m) {
       return false;
     }
-    return work.AddLink({a.id, b.id, r.reference_T_current, r.covariance,
-                         graph::LinkKind::kLoopClosure})
-        .ok();
+    const graph::Link link{a.id, b.id, r.reference_T_current, r.covariance,
+                           graph::LinkKind::kLoopClosure};
+    if (!work.AddLink(link).ok()) return false;
+    result.added_links.push_back(link);
+    return true;
   };
 
   for (const auto& [landmark, sightings] : EligibleSightings(data, options.min_node_gap)) {

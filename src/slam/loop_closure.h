@@ -78,6 +78,7 @@ struct LoopClosureReport {
 
 struct LoopClosureResult {
   std::shared_ptr<const graph::GraphData> graph;  // the refitted copy
+  std::vector<graph::Link> added_links;           // the closures it holds beyond `data`'s
   LoopClosureReport report;
 };
 

@@ -47,6 +47,12 @@ RobotSlam::RobotSlam(RobotId robot, graph::Graph* graph, const SlamOptions& opti
 
 SE2 RobotSlam::world_T_robot() const { return world_T_current_ * node_T_robot_; }
 
+void RobotSlam::Resync() {
+  if (!current_) return;
+  const auto snapshot = graph_->Snapshot();
+  if (const graph::Node* n = snapshot->FindNode(*current_)) world_T_current_ = n->world_T_node;
+}
+
 SE2 RobotSlam::Predict(const std::optional<SE2>& odom) const {
   switch (options_.motion_prior) {
     case MotionPrior::kNone: return node_T_robot_;

@@ -128,6 +128,9 @@ class RobotSlam {
 
   // The current estimate in the world frame (at the current node's current pose).
   geometry::SE2 world_T_robot() const;
+  // After the graph's poses were refitted (online loop closing): continue from the current
+  // node's new pose.
+  void Resync();
   std::optional<NodeId> current_node() const { return current_; }
   // The estimate relative to the current node (identity before the first scan).
   const geometry::SE2& node_T_robot() const { return node_T_robot_; }

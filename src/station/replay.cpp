@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <unordered_map>
 
 #include "graph/graph.h"
 #include "io/atomic_file.h"
+#include "slam/loop_closure.h"
 #include "slam/robot_slam.h"
 #include "station/robot_mapper.h"
 #include "station/outputs.h"
@@ -49,12 +51,38 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"proximity_closure_candidates",
                              std::to_string(s.proximity_candidates)},
                             {"proximity_closure_links", std::to_string(s.proximity_links)},
+                            {"online_closings", std::to_string(s.online_closings)},
+                            {"online_closure_links", std::to_string(s.online_closure_links)},
                             {"landmark_sightings", std::to_string(s.landmark_sightings)},
                             {"lines_skipped", std::to_string(s.lines_skipped)},
                             {"data_duration_s", Num(s.data_duration_s)},
                             {"slam_time_s", Num(s.slam_time_s)},
                             {"wall_time_s", Num(s.wall_time_s)},
                             {"real_time_factor", Num(s.real_time_factor, 1)}});
+}
+
+// Closes loops on the graph so far and applies the result to it: the closures become links, the
+// refitted poses the nodes' poses. Returns the number of links added.
+Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const io::SlamConfig& config,
+                                     bool starts_known) {
+  slam::LoopClosureOptions lc = config.loop_closure;
+  lc.matcher = config.slam.matcher;
+  lc.components_share_frame = starts_known;
+  const auto snapshot = graph.Snapshot();
+  auto closed = slam::CloseLoops(*snapshot, lc);
+  if (!closed) return closed.error();
+  for (const auto& link : closed->added_links) {
+    if (Status st = graph.AddLink(link); !st) return st.error();
+  }
+  std::unordered_map<NodeId, geometry::SE2> poses;
+  closed->graph->ForEachNode([&](const graph::Node& n) { poses[n.id] = n.world_T_node; });
+  if (Status st = graph.SetPoses(poses); !st) return st.error();
+  return closed->added_links.size();
+}
+
+bool MadeANode(slam::ScanEvent e) {
+  return e == slam::ScanEvent::kFirstNode || e == slam::ScanEvent::kNewNode ||
+         e == slam::ScanEvent::kBridged || e == slam::ScanEvent::kLost;
 }
 
 }  // namespace
@@ -80,10 +108,22 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   const auto t_slam = Clock::now();
   std::size_t events = 0;
   bool any_scan = false;
+  // Online loop closing (offline logs): every close_loops_every_nodes new nodes.
+  const int every = options.config.close_loops ? options.config.close_loops_every_nodes : 0;
+  int new_nodes = 0;
+  std::size_t online_links = 0, online_passes = 0;
   while (auto e = (*source)->Next()) {
     if (const auto* scan = std::get_if<ScanEventIn>(&*e)) {
-      mapper(scan->robot).OnScan(*scan);
+      const slam::ScanEvent event = mapper(scan->robot).OnScan(*scan);
       any_scan = true;
+      if (every > 0 && MadeANode(event) && ++new_nodes >= every) {
+        new_nodes = 0;
+        auto added = CloseLoopsOnline(graph, options.config, (*source)->StartsKnown());
+        if (!added) return added.error();
+        online_links += *added;
+        ++online_passes;
+        for (auto& [name, robot] : robots) robot->Resync();
+      }
     } else {
       const auto& sighting = std::get<SightingIn>(*e);
       mapper(sighting.robot).OnSighting(sighting);
@@ -112,6 +152,8 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   if (!final_graph) return final_graph.error();
   const auto& snapshot = final_graph->graph;
   const std::vector<RobotTrack>& tracks = final_graph->tracks;
+  s.online_closure_links = online_links;
+  s.online_closings = online_passes;
   s.loop_links = final_graph->loops.links;
   s.loop_candidates = final_graph->loops.candidates;
   s.loop_landmarks = final_graph->loops.landmarks;

@@ -25,6 +25,9 @@ struct ReplaySummary {
   std::size_t landmarks = 0, landmark_sightings = 0, loop_links = 0;
   std::size_t loop_candidates = 0, loop_landmarks = 0;
   std::size_t proximity_candidates = 0, proximity_links = 0;  // loop closing without landmarks
+  // Online loop closing (io::SlamConfig::close_loops_every_nodes): passes run and the links
+  // they added (the counts above are those of the last closing, before the outputs).
+  std::size_t online_closings = 0, online_closure_links = 0;
   double data_duration_s = 0.0;  // last scan time - first scan time
   double slam_time_s = 0.0;      // wall time of the SLAM alone
   double wall_time_s = 0.0;      // wall time including reading and writing the outputs

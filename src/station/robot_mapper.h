@@ -37,6 +37,10 @@ class RobotMapper {
   RobotId robot() const { return robot_; }
   const std::string& name() const { return name_; }
   bool started() const { return slam_ != nullptr; }
+  // The graph's poses were refitted: the SLAM continues from its node's new pose.
+  void Resync() {
+    if (slam_) slam_->Resync();
+  }
   // The current estimate (world frame); identity before the first scan.
   geometry::SE2 world_T_robot() const;
   const std::shared_ptr<const scan::LaserScan>& last_scan() const { return last_scan_; }

@@ -35,6 +35,19 @@ TEST(SlamConfig, ShippedFileLoadsAndEqualsTheBuiltInDefaults) {
   EXPECT_DOUBLE_EQ(c->loop_closure.covariance_floor_m, d.loop_closure.covariance_floor_m);
   EXPECT_DOUBLE_EQ(c->loop_closure.covariance_floor_rad, d.loop_closure.covariance_floor_rad);
   EXPECT_EQ(c->loop_closure.proximity_passes, d.loop_closure.proximity_passes);
+  EXPECT_EQ(c->close_loops_every_nodes, d.close_loops_every_nodes);
+  EXPECT_EQ(d.close_loops_every_nodes, 0);  // online closing is opt-in
+}
+
+TEST(SlamConfig, KeyframeLogSettingsLoad) {
+  auto c = LoadSlamConfig(std::string(MANIFOLD_SOURCE_DIR) + "/config/slam-keyframes.yaml");
+  ASSERT_TRUE(c.ok()) << c.error().Message();
+  EXPECT_NEAR(c->slam.matcher.min_overlap_ratio, 0.15, 1e-12);
+  EXPECT_EQ(c->close_loops_every_nodes, 25);
+  EXPECT_EQ(c->loop_closure.proximity_stride, 1);
+  EXPECT_NEAR(c->loop_closure.proximity_radius_m, 2.0, 1e-12);
+  // Everything else is slam.yaml's default.
+  EXPECT_EQ(c->slam.motion_prior, DefaultSlamConfig().slam.motion_prior);
 }
 
 TEST(SlamConfig, ReadsValuesAndChoices) {

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <filesystem>
 #include <fstream>
 
@@ -134,6 +137,57 @@ TEST(Replay, SameInputGivesBitIdenticalOutputs) {
   ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "a").string(), {}).ok());
   ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "b").string(), {}).ok());
   for (const char* f : {"trajectory.tum", "graph.g2o", "map.pgm", "map.yaml", "map.png"})
+    EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
+}
+
+// Two laps around the building's middle, one pose every 0.1 m / 0.05 rad.
+std::vector<SE2> Laps(int laps) {
+  const std::vector<geometry::Point2> corners{{-2, -2.5}, {12, -2.5}, {12, 4}, {-2, 4}};
+  std::vector<SE2> out;
+  for (int lap = 0; lap < laps; ++lap) {
+    for (int c = 0; c < 4; ++c) {
+      const auto a = corners[c], b = corners[(c + 1) % 4];
+      const double heading = std::atan2(b.y - a.y, b.x - a.x);
+      const double len = (b - a).Norm();
+      for (double s = 0; s < len; s += 0.1) {
+        out.emplace_back(a.x + (b.x - a.x) * s / len, a.y + (b.y - a.y) * s / len, heading);
+      }
+      for (double t = 0; t < std::numbers::pi / 2; t += 0.05) out.emplace_back(b.x, b.y, heading + t);
+    }
+  }
+  return out;
+}
+
+// Online loop closing (loop_closure.online_every_nodes): closures are found and refitted while
+// the log is replayed, the SLAM goes on from the refitted poses, the outputs stay accurate and
+// deterministic.
+TEST(Replay, OnlineLoopClosingClosesTheLapWhileReplaying) {
+  const auto dir = TempDir("online");
+  const auto path = Laps(2);
+  ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(path)));
+  ReplayOptions o;
+  o.config.close_loops_every_nodes = 10;
+  // Without re-localisation the second lap makes nodes of its own (with it, the robot goes on
+  // from the first lap's nodes and there is no loop left to close).
+  o.config.slam.relocalize = false;
+  auto r = Replay((dir / "log.clf").string(), (dir / "a").string(), o);
+  ASSERT_TRUE(r.ok()) << r.error().Message();
+  EXPECT_GT(r->online_closings, 5u);
+  EXPECT_GT(r->online_closure_links, 0u);  // the second lap meets the first
+  EXPECT_EQ(r->components, 1u);
+  auto traj = io::ReadTum((dir / "a" / "trajectory.tum").string());
+  ASSERT_TRUE(traj.ok());
+  ASSERT_EQ(traj->size(), path.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    worst = std::max(worst, ((*traj)[i].pose.translation() - path[i].translation()).Norm());
+  }
+  EXPECT_LT(worst, 0.05);  // 2 x 41 m of laser-only driving
+  EXPECT_NE(Slurp(dir / "a" / "summary.yaml").find("online_closure_links: " +
+                                                  std::to_string(r->online_closure_links)),
+            std::string::npos);
+  ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "b").string(), o).ok());
+  for (const char* f : {"trajectory.tum", "graph.g2o", "map.pgm"})
     EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
 }
 
