@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 namespace manifold::matching::testing {
 
 using geometry::Point2;
+using geometry::SE2;
 
 void World::AddBox(double x0, double y0, double x1, double y1) {
   segments.push_back({{x0, y0}, {x1, y0}});
@@ -76,6 +78,25 @@ scan::LaserScan Cast(const World& world, const geometry::SE2& world_T_robot, con
         r < spec.range_max_m ? static_cast<float>(r) : static_cast<float>(spec.range_max_m);
   }
   return s;
+}
+
+std::vector<SE2> PolygonLaps(const std::vector<Point2>& corners, int laps, double step_m,
+                             double turn_step_rad) {
+  std::vector<SE2> out;
+  for (int lap = 0; lap < laps; ++lap) {
+    for (std::size_t c = 0; c < corners.size(); ++c) {
+      const Point2 a = corners[c], b = corners[(c + 1) % corners.size()];
+      const double heading = std::atan2(b.y - a.y, b.x - a.x);
+      const double len = (b - a).Norm();
+      for (double s = 0; s < len; s += step_m) {
+        out.emplace_back(a.x + (b.x - a.x) * s / len, a.y + (b.y - a.y) * s / len, heading);
+      }
+      for (double t = 0; t < std::numbers::pi / 2; t += turn_step_rad) {
+        out.emplace_back(b.x, b.y, heading + t);
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace manifold::matching::testing

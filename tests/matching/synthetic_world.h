@@ -33,6 +33,11 @@ struct LaserSpec {
   double range_sigma_m = 0.01;
 };
 
+// Poses driving `laps` times around the polygon `corners` (counter-clockwise), one every step_m
+// along each side, then turning on the spot at each corner in turn_step_rad steps.
+std::vector<geometry::SE2> PolygonLaps(const std::vector<geometry::Point2>& corners, int laps,
+                                       double step_m = 0.1, double turn_step_rad = 0.05);
+
 // Scan taken from world_T_robot with the laser mounted at robot_T_laser; noise from `seed`.
 scan::LaserScan Cast(const World& world, const geometry::SE2& world_T_robot, const LaserSpec& spec,
                      std::uint64_t seed, const geometry::SE2& robot_T_laser = {});

@@ -28,18 +28,7 @@ synth::World Loop() {
 
 // Poses every 0.1 m / 3 degrees around the block, counter-clockwise, `laps` times.
 std::vector<SE2> LoopPath(int laps) {
-  const std::vector<geometry::Point2> corners{{-2, -2}, {10, -2}, {10, 8}, {-2, 8}};
-  std::vector<SE2> out;
-  for (int lap = 0; lap < laps; ++lap) {
-    for (int c = 0; c < 4; ++c) {
-      const auto a = corners[c], b = corners[(c + 1) % 4];
-      const double heading = std::atan2(b.y - a.y, b.x - a.x);
-      const double len = (b - a).Norm();
-      for (double s = 0; s < len; s += 0.1) out.emplace_back(a.x + (b.x - a.x) * s / len, a.y + (b.y - a.y) * s / len, heading);
-      for (double t = 0; t < std::numbers::pi / 2; t += 0.05) out.emplace_back(b.x, b.y, heading + t);
-    }
-  }
-  return out;
+  return synth::PolygonLaps({{-2, -2}, {10, -2}, {10, 8}, {-2, 8}}, laps);
 }
 
 std::shared_ptr<const scan::LaserScan> ScanAt(const synth::World& w, const SE2& pose, int i,

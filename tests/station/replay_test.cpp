@@ -140,30 +140,13 @@ TEST(Replay, SameInputGivesBitIdenticalOutputs) {
     EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
 }
 
-// Two laps around the building's middle, one pose every 0.1 m / 0.05 rad.
-std::vector<SE2> Laps(int laps) {
-  const std::vector<geometry::Point2> corners{{-2, -2.5}, {12, -2.5}, {12, 4}, {-2, 4}};
-  std::vector<SE2> out;
-  for (int lap = 0; lap < laps; ++lap) {
-    for (int c = 0; c < 4; ++c) {
-      const auto a = corners[c], b = corners[(c + 1) % 4];
-      const double heading = std::atan2(b.y - a.y, b.x - a.x);
-      const double len = (b - a).Norm();
-      for (double s = 0; s < len; s += 0.1) {
-        out.emplace_back(a.x + (b.x - a.x) * s / len, a.y + (b.y - a.y) * s / len, heading);
-      }
-      for (double t = 0; t < std::numbers::pi / 2; t += 0.05) out.emplace_back(b.x, b.y, heading + t);
-    }
-  }
-  return out;
-}
-
 // Online loop closing (loop_closure.online_every_nodes): closures are found and refitted while
 // the log is replayed, the SLAM goes on from the refitted poses, the outputs stay accurate and
 // deterministic.
 TEST(Replay, OnlineLoopClosingClosesTheLapWhileReplaying) {
   const auto dir = TempDir("online");
-  const auto path = Laps(2);
+  // Two laps around the building's middle.
+  const auto path = synth::PolygonLaps({{-2, -2.5}, {12, -2.5}, {12, 4}, {-2, 4}}, 2);
   ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(path)));
   ReplayOptions o;
   o.config.close_loops_every_nodes = 10;
