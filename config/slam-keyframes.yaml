@@ -9,7 +9,8 @@ slam:
 loop_closure:
   online_every_nodes: 25            # close loops while the drift is small...
   proximity_stride: 1               # ...from every node...
-  proximity_radius_m: 2.0           # ...over a wider neighbourhood
-  proximity_window_m: 0.6
+  proximity_radius_m: 2.0           # ...over a wider neighbourhood, with a wider search (the
+  proximity_window_m: 1.0           # drift met when a loop closes in ACES is 0.6-1 m)
   proximity_window_rad: 0.15
-  proximity_max_match_from_guess_m: 0.6
+  proximity_max_match_from_guess_m: 1.0
+  min_overlap_ratio: 0.45           # keyframes a metre apart overlap less than dense scans
