@@ -96,7 +96,10 @@ Status RobotWorker::Send(const usarsim::Message& message) {
     // not `message`: a location spawn must give the same start pose live and in replay.
     static_cast<void>(decoder_.Feed(spawn_.name, line, &events));
   }
-  // Sent lines yield no events (INIT only changes the decoder's state).
+  // A sent INIT may release readings the decoder held for the previous spawn (stream_decoder.h):
+  // they go to the SLAM thread as the replay of this line gives them.
+  const double now = recorder_ != nullptr ? recorder_->Now() : 0.0;
+  for (auto& e : events) Push(std::move(e), now);
   return connection->Send(line);
 }
 
