@@ -57,13 +57,15 @@ for name in intel aces; do
   log="$data/$name/$name-corrected.log.gz"
   if [ ! -f "$log" ]; then echo "$name: skipped: $log is absent"; continue; fi
   for variant in constant_velocity odometry odometry+keyframes; do
-    prior="${variant%+keyframes}" cfg="" label="$variant"
-    if [ "$variant" != "$prior" ]; then cfg="$root/config/slam-keyframes.yaml"; label="$prior, slam-keyframes"; fi
-    read -r wall rtf < <(replay "$log" "$name" "$prior" "$cfg")
-    acc=$("$bin" eval poses --trajectory "$out/$name-$prior/trajectory.tum" --reference "$log" --align |
+    prior="${variant%+keyframes}" cfg="" label="$variant" run="$name"
+    if [ "$variant" != "$prior" ]; then
+      cfg="$root/config/slam-keyframes.yaml" label="$prior, slam-keyframes" run="$name-keyframes"
+    fi
+    read -r wall rtf < <(replay "$log" "$run" "$prior" "$cfg")  # outputs in $out/$run-$prior
+    acc=$("$bin" eval poses --trajectory "$out/$run-$prior/trajectory.tum" --reference "$log" --align |
           awk '/^aligned/ {$1=""; print "aligned" $0; exit}')
-    nodes=$(awk '/^nodes:/ {print $2}' "$out/$name-$prior/summary.yaml")
-    comps=$(awk '/^components:/ {print $2}' "$out/$name-$prior/summary.yaml")
+    nodes=$(awk '/^nodes:/ {print $2}' "$out/$run-$prior/summary.yaml")
+    comps=$(awk '/^components:/ {print $2}' "$out/$run-$prior/summary.yaml")
     printf '%-34s %-25s %10s %8s %9s %s, %s component(s)\n' "$name-corrected (gfs keyframes)" "$label" "$wall" "$rtf" "$nodes" "$acc" "$comps"
   done
 done

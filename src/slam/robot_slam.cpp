@@ -47,10 +47,9 @@ RobotSlam::RobotSlam(RobotId robot, graph::Graph* graph, const SlamOptions& opti
 
 SE2 RobotSlam::world_T_robot() const { return world_T_current_ * node_T_robot_; }
 
-void RobotSlam::Resync() {
+void RobotSlam::Resync(const graph::GraphData& refitted) {
   if (!current_) return;
-  const auto snapshot = graph_->Snapshot();
-  if (const graph::Node* n = snapshot->FindNode(*current_)) world_T_current_ = n->world_T_node;
+  if (const graph::Node* n = refitted.FindNode(*current_)) world_T_current_ = n->world_T_node;
 }
 
 SE2 RobotSlam::Predict(const std::optional<SE2>& odom) const {
@@ -117,10 +116,11 @@ ScanEvent RobotSlam::AddNodeHere(std::shared_ptr<const scan::LaserScan> scan,
   return ScanEvent::kNewNode;
 }
 
-bool RobotSlam::DisagreesWithOdometry(const SE2& match, const SE2& prediction) const {
-  const SE2 d = Between(prediction, match);
+bool RobotSlam::OdometryRefuses(const matching::MatchResult& m, const SE2& prediction) const {
+  const SE2 d = Between(prediction, m.reference_T_current);
   return (options_.odometry_gate_m > 0.0 && d.translation().Norm() > options_.odometry_gate_m) ||
-         (options_.odometry_gate_rad > 0.0 && std::abs(d.theta()) > options_.odometry_gate_rad);
+         (options_.odometry_gate_rad > 0.0 && std::abs(d.theta()) > options_.odometry_gate_rad) ||
+         (options_.odometry_gate_unsettled && !m.quality.converged);
 }
 
 Eigen::Matrix3d RobotSlam::OdometryCovariance(const SE2& d) const {
@@ -264,9 +264,7 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     matching::PreparedScan prepared = matcher_.Prepare(*scan);
     matching::MatchResult m = MatchCurrent(prepared, &guess);
     const bool with_odometry = options_.motion_prior == MotionPrior::kOdometry && odom && last_odom_;
-    if (m.ok() && with_odometry &&
-        (DisagreesWithOdometry(m.reference_T_current, guess) ||
-         (options_.odometry_gate_unsettled && !m.quality.converged))) {
+    if (m.ok() && with_odometry && OdometryRefuses(m, guess)) {
       m.status = matching::MatchStatus::kDiverged;  // the odometry stands against the match
       ++stats_.odometry_rejections;
     }

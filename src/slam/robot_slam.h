@@ -129,8 +129,8 @@ class RobotSlam {
   // The current estimate in the world frame (at the current node's current pose).
   geometry::SE2 world_T_robot() const;
   // After the graph's poses were refitted (online loop closing): continue from the current
-  // node's new pose.
-  void Resync();
+  // node's new pose in `refitted` (a snapshot of this SLAM's graph).
+  void Resync(const graph::GraphData& refitted);
   std::optional<NodeId> current_node() const { return current_; }
   // The estimate relative to the current node (identity before the first scan).
   const geometry::SE2& node_T_robot() const { return node_T_robot_; }
@@ -155,7 +155,8 @@ class RobotSlam {
                      const matching::MatchResult& from_current);
   ScanEvent AddNodeHere(std::shared_ptr<const scan::LaserScan> scan, matching::PreparedScan prepared,
                         const matching::MatchResult& m);
-  bool DisagreesWithOdometry(const geometry::SE2& match, const geometry::SE2& prediction) const;
+  // The odometry gate: m lands too far from the odometry's prediction, or never settled.
+  bool OdometryRefuses(const matching::MatchResult& m, const geometry::SE2& prediction) const;
   // Covariance of an odometry-only link over the displacement d.
   Eigen::Matrix3d OdometryCovariance(const geometry::SE2& d) const;
   void Record(double timestamp_s);

@@ -69,16 +69,20 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
   return mapping::RenderGrid(scans, options.grid, options.margin_m);
 }
 
+slam::LoopClosureOptions LoopClosureOptionsOf(const io::SlamConfig& config, bool starts_known) {
+  slam::LoopClosureOptions lc = config.loop_closure;
+  lc.matcher = config.slam.matcher;
+  lc.components_share_frame = starts_known;
+  return lc;
+}
+
 Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snapshot,
                             const std::vector<TrackEntries>& tracks, const io::SlamConfig& config,
                             bool starts_known) {
   FinalGraph out;
   out.graph = snapshot;
   if (config.close_loops) {
-    slam::LoopClosureOptions lc = config.loop_closure;
-    lc.matcher = config.slam.matcher;
-    lc.components_share_frame = starts_known;
-    auto closed = slam::CloseLoops(*snapshot, lc);
+    auto closed = slam::CloseLoops(*snapshot, LoopClosureOptionsOf(config, starts_known));
     if (!closed) return closed.error();
     out.graph = closed->graph;
     out.loops = closed->report;

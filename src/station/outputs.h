@@ -48,6 +48,10 @@ struct TrackEntries {
   std::vector<slam::TrajectoryEntry> entries;
 };
 
+// The loop-closing options of `config` (its loop_closure section with the SLAM's matcher);
+// starts_known: every track starts at a known world pose (ScanSource::StartsKnown).
+slam::LoopClosureOptions LoopClosureOptionsOf(const io::SlamConfig& config, bool starts_known);
+
 // The graph the outputs are written from: the snapshot, refitted by loop closing when the
 // config enables it, and every robot's track at its nodes' poses there. With starts_known
 // (a mission: every track begins at a server start pose) all components share the world frame

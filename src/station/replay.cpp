@@ -65,11 +65,7 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
 // refitted poses the nodes' poses. Returns the number of links added.
 Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const io::SlamConfig& config,
                                      bool starts_known) {
-  slam::LoopClosureOptions lc = config.loop_closure;
-  lc.matcher = config.slam.matcher;
-  lc.components_share_frame = starts_known;
-  const auto snapshot = graph.Snapshot();
-  auto closed = slam::CloseLoops(*snapshot, lc);
+  auto closed = slam::CloseLoops(*graph.Snapshot(), LoopClosureOptionsOf(config, starts_known));
   if (!closed) return closed.error();
   for (const auto& link : closed->added_links) {
     if (Status st = graph.AddLink(link); !st) return st.error();
@@ -122,7 +118,8 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
         if (!added) return added.error();
         online_links += *added;
         ++online_passes;
-        for (auto& [name, robot] : robots) robot->Resync();
+        const auto refitted = graph.Snapshot();
+        for (auto& [name, robot] : robots) robot->Resync(*refitted);
       }
     } else {
       const auto& sighting = std::get<SightingIn>(*e);

@@ -38,8 +38,8 @@ class RobotMapper {
   const std::string& name() const { return name_; }
   bool started() const { return slam_ != nullptr; }
   // The graph's poses were refitted: the SLAM continues from its node's new pose.
-  void Resync() {
-    if (slam_) slam_->Resync();
+  void Resync(const graph::GraphData& refitted) {
+    if (slam_) slam_->Resync(refitted);
   }
   // The current estimate (world frame); identity before the first scan.
   geometry::SE2 world_T_robot() const;

@@ -98,13 +98,13 @@ Status RobotWorker::Send(const usarsim::Message& message) {
   }
   // A sent INIT may release readings the decoder held for the previous spawn (stream_decoder.h):
   // they go to the SLAM thread as the replay of this line gives them.
-  const double now = recorder_ != nullptr ? recorder_->Now() : 0.0;
+  const double now = Now();
   for (auto& e : events) Push(std::move(e), now);
   return connection->Send(line);
 }
 
 void RobotWorker::OnLine(std::string_view line) {
-  const double now = recorder_ != nullptr ? recorder_->Now() : 0.0;
+  const double now = Now();
   std::lock_guard stream(stream_mu_);
   if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kReceived, line);
   decoded_.clear();
@@ -155,7 +155,7 @@ void RobotWorker::Push(StreamEvent event, double receive_s) {
 }
 
 void RobotWorker::FlushDecoder() {
-  const double now = recorder_ != nullptr ? recorder_->Now() : 0.0;
+  const double now = Now();
   std::vector<StreamEvent> held;
   {
     std::lock_guard stream(stream_mu_);
@@ -201,7 +201,7 @@ void RobotWorker::SlamLoop() {
     }
     MapperStats stats = mapper_.stats();
     const slam::TrajectoryEntry* entry = is_scan ? mapper_.last_entry() : nullptr;
-    const double lag = recorder_ != nullptr ? recorder_->Now() - q.receive_s : 0.0;
+    const double lag = recorder_ != nullptr ? Now() - q.receive_s : 0.0;
     const double work_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - work_start).count();
 

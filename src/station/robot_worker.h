@@ -118,6 +118,8 @@ class RobotWorker {
   void Push(StreamEvent event, double receive_s);
   // Releases the decoder's held readings of this robot into the queue (end of a session).
   void FlushDecoder();
+  // The session clock (the recorder's), 0 without a recorder.
+  double Now() const { return recorder_ != nullptr ? recorder_->Now() : 0.0; }
   void SlamLoop();
 
   RobotId id_;

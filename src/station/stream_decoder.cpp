@@ -23,7 +23,6 @@ struct StreamDecoder::Robot {
   bool conf_pending = false;   // a GETCONF {Type RangeScanner} sent and not answered yet
   bool geo_pending = false;    // the same for GETGEO
   std::vector<usarsim::Message> waiting;  // readings that came while a reply was pending
-  int waiting_scans = 0;
 };
 
 StreamDecoder::StreamDecoder() = default;
@@ -85,7 +84,11 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
       if (const auto* laser = std::get_if<usarsim::RangeScannerReading>(&m)) {
         // Checked now, so a bad line is reported as it comes and never held.
         if (auto scan = usarsim::ToLaserScan(*laser, robot.laser); !scan) return scan.error();
-        if (++robot.waiting_scans > kMaxHeldScans) {
+        const auto held_scans = std::count_if(
+            robot.waiting.begin(), robot.waiting.end(), [](const usarsim::Message& w) {
+              return std::holds_alternative<usarsim::RangeScannerReading>(w);
+            });
+        if (held_scans >= kMaxHeldScans) {
           Release(robot_name, robot, out);  // the server does not answer: go on without
           return Decode(robot_name, robot, m, out);
         }
@@ -109,7 +112,6 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
 void StreamDecoder::Release(const std::string& robot_name, Robot& robot,
                             std::vector<StreamEvent>* out) {
   robot.conf_pending = robot.geo_pending = false;
-  robot.waiting_scans = 0;
   std::vector<usarsim::Message> waiting = std::move(robot.waiting);
   robot.waiting.clear();
   // Each was decodable when it was held and the laser settings only change its mount and
@@ -118,17 +120,14 @@ void StreamDecoder::Release(const std::string& robot_name, Robot& robot,
 }
 
 void StreamDecoder::Flush(std::vector<StreamEvent>* out) {
-  for (auto& [name, robot] : robots_) {
-    Release(name, *robot, out);
-    ReleaseScan(robot->scan_held, out);
-  }
+  for (auto& [name, robot] : robots_) Flush(name, out);
 }
 
 void StreamDecoder::Flush(const std::string& robot_name, std::vector<StreamEvent>* out) {
-  if (auto it = robots_.find(robot_name); it != robots_.end()) {
-    Release(robot_name, *it->second, out);
-    ReleaseScan(it->second->scan_held, out);
-  }
+  auto it = robots_.find(robot_name);
+  if (it == robots_.end()) return;
+  Release(robot_name, *it->second, out);
+  ReleaseScan(it->second->scan_held, out);
 }
 
 Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,

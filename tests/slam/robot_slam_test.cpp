@@ -176,6 +176,16 @@ TEST(RobotSlam, OdometryBridgesAScanThatDoesNotMatch) {
   EXPECT_EQ(plain_graph.Snapshot()->components().size(), 2u);
 }
 
+// The odometry prior with a translation gate of gate_m, no correlative fallback (the gate
+// tests look at WSM's answer alone).
+SlamOptions GatedOdometryOptions(double gate_m) {
+  SlamOptions options;
+  options.motion_prior = MotionPrior::kOdometry;
+  options.correlative_fallback = false;
+  options.odometry_gate_m = gate_m;
+  return options;
+}
+
 // The odometry gate: when the odometry jumps 0.45 m ahead of where the scans say the robot is,
 // WSM still finds the true pose, 0.45 m from the odometry's prediction; with a 0.3 m gate that
 // match is refused (the scan counts as failed), without the gate it is taken.
@@ -184,11 +194,7 @@ TEST(RobotSlam, OdometryGateRefusesAMatchFarFromTheOdometry) {
   const auto path = LoopPath(1);
   auto run = [&](double gate_m) {
     graph::Graph graph;
-    SlamOptions options;
-    options.motion_prior = MotionPrior::kOdometry;
-    options.correlative_fallback = false;
-    options.odometry_gate_m = gate_m;
-    RobotSlam slam(RobotId{0}, &graph, options, path.front());
+    RobotSlam slam(RobotId{0}, &graph, GatedOdometryOptions(gate_m), path.front());
     for (int i = 0; i < 20; ++i) {
       slam.AddScan(ScanAt(world, path[i], i, 0.2 * i), Between(path.front(), path[i]));
     }
@@ -213,10 +219,7 @@ TEST(RobotSlam, OdometryGateRefusesAMatchThatNeverSettled) {
   const auto path = LoopPath(1);
   auto run = [&](bool unsettled) {
     graph::Graph graph;
-    SlamOptions options;
-    options.motion_prior = MotionPrior::kOdometry;
-    options.correlative_fallback = false;
-    options.odometry_gate_m = 0.3;
+    SlamOptions options = GatedOdometryOptions(0.3);
     options.odometry_gate_unsettled = unsettled;
     options.matcher.max_iterations = 1;
     RobotSlam slam(RobotId{0}, &graph, options, path.front());
