@@ -63,6 +63,7 @@ loop_closure:               # before the outputs, on a copy of the graph (slam/l
   proximity_window_m: 0.3   # a narrow search around the current estimates
   proximity_window_rad: 0.08
   proximity_max_match_from_guess_m: 0.25
+  proximity_recent_max_match_from_guess_m: 0.1  # own-track pairs under min_node_gap apart
   proximity_passes: 1
   covariance_floor_m: 0.01  # added to every link's sigma before the refit: WSM's own
   covariance_floor_rad: 0.003  # covariance is over-confident along its strong directions

@@ -14,3 +14,7 @@ slam:
     old_window_rad: 0.1
   matcher:
     drop_blobs_narrower_than_m: 0.8  # other robots (0.6 m discs) are left out of matching
+loop_closure:
+  proximity_stride: 1                # before the outputs, every node is also matched with its own
+  proximity_min_node_gap: 3          # track's nearest node 3 or more nodes back within 2 m: the
+  proximity_radius_m: 2.0            # chain is tied across more than one link (less heading drift)

@@ -139,7 +139,9 @@ Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
                       {"proximity_window_m", &lc.proximity_window_m, 0.0, 10.0, true},
                       {"proximity_window_rad", &lc.proximity_window_rad, 0.0, 3.2, true},
                       {"proximity_max_match_from_guess_m", &lc.proximity_max_match_from_guess_m,
-                       0.0, 100.0, true}},
+                       0.0, 100.0, true},
+                      {"proximity_recent_max_match_from_guess_m",
+                       &lc.proximity_recent_max_match_from_guess_m, 0.0, 100.0, true}},
                      {}};
   const std::vector<std::pair<std::string, Section>> top{{"slam", SlamSection(c.slam, prior)},
                                                           {"map", MapSection(c)},

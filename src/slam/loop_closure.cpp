@@ -245,7 +245,11 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
         const graph::Node* b = current->FindNode(idb);
         ++report.proximity_candidates;
         const SE2 guess = a->world_T_node.Inverse() * b->world_T_node;
-        if (close(near_matcher, *a, *b, guess, options.proximity_max_match_from_guess_m)) {
+        const bool recent = a->id.robot == b->id.robot &&
+                            b->id.index < a->id.index + static_cast<std::uint32_t>(options.min_node_gap);
+        if (close(near_matcher, *a, *b, guess,
+                  recent ? options.proximity_recent_max_match_from_guess_m
+                         : options.proximity_max_match_from_guess_m)) {
           ++report.proximity_links;
         }
       }

@@ -45,6 +45,11 @@ struct LoopClosureOptions {
   double proximity_window_m = 0.3;
   double proximity_window_rad = 0.08;
   double proximity_max_match_from_guess_m = 0.25;
+  // Own-track pairs fewer than min_node_gap nodes apart (a proximity_min_node_gap below it links
+  // a node to the ones a few metres back, tying the chain across more than one link): their
+  // relative estimate rests on a handful of links and is good to a few centimetres, so a match
+  // must land this close to it.
+  double proximity_recent_max_match_from_guess_m = 0.1;
   // Rounds of proximity matching and refit; each later round starts from the refitted poses.
   int proximity_passes = 1;
   // Nodes of different components share one frame (a mission: every track starts at a known

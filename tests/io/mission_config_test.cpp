@@ -248,6 +248,10 @@ TEST(MissionConfig, ShippedMissionsLoadAndStartAtTheirWorldsStartPoses) {
   EXPECT_NEAR(office->slam.slam.odometry_gate_m, live.slam.odometry_gate_m, 1e-12);
   EXPECT_EQ(office->slam.slam.odometry_gate_unsettled, live.slam.odometry_gate_unsettled);
   EXPECT_TRUE(live.slam.odometry_gate_unsettled);
+  EXPECT_EQ(office->slam.loop_closure.proximity_stride, live.loop_closure.proximity_stride);
+  EXPECT_EQ(office->slam.loop_closure.proximity_min_node_gap, live.loop_closure.proximity_min_node_gap);
+  EXPECT_NEAR(office->slam.loop_closure.proximity_radius_m, live.loop_closure.proximity_radius_m, 1e-12);
+  EXPECT_EQ(live.loop_closure.proximity_min_node_gap, 3);
 }
 
 TEST(MissionConfig, ParsesHostPort) {

@@ -35,6 +35,8 @@ TEST(SlamConfig, ShippedFileLoadsAndEqualsTheBuiltInDefaults) {
   EXPECT_DOUBLE_EQ(c->loop_closure.covariance_floor_m, d.loop_closure.covariance_floor_m);
   EXPECT_DOUBLE_EQ(c->loop_closure.covariance_floor_rad, d.loop_closure.covariance_floor_rad);
   EXPECT_EQ(c->loop_closure.proximity_passes, d.loop_closure.proximity_passes);
+  EXPECT_DOUBLE_EQ(c->loop_closure.proximity_recent_max_match_from_guess_m,
+                   d.loop_closure.proximity_recent_max_match_from_guess_m);
   EXPECT_EQ(c->close_loops_every_nodes, d.close_loops_every_nodes);
   EXPECT_EQ(d.close_loops_every_nodes, 0);  // online closing is opt-in
 }

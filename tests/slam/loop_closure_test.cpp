@@ -164,5 +164,50 @@ TEST(LoopClosure, NearbyNodesOfTwoRobotsAreLinkedWithoutALandmark) {
   EXPECT_EQ(closed->report.proximity_candidates, 0u);
 }
 
+// One robot's straight track, nodes 0.5 m apart, whose link 3 -> 4 claims 0.15 m too much. With
+// proximity_min_node_gap 3 each node is matched with the node 3 back (1.5 m): 0 -> 3 agrees with
+// the estimates; 1 -> 4 and 2 -> 5 land 0.15 m from them, which the narrow gate for recent pairs
+// refuses and the wide one takes, and then the refit mends the bad link.
+TEST(LoopClosure, ProximityTiesTheOwnRecentTrackUnderANarrowGate) {
+  const synth::World world = synth::RoomWithBoxes();
+  graph::Graph g;
+  const Eigen::Matrix3d cov = Eigen::Vector3d(1e-4, 1e-4, 1e-5).asDiagonal();
+  NodeId prev = *g.AddNode({RobotId{0}, 0.0, SE2(-1.5, 0, 0), ScanAt(world, SE2(-1.5, 0, 0), 1),
+                            std::nullopt});
+  double estimate_x = -1.5;
+  for (int i = 1; i <= 5; ++i) {
+    const SE2 truth(-1.5 + 0.5 * i, 0, 0);
+    const double step = i == 4 ? 0.65 : 0.5;
+    estimate_x += step;
+    prev = *g.AddLinkedNode({RobotId{0}, 1.0 * i, SE2(estimate_x, 0, 0), ScanAt(world, truth, 1 + i), {}},
+                            prev, SE2(step, 0, 0), cov);
+  }
+  const auto before = g.Snapshot();
+  const NodeId last = prev;
+  ASSERT_NEAR(before->FindNode(last)->world_T_node.x() - 1.0, 0.15, 1e-9);
+
+  LoopClosureOptions options;
+  options.proximity_stride = 1;
+  options.proximity_min_node_gap = 3;
+  options.proximity_radius_m = 2.0;
+  ASSERT_GT(options.min_node_gap, 5);  // every pair here is recent
+  ASSERT_NEAR(options.proximity_recent_max_match_from_guess_m, 0.1, 1e-12);
+  auto narrow = CloseLoops(*before, options);
+  ASSERT_TRUE(narrow.ok()) << narrow.error().Message();
+  EXPECT_EQ(narrow->report.proximity_candidates, 3u);  // 0-3, 1-4, 2-5
+  EXPECT_EQ(narrow->report.proximity_links, 1u);       // 0-3 only
+  ASSERT_EQ(narrow->added_links.size(), 1u);
+  EXPECT_EQ(narrow->added_links[0].from.index, 0u);
+  EXPECT_EQ(narrow->added_links[0].to.index, 3u);
+
+  options.proximity_recent_max_match_from_guess_m = 0.3;
+  auto wide = CloseLoops(*before, options);
+  ASSERT_TRUE(wide.ok()) << wide.error().Message();
+  EXPECT_EQ(wide->report.proximity_links, 3u);
+  // Two matched closures (good to millimetres) against one bad link: the last node comes most
+  // of the way back to x = 1.0.
+  EXPECT_LT(std::abs(wide->graph->FindNode(last)->world_T_node.x() - 1.0), 0.05);
+}
+
 }  // namespace
 }  // namespace manifold::slam
