@@ -28,7 +28,7 @@ slam:
     window_rad: 0.7
   lost_after_failures: 8    # consecutive failed matches before a new component starts
   odometry_gate:            # with the odometry prior: refuse a match this far from the
-    translation_m: 0.0      # odometry's prediction (0 = off; the live missions use 0.3 m)
+    translation_m: 0.0      # odometry's prediction (0 = off; the live missions use 0.15 m)
     rotation_rad: 0.0
     unsettled: false        # also refuse a match that never settled (live missions: true)
   odometry_bridge:          # with the odometry prior: a scan that does not match becomes a

@@ -5,7 +5,7 @@ slam:
   motion_prior: odometry             # the robots' odometry seeds each match
   degenerate_keeps_prediction: true  # along a featureless corridor the odometry stands
   odometry_gate:
-    translation_m: 0.3               # a match this far from the odometry's step is refused
+    translation_m: 0.15              # a match this far from the odometry's step is refused
     unsettled: true                  # and one that never settled (crept along a weak direction)
   correlative_fallback:
     enabled: false                   # wide searches alias along corridors

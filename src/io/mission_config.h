@@ -60,7 +60,7 @@ struct RfidDropPolicy {
 // Measured on recorded office missions (replayed with each variant; closing notes of the
 // station issue): the odometry prior, other robots left out of matching, the prediction kept
 // along corridors, no wide correlative searches (they alias along corridors), and a match more
-// than 0.3 m from the odometry's step refused (a rotation gate refused hundreds of good matches
+// than 0.15 m from the odometry's step refused (a rotation gate refused hundreds of good matches
 // in turns on the spot: the odometry lags the scans there). Before the outputs, every node is
 // also tied by a proximity closure to its own track's node nearest within 2 m and at least 3
 // nodes back (the heading error of a lone robot's chain was behind the worst maps).
@@ -72,7 +72,7 @@ inline SlamConfig DefaultMissionSlamConfig() {
   c.slam.correlative_fallback = false;
   c.slam.reloc_old_window_m = 0.3;
   c.slam.reloc_old_window_rad = 0.1;
-  c.slam.odometry_gate_m = 0.3;
+  c.slam.odometry_gate_m = 0.15;
   c.slam.odometry_gate_unsettled = true;
   c.loop_closure.proximity_stride = 1;
   c.loop_closure.proximity_min_node_gap = 3;
