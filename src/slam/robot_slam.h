@@ -61,7 +61,8 @@ struct SlamOptions {
   int reloc_retry_after_nodes = 10;
   // Along a direction the match cannot observe (WSM's degenerate direction, e.g. along a
   // featureless corridor), keep the prediction instead of the matcher's estimate there. Worth
-  // it when the prediction is informed (odometry); the live missions turn it on.
+  // it when the prediction is informed (odometry); the live missions turn it on. The variance
+  // widened along that direction then does not count towards new_node_max_sigma_m either.
   bool degenerate_keeps_prediction = false;
   // Consecutive failed matches after which the robot is lost: a new component starts.
   int lost_after_failures = 8;

@@ -127,6 +127,34 @@ TEST(RobotSlam, OdometryPriorSeedsTheMatch) {
   EXPECT_EQ(slam.stats().failures, 0u);
 }
 
+// Along a featureless corridor every match is degenerate (WSM widens its variance along the
+// corridor to the sliding range). When the odometry's prediction is kept along that direction,
+// that variance is not the match's: nodes come every new_node_distance_m, not at every scan.
+TEST(RobotSlam, APredictionKeptAlongACorridorDoesNotMakeANodePerScan) {
+  const synth::World world = synth::Corridor();
+  auto run = [&](bool keeps_prediction, double* worst) {
+    graph::Graph graph;
+    SlamOptions options;
+    options.motion_prior = MotionPrior::kOdometry;
+    options.degenerate_keeps_prediction = keeps_prediction;
+    RobotSlam slam(RobotId{0}, &graph, options, SE2());
+    *worst = 0.0;
+    for (int i = 0; i <= 30; ++i) {
+      const SE2 truth(0.1 * i, 0.0, 0.0);
+      slam.AddScan(ScanAt(world, truth, i, 0.2 * i), truth);  // exact odometry
+      *worst = std::max(*worst, (slam.world_T_robot().translation() - truth.translation()).Norm());
+    }
+    EXPECT_EQ(slam.stats().failures, 0u);
+    return graph.Snapshot()->num_nodes();
+  };
+  double worst = 0.0;
+  // 3 m at 0.5 m per node: the first node and 6 more (7, at most one early).
+  EXPECT_LE(run(true, &worst), 8u);
+  EXPECT_LT(worst, 0.01);
+  // Counting the widened variance, each scan becomes a node.
+  EXPECT_GE(run(false, &worst), 25u);
+}
+
 // With odometry bridging, a scan that matches nothing (the robot kidnapped: its scans come
 // from elsewhere while its odometry goes on) becomes a node linked by the odometry, and the
 // scans after it track against that node: one component, never lost. Without bridging the
