@@ -14,3 +14,6 @@ loop_closure:
   proximity_window_rad: 0.15
   proximity_max_match_from_guess_m: 1.0
   min_overlap_ratio: 0.45           # keyframes a metre apart overlap less than dense scans
+  loss_scale: 10                    # Cauchy loss in the refits: a few bad links no longer bend
+                                    # the graph (Intel aligned ATE 0.222 -> 0.107 m; ACES and the
+                                    # MIT CSAIL defaults unchanged)

@@ -45,6 +45,7 @@ TEST(SlamConfig, KeyframeLogSettingsLoad) {
   auto c = LoadSlamConfig(std::string(MANIFOLD_SOURCE_DIR) + "/config/slam-keyframes.yaml");
   ASSERT_TRUE(c.ok()) << c.error().Message();
   EXPECT_NEAR(c->slam.matcher.min_overlap_ratio, 0.15, 1e-12);
+  EXPECT_NEAR(c->loop_closure.loss_scale, 10.0, 1e-12);
   EXPECT_EQ(c->close_loops_every_nodes, 25);
   EXPECT_EQ(c->loop_closure.proximity_stride, 1);
   EXPECT_NEAR(c->loop_closure.proximity_radius_m, 2.0, 1e-12);
