@@ -21,6 +21,13 @@ namespace {
 
 using geometry::SE2;
 
+// Two nodes of one robot's track fewer than `gap` nodes apart: neighbours, whose relative pose
+// the track's own links already give (not a loop).
+bool NearOnOneTrack(NodeId a, NodeId b, int gap) {
+  return a.robot == b.robot &&
+         std::abs(static_cast<long>(a.index) - static_cast<long>(b.index)) < gap;
+}
+
 struct Sighting {
   NodeId node;
   geometry::Point2 node_p;
@@ -41,8 +48,7 @@ std::map<LandmarkId, std::vector<Sighting>> EligibleSightings(const graph::Graph
     std::vector<Sighting> kept;
     for (const Sighting& s : list) {
       const bool near_kept = std::any_of(kept.begin(), kept.end(), [&](const Sighting& k) {
-        return k.node.robot == s.node.robot &&
-               std::abs(static_cast<long>(k.node.index) - static_cast<long>(s.node.index)) < min_gap;
+        return NearOnOneTrack(k.node, s.node, min_gap);
       });
       if (!near_kept) kept.push_back(s);
     }
@@ -204,9 +210,9 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
       double best = options.max_node_distance_m;
       for (std::size_t j = 0; j < k; ++j) {
         const graph::Node* cand = data.FindNode(sightings[j].node);
-        const bool same_track = cand->id.robot == b->id.robot &&
-                                b->id.index < cand->id.index + options.min_node_gap;
-        if (same_track || !cand->scan || !b->scan) continue;
+        if (NearOnOneTrack(cand->id, b->id, options.min_node_gap) || !cand->scan || !b->scan) {
+          continue;
+        }
         // Where b would be if it agreed with cand about the landmark.
         const geometry::Point2 shift = cand->world_T_node * sightings[j].node_p - from_b;
         if (shift.Norm() > options.max_correction_m) continue;
@@ -245,11 +251,10 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
         const graph::Node* b = current->FindNode(idb);
         ++report.proximity_candidates;
         const SE2 guess = a->world_T_node.Inverse() * b->world_T_node;
-        const bool recent = a->id.robot == b->id.robot &&
-                            b->id.index < a->id.index + static_cast<std::uint32_t>(options.min_node_gap);
         if (close(near_matcher, *a, *b, guess,
-                  recent ? options.proximity_recent_max_match_from_guess_m
-                         : options.proximity_max_match_from_guess_m)) {
+                  NearOnOneTrack(a->id, b->id, options.min_node_gap)
+                      ? options.proximity_recent_max_match_from_guess_m
+                      : options.proximity_max_match_from_guess_m)) {
           ++report.proximity_links;
         }
       }

@@ -71,14 +71,18 @@ bool RobotSlam::NeedsNewNode(const matching::MatchResult& m) const {
   if (std::abs(d.theta()) > options_.new_node_rotation_rad) return true;
   if (m.quality.overlap_ratio < options_.new_node_min_overlap_ratio) return true;
   const Eigen::Matrix2d cov_xy = m.covariance.topLeftCorner<2, 2>();
-  double var_xy = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov_xy).eigenvalues().maxCoeff();
+  // Along a weak translation the prediction stands (MatchWithPrior): the variance widened there
+  // is not the match's uncertainty, only the one across it. Else every scan along a corridor, or
+  // in a turn facing one long wall, would become a node, linked by a weaker match.
   const Eigen::Vector2d weak = m.quality.degenerate_direction.head<2>();
-  if (m.degenerate() && options_.degenerate_keeps_prediction && weak.norm() >= 0.5) {
-    // Along a weak translation the prediction stands (MatchWithPrior): the variance widened there
-    // is not the match's uncertainty, only the one across it. Else every scan along a corridor,
-    // or in a turn facing one long wall, would become a node, linked by a weaker match.
+  const bool prediction_along_weak =
+      m.degenerate() && options_.degenerate_keeps_prediction && weak.norm() >= 0.5;
+  double var_xy = 0.0;
+  if (prediction_along_weak) {
     const Eigen::Vector2d across = Eigen::Vector2d(-weak.y(), weak.x()).normalized();
     var_xy = across.dot(cov_xy * across);
+  } else {
+    var_xy = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov_xy).eigenvalues().maxCoeff();
   }
   if (std::sqrt(var_xy) > options_.new_node_max_sigma_m) return true;
   return std::sqrt(m.covariance(2, 2)) > options_.new_node_max_sigma_rad;
