@@ -43,12 +43,12 @@ function(manifold_module name)
   target_link_libraries(manifold_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-# Modules, bottom to top. A folder without CMakeLists.txt is not built yet.
+# Modules. Each folder declares the modules it links (DEPS), so a wrong include fails to build;
+# scripts/check_layers.py checks the #include lines against the DEPS and refuses cycles. The
+# order below is only the order CMake reads them in.
 foreach(module common geometry scan grid matching graph optimization slam mapping exploration
-               usarsim sim io station)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
-    add_subdirectory(src/${module})
-  endif()
+               usarsim sim io config evaluation station)
+  add_subdirectory(src/${module})
 endforeach()
 
 add_subdirectory(app)

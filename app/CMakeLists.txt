@@ -1,13 +1,10 @@
 # The one executable. Each subcommand lives in its own app/cmd_<name>.cpp and registers
 # itself with the registry (command.h); main.cpp only parses and dispatches.
-file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(manifold main.cpp command.cpp progress.cpp mission_cli.cpp ${command_sources})
+add_executable(manifold
+  main.cpp command.cpp progress.cpp mission_cli.cpp
+  cmd_demo.cpp cmd_eval.cpp cmd_mission.cpp cmd_replay.cpp cmd_sim.cpp cmd_version.cpp)
 target_include_directories(manifold PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-set(app_deps manifold::common CLI11::CLI11 spdlog::spdlog)
-foreach(module geometry scan grid matching graph optimization slam mapping exploration usarsim sim sim_server io
-               station)
-  if(TARGET manifold_${module})
-    list(APPEND app_deps manifold::${module})
-  endif()
-endforeach()
-target_link_libraries(manifold PRIVATE ${app_deps})
+target_link_libraries(manifold PRIVATE
+  manifold::common manifold::geometry manifold::io manifold::config manifold::evaluation
+  manifold::station manifold::sim manifold::sim_config manifold::sim_truth manifold::sim_server
+  CLI11::CLI11 spdlog::spdlog)

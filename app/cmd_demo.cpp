@@ -2,7 +2,6 @@
 // the simulator in this process on a free loopback port with the default world, runs a team
 // mission against it (station/mission.h) at a time-scale that makes 300 simulated seconds take
 // about a minute, then scores the map and the trajectories against the simulator's truth.
-#ifdef MANIFOLD_HAVE_SIM_SERVER
 
 #include <spdlog/spdlog.h>
 
@@ -15,13 +14,14 @@
 
 #include "command.h"
 #include "io/atomic_file.h"
-#include "io/mission_config.h"
-#include "io/world_file.h"
+#include "config/mission_config.h"
+#include "config/world_config.h"
 #include "mission_cli.h"
 #include "sim/server/host_impl.h"
 #include "sim/server/server.h"
+#include "sim/truth_files.h"
 #include "station/mission.h"
-#include "station/scoring.h"
+#include "evaluation/scoring.h"
 
 namespace {
 
@@ -69,7 +69,7 @@ int Run() {
   using namespace manifold;
   namespace server = sim::server;
   sim::SimOptions sim_options;
-  auto world = io::LoadWorld(args.world, &sim_options);
+  auto world = config::LoadWorld(args.world, &sim_options);
   if (!world) {
     spdlog::error("{} (run the demo from the manifold checkout, or pass --world)",
                   world.error().Message());
@@ -88,7 +88,9 @@ int Run() {
   so.port = 0;
   so.time_scale = args.time_scale;
   so.physics_step_s = sim_options.physics_step_s;
-  so.truth_out_dir = truth_dir;
+  so.write_truth = [truth_dir](const sim::Truth& truth) {
+    return sim::WriteTruthFiles(truth_dir, truth);
+  };
   server::Server sim_server(std::make_unique<server::SimHost>(std::move(*world), sim_options,
                                                               args.seed),
                             so);
@@ -100,7 +102,7 @@ int Run() {
   std::thread sim_thread([&] { served = sim_server.Run(); });
 
   station::MissionOptions options;
-  options.config = io::DefaultMissionConfig();
+  options.config = config::DefaultMissionConfig();
   options.config.host = "127.0.0.1";
   options.config.port = sim_server.port();
   options.config.robots.clear();
@@ -126,7 +128,7 @@ int Run() {
   if (!served) spdlog::warn("simulator: {}", served.error().Message());
   app::PrintMissionSummary(*result, args.out);
 
-  auto score = station::ScoreMission(args.out, args.world, truth_dir);
+  auto score = evaluation::ScoreMission(args.out, args.world, truth_dir);
   if (!score) {
     spdlog::error("scoring: {}", score.error().Message());
     return app::kExitFailure;
@@ -167,4 +169,3 @@ const bool kRegistered = manifold::app::RegisterCommand(
 
 }  // namespace
 
-#endif  // MANIFOLD_HAVE_SIM_SERVER

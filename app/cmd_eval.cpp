@@ -27,11 +27,11 @@
 
 #include "command.h"
 #include "io/carmen_log.h"
-#include "mapping/map_quality.h"
+#include "evaluation/map_quality.h"
 #include "io/relations.h"
 #include "io/tum.h"
-#include "slam/evaluation.h"
-#include "station/scoring.h"
+#include "evaluation/trajectory_metrics.h"
+#include "evaluation/scoring.h"
 
 namespace manifold::app {
 namespace {
@@ -50,12 +50,12 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }
 
 // Loads a trajectory: format "tum", "carmen" or "auto" (by the file name's ending).
-Result<std::vector<slam::TimedPose>> LoadTrajectory(const std::string& path,
+Result<std::vector<evaluation::TimedPose>> LoadTrajectory(const std::string& path,
                                                     const std::string& format) {
   const bool carmen = format == "carmen" ||
                       (format == "auto" && (EndsWith(path, ".log") || EndsWith(path, ".clf") ||
                                             EndsWith(path, ".gfs") || EndsWith(path, ".gz")));
-  std::vector<slam::TimedPose> out;
+  std::vector<evaluation::TimedPose> out;
   if (carmen) {
     auto log = io::ReadCarmenLog(path);
     if (!log.ok()) return log.error();
@@ -75,7 +75,7 @@ Result<std::vector<slam::TimedPose>> LoadTrajectory(const std::string& path,
   return out;
 }
 
-void PrintRow(const char* label, const slam::MeanStd& a, const slam::MeanStd& b) {
+void PrintRow(const char* label, const evaluation::MeanStd& a, const evaluation::MeanStd& b) {
   std::printf("%-24s %12.5f +/- %-12.5f %12.5f +/- %-12.5f\n", label, a.mean, a.std, b.mean, b.std);
 }
 
@@ -98,9 +98,9 @@ int RunRelations() {
     return kExitBadInput;
   }
   for (auto& p : *traj) p.timestamp_s += a.time_offset_s;
-  std::vector<slam::PoseRelation> relations;
+  std::vector<evaluation::PoseRelation> relations;
   for (const auto& r : *rels) relations.push_back({r.t1_s, r.t2_s, r.t1_T_t2});
-  const auto result = slam::EvaluateRelations(*traj, relations, {a.max_time_diff_s});
+  const auto result = evaluation::EvaluateRelations(*traj, relations, {a.max_time_diff_s});
   std::printf("relations  %s (%zu)\ntrajectory %s (%zu poses)\n", a.relations.c_str(),
               relations.size(), a.trajectory.c_str(), traj->size());
   std::printf("relations used %zu, skipped %zu (no pose within %.3f s)\n", result.used,
@@ -121,7 +121,7 @@ int RunRelations() {
 }
 
 // One line of ATE figures, shared by `eval poses` and `eval trajectory`.
-void PrintAgreement(const std::string& label, const slam::PoseAgreement& r,
+void PrintAgreement(const std::string& label, const evaluation::PoseAgreement& r,
                     const std::string& suffix = "") {
   std::printf("%-10s ATE RMSE %.5f m, mean %.5f m, max %.5f m; rotation RMSE %.5f deg%s\n",
               label.c_str(), r.ate_rmse_m, r.ate_mean_m, r.ate_max_m, r.rot_rmse_deg,
@@ -150,7 +150,7 @@ int RunPoses() {
   for (auto& p : *ref) p.timestamp_s += a.reference_time_offset_s;
   std::printf("trajectory %s (%zu poses)\nreference  %s (%zu poses)\n", a.trajectory.c_str(),
               est->size(), a.reference.c_str(), ref->size());
-  const auto raw = slam::ComparePoses(*est, *ref, {a.max_time_diff_s, false});
+  const auto raw = evaluation::ComparePoses(*est, *ref, {a.max_time_diff_s, false});
   std::printf("reference poses matched %zu, unmatched %zu (no pose within %.3f s)\n", raw.matched,
               raw.unmatched, a.max_time_diff_s);
   if (raw.matched == 0) {
@@ -159,7 +159,7 @@ int RunPoses() {
   }
   PrintAgreement("as given", raw);
   if (a.align) {
-    const auto aligned = slam::ComparePoses(*est, *ref, {a.max_time_diff_s, true});
+    const auto aligned = evaluation::ComparePoses(*est, *ref, {a.max_time_diff_s, true});
     PrintAgreement("aligned", aligned);
     const auto& t = aligned.reference_T_estimate;
     std::printf("alignment reference_T_trajectory: x %.5f m, y %.5f m, yaw %.5f deg\n", t.x(),
@@ -175,12 +175,12 @@ struct MapArgs {
 
 int RunMap() {
   const MapArgs& a = map_args;
-  const auto quality = station::ScoreMap(a.map, a.world, a.wall_tolerance_m);
+  const auto quality = evaluation::ScoreMap(a.map, a.world, a.wall_tolerance_m);
   if (!quality.ok()) {
     spdlog::error("{}", quality.error().Message());
     return kExitBadInput;
   }
-  const mapping::MapQuality& q = *quality;
+  const evaluation::MapQuality& q = *quality;
   std::printf("map   %s\nworld %s\n", a.map.c_str(), a.world.c_str());
   std::printf("coverage    %.4f  (%zu of %zu reachable free cells known free)\n", q.coverage,
               q.covered_free_cells, q.reachable_free_cells);
@@ -213,7 +213,7 @@ struct Worst {
 // One robot's line(s); kExitFailure when it has no truth or no matched pose.
 int ScoreRobot(const std::string& file, Worst* worst, Worst* worst_aligned) {
   const TrajectoryArgs& a = trajectory_args;
-  auto r = station::ScoreTrajectory(file, a.truth, a.max_time_diff_s, a.align);
+  auto r = evaluation::ScoreTrajectory(file, a.truth, a.max_time_diff_s, a.align);
   if (!r.ok()) {
     spdlog::error("{}", r.error().Message());
     return kExitBadInput;
@@ -241,7 +241,7 @@ int ScoreRobot(const std::string& file, Worst* worst, Worst* worst_aligned) {
 
 int RunTrajectory() {
   const TrajectoryArgs& a = trajectory_args;
-  auto files = station::TrajectoryFiles(a.trajectories);
+  auto files = evaluation::TrajectoryFiles(a.trajectories);
   if (!files.ok()) {
     spdlog::error("cannot read trajectories: {}", files.error().Message());
     return kExitBadInput;

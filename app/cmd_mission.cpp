@@ -7,7 +7,7 @@
 #include <string>
 
 #include "command.h"
-#include "io/mission_config.h"
+#include "config/mission_config.h"
 #include "mission_cli.h"
 #include "station/mission.h"
 
@@ -55,9 +55,9 @@ void Add(CLI::App& sub) {
 int Run() {
   using namespace manifold;
   station::MissionOptions options;
-  options.config = io::DefaultMissionConfig();
+  options.config = config::DefaultMissionConfig();
   if (!args.config.empty()) {
-    auto c = io::LoadMissionConfig(args.config);
+    auto c = config::LoadMissionConfig(args.config);
     if (!c) {
       spdlog::error("{}", c.error().Message());
       return app::kExitBadInput;
@@ -65,7 +65,7 @@ int Run() {
     options.config = *c;
   }
   if (!args.server.empty()) {
-    if (Status st = io::ParseHostPort(args.server, &options.config.host, &options.config.port);
+    if (Status st = config::ParseHostPort(args.server, &options.config.host, &options.config.port);
         !st) {
       spdlog::error("--server: {}", st.error().Message());
       return app::kExitBadInput;

@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "command.h"
-#include "io/mission_config.h"
-#include "io/slam_config.h"
+#include "config/mission_config.h"
+#include "config/slam_config.h"
 #include "progress.h"
 #include "station/replay.h"
 #include "station/scan_source.h"
@@ -46,17 +46,17 @@ int Run() {
   using namespace manifold;
   station::ReplayOptions options;
   if (!args.config.empty()) {
-    auto c = io::LoadSlamConfig(args.config);
+    auto c = config::LoadSlamConfig(args.config);
     if (!c) {
       spdlog::error("{}", c.error().Message());
       return app::kExitBadInput;
     }
     options.config = *c;
   } else if (station::IsSessionLog(args.log)) {
-    options.config = io::DefaultMissionSlamConfig();  // reproduce the live mission
+    options.config = config::DefaultMissionSlamConfig();  // reproduce the live mission
   }
   if (!args.motion_prior.empty()) {
-    options.config.slam.motion_prior = *io::ParseMotionPrior(args.motion_prior);  // CLI-checked
+    options.config.slam.motion_prior = *config::ParseMotionPrior(args.motion_prior);  // CLI-checked
   }
   app::ProgressBar bar("replay");
   options.progress = [&bar](double f) { bar.Update(f); };

@@ -1,7 +1,6 @@
 // `manifold sim`: the USARSim-compatible simulator server (PROTOCOL.md Part 1) on a world file.
 // Loads the world (and optional sim config), serves until --duration sim seconds or SIGINT /
 // SIGTERM, then writes the truth files when --truth-out is given.
-#ifdef MANIFOLD_HAVE_SIM_SERVER
 
 #include <spdlog/spdlog.h>
 
@@ -13,10 +12,11 @@
 
 #include "command.h"
 #include "io/atomic_file.h"
-#include "io/sim_config.h"
-#include "io/world_file.h"
+#include "config/sim_config.h"
+#include "config/world_config.h"
 #include "sim/server/host_impl.h"
 #include "sim/server/server.h"
+#include "sim/truth_files.h"
 
 namespace {
 
@@ -72,11 +72,11 @@ int Run() {
   }
   manifold::sim::SimOptions sim_options;
   if (!args.config.empty()) {
-    auto loaded = manifold::io::LoadSimConfig(args.config);
+    auto loaded = manifold::config::LoadSimConfig(args.config);
     if (!loaded.ok()) return Fail(kExitBadInput, loaded.error().Message());
     sim_options = *loaded;
   }
-  auto world = manifold::io::LoadWorld(args.world, &sim_options);
+  auto world = manifold::config::LoadWorld(args.world, &sim_options);
   if (!world.ok()) return Fail(kExitBadInput, world.error().Message());
   const std::string world_name = world->name;
   const std::string example_tag =
@@ -89,7 +89,11 @@ int Run() {
   options.physics_step_s = sim_options.physics_step_s;
   options.duration_s = args.duration_s;
   options.handle_signals = true;
-  options.truth_out_dir = args.truth_out;
+  if (!args.truth_out.empty()) {
+    options.write_truth = [dir = args.truth_out](const manifold::sim::Truth& truth) {
+      return manifold::sim::WriteTruthFiles(dir, truth);
+    };
+  }
   server::HostOptions host_options;
   host_options.time_limit_min = static_cast<std::int64_t>(std::ceil(args.duration_s / 60.0));
   server::Server sim_server(
@@ -120,4 +124,3 @@ const bool kRegistered = manifold::app::RegisterCommand(
 
 }  // namespace
 
-#endif  // MANIFOLD_HAVE_SIM_SERVER

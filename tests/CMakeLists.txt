@@ -35,9 +35,8 @@ function(manifold_benchmark name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
 endfunction()
 
-file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir ${test_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+add_subdirectory(support)
+foreach(dir common geometry scan grid matching graph optimization slam mapping exploration usarsim
+            usarsim_client sim sim_server io config evaluation station app fuzz)
+  add_subdirectory(${dir})
 endforeach()

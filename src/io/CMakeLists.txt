@@ -1,12 +1,8 @@
-# io: files in and out. Several people add readers/writers here; every .cpp in this folder is
-# part of the library.
-file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(io_deps manifold::common manifold::geometry manifold::scan yaml-cpp ZLIB::ZLIB ${OpenCV_LIBS})
-foreach(module grid matching graph optimization slam sim mapping exploration)
-  if(TARGET manifold_${module})
-    list(APPEND io_deps manifold::${module})
-  endif()
-endforeach()
-if(io_sources)
-  manifold_module(io SOURCES ${io_sources} DEPS ${io_deps})
-endif()
+# io: file formats only (session log, CARMEN log, g2o, TUM, relations, map_server, images,
+# atomic writes). Configuration is the config module's.
+manifold_module(io
+  SOURCES atomic_file.cpp carmen_log.cpp g2o.cpp image_file.cpp landmarks_csv.cpp line_reader.cpp
+          map_server.cpp
+          relations.cpp session_log.cpp tum.cpp
+  DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph
+       yaml-cpp ZLIB::ZLIB ${OpenCV_LIBS})

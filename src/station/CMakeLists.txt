@@ -1,6 +1,9 @@
-# station: replay and missions — sessions, SLAM threads, exploration, autosave, status.
-# The only module with threads (besides the servers' I/O contexts).
-file(GLOB station_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-manifold_module(station SOURCES ${station_sources}
-  DEPS manifold::slam manifold::mapping manifold::io manifold::usarsim manifold::graph
-       manifold::optimization manifold::exploration manifold::usarsim_client Threads::Threads spdlog::spdlog)
+# station: replay and missions: sessions, SLAM threads, exploration, autosave, status. The only
+# module with threads (besides the servers' I/O contexts). It never sees the truth (evaluation).
+manifold_module(station
+  SOURCES exploration_debug.cpp live_map.cpp mission.cpp outputs.cpp replay.cpp robot_mapper.cpp
+          robot_worker.cpp scan_source.cpp session_recorder.cpp stream_decoder.cpp team_mask.cpp
+  DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph
+       manifold::optimization manifold::slam manifold::mapping manifold::exploration
+       manifold::usarsim manifold::usarsim_client manifold::io manifold::config
+       Threads::Threads spdlog::spdlog)

@@ -107,7 +107,7 @@ class MissionRun {
   double SlamTime() const;
 
   MissionOptions options_;
-  io::MissionConfig config_;
+  config::MissionConfig config_;
   Clock::time_point t0_ = Clock::now();
   std::unique_ptr<SessionRecorder> recorder_;
   graph::Graph graph_;
@@ -229,7 +229,7 @@ void MissionRun::HandleLostRobots() {
 }
 
 void MissionRun::DropTags(const graph::GraphData& data) {
-  const io::RfidDropPolicy& policy = config_.rfid_drop;
+  const config::RfidDropPolicy& policy = config_.rfid_drop;
   if (!policy.enabled) return;
   const double now = recorder_->Now();
   if (now - last_landmark_check_s_ >= 1.0) {
@@ -382,7 +382,7 @@ OutputJob MissionRun::MakeJob(const std::string& stop_reason) {
 
 // Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file.
 Result<slam::LoopClosureReport> WriteOutputs(const std::string& dir, const OutputJob& job,
-                                             const io::SlamConfig& slam) {
+                                             const config::SlamConfig& slam) {
   auto final_graph = Finalize(job.graph, job.tracks, slam, true);
   if (!final_graph) return final_graph.error();
   const slam::LoopClosureReport& loops = final_graph->loops;
@@ -434,7 +434,7 @@ Result<MissionSummary> MissionRun::Run() {
   std::vector<std::string> tags;
   // Robot names are known before the start poses unless they come from robot_count.
   auto provisional = ResolveRobots(config_, {});
-  std::vector<io::MissionRobot> robots;
+  std::vector<config::MissionRobot> robots;
   if (provisional) robots = *provisional;
   if (robots.empty()) return Error{"a mission needs at least one robot", "robots"};
 
@@ -479,7 +479,7 @@ Result<MissionSummary> MissionRun::Run() {
   for (std::size_t i = 0; i < workers_.size(); ++i) {
     // The resolved spawn fills in the start tags; the first robot is connected already (it
     // asked for the start poses).
-    const io::MissionRobot& r = (*resolved)[i];
+    const config::MissionRobot& r = (*resolved)[i];
     workers_[i]->set_spawn({r.name, r.class_name, r.start_tag, r.world_T_start});
     if (i > 0) {
       if (Status st = workers_[i]->Connect(); !st) return fail(st.error());
@@ -593,12 +593,12 @@ Result<MissionSummary> MissionRun::Run() {
 
 }  // namespace
 
-Result<std::vector<io::MissionRobot>> ResolveRobots(const io::MissionConfig& config,
+Result<std::vector<config::MissionRobot>> ResolveRobots(const config::MissionConfig& config,
                                                     const std::vector<std::string>& start_tags) {
-  std::vector<io::MissionRobot> robots = config.robots;
+  std::vector<config::MissionRobot> robots = config.robots;
   if (robots.empty()) {
     for (int i = 0; i < config.robot_count; ++i) {
-      io::MissionRobot r;
+      config::MissionRobot r;
       r.name = "Robot" + std::to_string(i + 1);
       robots.push_back(r);
     }
@@ -608,7 +608,7 @@ Result<std::vector<io::MissionRobot>> ResolveRobots(const io::MissionConfig& con
     if (r.start_tag) used.insert(*r.start_tag);
   }
   for (std::size_t i = 0; i < robots.size(); ++i) {
-    io::MissionRobot& r = robots[i];
+    config::MissionRobot& r = robots[i];
     if (r.start_tag) {
       if (!start_tags.empty() &&
           std::find(start_tags.begin(), start_tags.end(), *r.start_tag) == start_tags.end()) {

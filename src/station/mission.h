@@ -19,12 +19,12 @@
 
 #include "common/result.h"
 #include "grid/occupancy_grid.h"
-#include "io/mission_config.h"
+#include "config/mission_config.h"
 
 namespace manifold::station {
 
 struct MissionOptions {
-  io::MissionConfig config;
+  config::MissionConfig config;
   std::string out_dir;
   bool overwrite = false;                   // an existing DIR/session.log is replaced
   const std::atomic<bool>* stop = nullptr;  // e.g. set by a signal handler
@@ -77,7 +77,7 @@ Result<MissionSummary> RunMission(const MissionOptions& options);
 
 // The robots a config spawns: its `robots`, or robot_count robots named Robot1.. at the first
 // start poses. Spawns without tag or location take the next unused tag of `start_tags`.
-Result<std::vector<io::MissionRobot>> ResolveRobots(const io::MissionConfig& config,
+Result<std::vector<config::MissionRobot>> ResolveRobots(const config::MissionConfig& config,
                                                     const std::vector<std::string>& start_tags);
 
 }  // namespace manifold::station

@@ -8,6 +8,7 @@
 #include "io/atomic_file.h"
 #include "io/g2o.h"
 #include "io/image_file.h"
+#include "io/landmarks_csv.h"
 #include "io/map_server.h"
 #include "mapping/map_image.h"
 #include "mapping/render.h"
@@ -37,14 +38,10 @@ std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
 }
 
 std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks) {
-  std::string out = "type,id,x,y\n";
-  char buf[160];
-  for (const auto& l : landmarks) {
-    std::snprintf(buf, sizeof buf, "%s,%lld,%.3f,%.3f\n", ToString(l.id.type).c_str(),
-                  static_cast<long long>(l.id.id), l.world_p.x, l.world_p.y);
-    out += buf;
-  }
-  return out;
+  std::vector<io::LandmarkRow> rows;
+  rows.reserve(landmarks.size());
+  for (const auto& l : landmarks) rows.push_back({ToString(l.id.type), l.id.id, l.world_p});
+  return io::FormatLandmarksCsv(rows, 3);
 }
 
 grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& options,
@@ -69,7 +66,7 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
   return mapping::RenderGrid(scans, options.grid, options.margin_m);
 }
 
-slam::LoopClosureOptions LoopClosureOptionsOf(const io::SlamConfig& config, bool starts_known) {
+slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool starts_known) {
   slam::LoopClosureOptions lc = config.loop_closure;
   lc.matcher = config.slam.matcher;
   lc.components_share_frame = starts_known;
@@ -77,7 +74,7 @@ slam::LoopClosureOptions LoopClosureOptionsOf(const io::SlamConfig& config, bool
 }
 
 Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snapshot,
-                            const std::vector<TrackEntries>& tracks, const io::SlamConfig& config,
+                            const std::vector<TrackEntries>& tracks, const config::SlamConfig& config,
                             bool starts_known) {
   FinalGraph out;
   out.graph = snapshot;

@@ -12,7 +12,7 @@
 #include "common/result.h"
 #include "graph/graph_data.h"
 #include "grid/occupancy_grid.h"
-#include "io/slam_config.h"
+#include "config/slam_config.h"
 #include "io/tum.h"
 #include "slam/loop_closure.h"
 #include "slam/robot_slam.h"
@@ -50,7 +50,7 @@ struct TrackEntries {
 
 // The loop-closing options of `config` (its loop_closure section with the SLAM's matcher);
 // starts_known: every track starts at a known world pose (ScanSource::StartsKnown).
-slam::LoopClosureOptions LoopClosureOptionsOf(const io::SlamConfig& config, bool starts_known);
+slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool starts_known);
 
 // The graph the outputs are written from: the snapshot, refitted by loop closing when the
 // config enables it, and every robot's track at its nodes' poses there. With starts_known
@@ -63,7 +63,7 @@ struct FinalGraph {
   slam::LoopClosureReport loops;
 };
 Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snapshot,
-                            const std::vector<TrackEntries>& tracks, const io::SlamConfig& config,
+                            const std::vector<TrackEntries>& tracks, const config::SlamConfig& config,
                             bool starts_known);
 
 struct MapOptions {

@@ -63,7 +63,7 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
 
 // Closes loops on the graph so far and applies the result to it: the closures become links, the
 // refitted poses the nodes' poses. Returns the number of links added.
-Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const io::SlamConfig& config,
+Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const config::SlamConfig& config,
                                      bool starts_known) {
   auto closed = slam::CloseLoops(*graph.Snapshot(), LoopClosureOptionsOf(config, starts_known));
   if (!closed) return closed.error();
@@ -104,8 +104,8 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   const auto t_slam = Clock::now();
   std::size_t events = 0;
   bool any_scan = false;
-  // Online loop closing (offline logs): every close_loops_every_nodes new nodes.
-  const int every = options.config.close_loops ? options.config.close_loops_every_nodes : 0;
+  // Online loop closing (offline logs): every online_every_nodes new nodes.
+  const int every = options.config.close_loops ? options.config.online_every_nodes : 0;
   int new_nodes = 0;
   std::size_t online_links = 0, online_passes = 0;
   while (auto e = (*source)->Next()) {

@@ -7,12 +7,12 @@
 #include <string>
 
 #include "common/result.h"
-#include "io/slam_config.h"
+#include "config/slam_config.h"
 
 namespace manifold::station {
 
 struct ReplayOptions {
-  io::SlamConfig config = io::DefaultSlamConfig();
+  config::SlamConfig config = config::DefaultSlamConfig();
   // Called now and then with the fraction of the input done (0..1); may be empty.
   std::function<void(double fraction)> progress;
 };
@@ -25,7 +25,7 @@ struct ReplaySummary {
   std::size_t landmarks = 0, landmark_sightings = 0, loop_links = 0;
   std::size_t loop_candidates = 0, loop_landmarks = 0;
   std::size_t proximity_candidates = 0, proximity_links = 0;  // loop closing without landmarks
-  // Online loop closing (io::SlamConfig::close_loops_every_nodes): passes run and the links
+  // Online loop closing (config::SlamConfig::online_every_nodes): passes run and the links
   // they added (the counts above are those of the last closing, before the outputs).
   std::size_t online_closings = 0, online_closure_links = 0;
   double data_duration_s = 0.0;  // last scan time - first scan time

@@ -1,5 +1,6 @@
 # The command line, run as a user would: the manifold executable on real files.
-manifold_test(app_eval_cli_test SOURCES eval_cli_test.cpp DEPS manifold::io)
+manifold_test(app_eval_cli_test SOURCES eval_cli_test.cpp DEPS manifold::io manifold::test_support)
 add_dependencies(app_eval_cli_test manifold)
-manifold_test(app_mission_cli_test SOURCES mission_cli_test.cpp DEPS manifold::io)
+manifold_test(app_mission_cli_test SOURCES mission_cli_test.cpp
+              DEPS manifold::io manifold::test_support)
 add_dependencies(app_mission_cli_test manifold)

@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 #include <random>
 
-#include "../grid/synthetic_world.h"
+#include "support/synthetic_world.h"
 #include "grid/ray_insertion.h"
 #include "mapping/map_image.h"
 #include "mapping/render.h"

@@ -18,7 +18,7 @@
 
 #include "matching/correlative_matcher.h"
 #include "matching/weighted_scan_matcher.h"
-#include "synthetic_world.h"
+#include "support/synthetic_world.h"
 
 namespace {
 
@@ -139,7 +139,7 @@ void BM_Intel180(benchmark::State& state) {
 }
 
 void BM_Synthetic(benchmark::State& state) {
-  namespace t = manifold::matching::testing;
+  namespace t = manifold::testing;
   t::LaserSpec spec;
   spec.beams = static_cast<int>(state.range(0));
   const SE2 truth(0.2, -0.1, 0.08);
@@ -166,7 +166,7 @@ void BM_PrepareMitCsail361(benchmark::State& state) {
 
 // The coarse correlative search + WSM refinement, from a 0.5 m / 25 degree guess error.
 void BM_CorrelativeSynthetic361(benchmark::State& state) {
-  namespace t = manifold::matching::testing;
+  namespace t = manifold::testing;
   const SE2 truth(0.2, -0.1, 0.08);
   const WeightedScanMatcher wsm;
   const PreparedScan ref = wsm.Prepare(t::Cast(t::RoomWithBoxes(), SE2(0.3, 0.2, 0.4), {}, 1));

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "io/world_file.h"
+#include "config/world_config.h"
 #include "sim/rng.h"
 #include "sim/simulation.h"
 
@@ -34,7 +34,7 @@ std::vector<RobotHandle> SpawnTeam(Simulation& sim, int n) {
 }
 
 World LargeWorld(benchmark::State& state) {
-  auto w = io::LoadWorld(std::string(MANIFOLD_SOURCE_DIR) + "/maps/large/world.yaml");
+  auto w = config::LoadWorld(std::string(MANIFOLD_SOURCE_DIR) + "/maps/large/world.yaml");
   if (!w) state.SkipWithError(w.error().Message().c_str());
   return w ? std::move(*w) : World{};
 }

@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "io/world_file.h"
+#include "config/world_config.h"
 #include "sim/server/host_impl.h"
 
 namespace {
@@ -66,7 +66,7 @@ void BM_StepAndEncodeOneSimSecond(benchmark::State& state) {
     return;
   }
   SimOptions options;
-  auto world = manifold::io::LoadWorld(LargeWorldPath(), &options);
+  auto world = manifold::config::LoadWorld(LargeWorldPath(), &options);
   if (!world.ok()) {
     state.SkipWithError(world.error().Message().c_str());
     return;

@@ -69,9 +69,9 @@ void BM_TeamReplan(benchmark::State& state) {
 // box ahead, so that the arc search runs.
 void BM_FollowerUpdateAvoiding(benchmark::State& state) {
   testing::World world;
-  world.walls.push_back({{-5.0, -0.8}, {20.0, -0.8}});
-  world.walls.push_back({{-5.0, 0.8}, {20.0, 0.8}});
-  world.AddBox({0.9, -0.1}, {1.1, 0.3});
+  world.segments.push_back({{-5.0, -0.8}, {20.0, -0.8}});
+  world.segments.push_back({{-5.0, 0.8}, {20.0, 0.8}});
+  world.AddBox(0.9, -0.1, 1.1, 0.3);
   const geometry::SE2 pose(0.0, 0.0, 0.0);
   const auto scan = testing::SimulateScan(world, pose);
   PathFollower follower;

@@ -20,10 +20,10 @@ using testing::World;
 // right room.
 World TwoRooms() {
   World w;
-  w.AddBox({0.0, 0.0}, {8.0, 4.0});
-  w.walls.push_back({{4.0, 0.0}, {4.0, 1.4}});
-  w.walls.push_back({{4.0, 2.6}, {4.0, 4.0}});
-  w.AddBox({5.8, 0.8}, {6.6, 1.6});
+  w.AddBox(0.0, 0.0, 8.0, 4.0);
+  w.segments.push_back({{4.0, 0.0}, {4.0, 1.4}});
+  w.segments.push_back({{4.0, 2.6}, {4.0, 4.0}});
+  w.AddBox(5.8, 0.8, 6.6, 1.6);
   return w;
 }
 
@@ -37,12 +37,12 @@ bool ReachableFree(const World& w, Point2 p) {
 // Four 4 x 4 m rooms in a 2 x 2 block, doors between neighbours (three of the four walls).
 World FourRooms() {
   World w;
-  w.AddBox({0.0, 0.0}, {8.0, 8.0});
-  w.walls.push_back({{4.0, 0.0}, {4.0, 1.4}});  // lower middle wall, door 1.4..2.6
-  w.walls.push_back({{4.0, 2.6}, {4.0, 5.4}});  // no door between the upper rooms' ...
-  w.walls.push_back({{4.0, 6.6}, {4.0, 8.0}});  // ... but one at 5.4..6.6
-  w.walls.push_back({{0.0, 4.0}, {1.4, 4.0}});  // left horizontal wall, door 1.4..2.6
-  w.walls.push_back({{2.6, 4.0}, {8.0, 4.0}});  // right: closed
+  w.AddBox(0.0, 0.0, 8.0, 8.0);
+  w.segments.push_back({{4.0, 0.0}, {4.0, 1.4}});  // lower middle wall, door 1.4..2.6
+  w.segments.push_back({{4.0, 2.6}, {4.0, 5.4}});  // no door between the upper rooms' ...
+  w.segments.push_back({{4.0, 6.6}, {4.0, 8.0}});  // ... but one at 5.4..6.6
+  w.segments.push_back({{0.0, 4.0}, {1.4, 4.0}});  // left horizontal wall, door 1.4..2.6
+  w.segments.push_back({{2.6, 4.0}, {8.0, 4.0}});  // right: closed
   return w;
 }
 

@@ -1,5 +1,5 @@
-// Test helpers: a world of wall segments, synthetic grids and laser scans, and a P2AT
-// skid-steer kinematic model, for the exploration tests.
+// Test helpers for the exploration tests over the shared segment world (support/): synthetic
+// grids, 180-degree scans and a P2AT skid-steer kinematic model.
 #pragma once
 
 #include <algorithm>
@@ -12,52 +12,13 @@
 #include "geometry/se2.h"
 #include "grid/occupancy_grid.h"
 #include "scan/laser_scan.h"
+#include "support/synthetic_world.h"
 
 namespace manifold::exploration::testing {
 
 using geometry::Point2;
 
-struct Segment {
-  Point2 a, b;
-};
-
-inline double DistanceToSegment(Point2 p, const Segment& s) {
-  const Point2 ab = s.b - s.a;
-  const double l2 = ab.SquaredNorm();
-  const double t = l2 < 1e-12 ? 0.0 : std::clamp((p - s.a).Dot(ab) / l2, 0.0, 1.0);
-  return (s.a + ab * t - p).Norm();
-}
-
-struct World {
-  std::vector<Segment> walls;
-
-  void AddBox(Point2 lo, Point2 hi) {
-    walls.push_back({{lo.x, lo.y}, {hi.x, lo.y}});
-    walls.push_back({{hi.x, lo.y}, {hi.x, hi.y}});
-    walls.push_back({{hi.x, hi.y}, {lo.x, hi.y}});
-    walls.push_back({{lo.x, hi.y}, {lo.x, lo.y}});
-  }
-  double Clearance(Point2 p) const {
-    double d = std::numeric_limits<double>::infinity();
-    for (const auto& w : walls) d = std::min(d, DistanceToSegment(p, w));
-    return d;
-  }
-  // Range along the ray, or +infinity when nothing is hit.
-  double Cast(Point2 o, double angle_rad) const {
-    const Point2 dir{std::cos(angle_rad), std::sin(angle_rad)};
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& w : walls) {
-      const Point2 e = w.b - w.a;
-      const double denom = dir.Cross(e);
-      if (std::abs(denom) < 1e-12) continue;
-      const Point2 ao = w.a - o;
-      const double t = ao.Cross(e) / denom;
-      const double u = ao.Cross(dir) / denom;
-      if (t > 0.0 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
-    }
-    return best;
-  }
-};
+using manifold::testing::World;
 
 // A 180-degree scan of the world from the pose (laser at the robot centre).
 inline scan::LaserScan SimulateScan(const World& world, const geometry::SE2& world_T_robot,

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <random>
 
-#include "synthetic_world.h"
+#include "support/synthetic_world.h"
 
 namespace manifold::grid {
 namespace {

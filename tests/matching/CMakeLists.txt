@@ -1,7 +1,6 @@
 manifold_test(matching_test
   SOURCES prepared_scan_test.cpp weighted_scan_matcher_test.cpp correlative_matcher_test.cpp
-          synthetic_world.cpp
-  DEPS manifold::matching)
+  DEPS manifold::matching manifold::test_support)
 manifold_benchmark(matching_benchmark
-  SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/matching_benchmark.cpp synthetic_world.cpp
-  DEPS manifold::matching ZLIB::ZLIB)
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/matching_benchmark.cpp
+  DEPS manifold::matching manifold::test_support ZLIB::ZLIB)

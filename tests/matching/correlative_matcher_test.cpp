@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "matching/weighted_scan_matcher.h"
-#include "synthetic_world.h"
+#include "support/synthetic_world.h"
 
 namespace manifold::matching {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "synthetic_world.h"
+#include "support/synthetic_world.h"
 
 namespace manifold::matching {
 namespace {

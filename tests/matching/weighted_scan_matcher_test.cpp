@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "synthetic_world.h"
+#include "support/synthetic_world.h"
 
 namespace manifold::matching {
 namespace {

@@ -1,6 +1,3 @@
-if(NOT TARGET manifold_optimization OR NOT TARGET manifold_io)
-  return()
-endif()
 manifold_test(optimization_test SOURCES pose_graph_optimizer_test.cpp initialization_test.cpp
               DEPS manifold::optimization manifold::io)
 manifold_benchmark(posegraph_benchmark

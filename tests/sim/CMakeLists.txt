@@ -1,13 +1,8 @@
-if(NOT TARGET manifold_sim)
-  return()
-endif()
 # The simulator core: world queries, kinematics, collisions, sensors, reproducibility.
 manifold_test(sim_test
   SOURCES world_test.cpp kinematics_test.cpp collision_test.cpp laser_test.cpp
           dead_reckoning_test.cpp landmark_sensor_test.cpp simulation_test.cpp
   DEPS manifold::sim)
-if(TARGET manifold_io)
-  manifold_benchmark(sim_benchmark
-    SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/sim_benchmark.cpp
-    DEPS manifold::sim manifold::io)
-endif()
+manifold_benchmark(sim_benchmark
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/sim_benchmark.cpp
+  DEPS manifold::sim manifold::sim_config)

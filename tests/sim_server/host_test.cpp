@@ -180,7 +180,7 @@ TEST(SimHostTest, DisconnectRemovesTheRobotButKeepsItsTruth) {
   StepFor(host, 1.0);
   host.Disconnect(1);
   EXPECT_EQ(host.robot_count(), 0u);
-  EXPECT_NEAR(static_cast<double>(host.truth().pose_count("R")), 5.0, 1.0);
+  EXPECT_NEAR(static_cast<double>(host.truth().trajectories.at("R").size()), 5.0, 1.0);
   host.Connect(2);
   Handle(host, 2, "INIT {ClassName USARBot.P2AT} {Name R} {Start Start1}");
   EXPECT_EQ(host.robot_count(), 1u);

@@ -8,7 +8,7 @@
 #include <string>
 #include <thread>
 
-#include "io/world_file.h"
+#include "config/world_config.h"
 #include "sim/server/host_impl.h"
 #include "sim/server/server.h"
 
@@ -20,7 +20,7 @@ inline std::string TestroomPath() {
 
 // The testroom world with its sim options; fails the test when it cannot be loaded.
 inline World LoadTestroom(SimOptions* options) {
-  auto world = io::LoadWorld(TestroomPath(), options);
+  auto world = config::LoadWorld(TestroomPath(), options);
   EXPECT_TRUE(world.ok()) << (world.ok() ? "" : world.error().Message());
   return world.ok() ? std::move(*world) : World{};
 }

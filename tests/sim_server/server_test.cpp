@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "server_fixture.h"
+#include "sim/truth_files.h"
 #include "test_client.h"
 #include "usarsim/frames.h"
 
@@ -215,7 +216,7 @@ TEST_F(SimServerTest, RfidReleaserAnswersOkAndTagIsInTruth) {
       std::filesystem::temp_directory_path() / ("sim_server_rfid_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   ServerOptions options = FastOptions();
-  options.truth_out_dir = dir.string();
+  options.write_truth = [d = dir.string()](const Truth& t) { return sim::WriteTruthFiles(d, t); };
   RunningServer server(options);
   TestClient client;
   const auto pose = Spawn(client, server.port(), "R1", server.world().start_poses.at(0).tag);
@@ -351,7 +352,7 @@ TEST_F(SimServerTest, WritesTruthFilesWhenStopped) {
       std::filesystem::temp_directory_path() / ("sim_server_truth_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   ServerOptions options = FastOptions();
-  options.truth_out_dir = dir.string();
+  options.write_truth = [d = dir.string()](const Truth& t) { return sim::WriteTruthFiles(d, t); };
   RunningServer server(options);
   TestClient client;
   ASSERT_TRUE(Spawn(client, server.port(), "Truthy", server.world().start_poses.at(0).tag));

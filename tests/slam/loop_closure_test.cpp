@@ -7,13 +7,13 @@
 #include <memory>
 
 #include "graph/graph.h"
-#include "synthetic_world.h"
+#include "support/synthetic_world.h"
 
 namespace manifold::slam {
 namespace {
 
 using geometry::SE2;
-namespace synth = matching::testing;
+namespace synth = manifold::testing;
 
 std::shared_ptr<const scan::LaserScan> ScanAt(const synth::World& w, const SE2& pose, int seed) {
   return std::make_shared<const scan::LaserScan>(synth::Cast(w, pose, synth::LaserSpec{}, seed));

@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "synthetic_world.h"
+#include "support/synthetic_world.h"
 
 namespace manifold::slam {
 namespace {
 
 using geometry::SE2;
-namespace synth = matching::testing;
+namespace synth = manifold::testing;
 
 // A loop of offices: an 8 x 6 m room with boxes inside a ring, seen by a 361-beam laser.
 synth::World Loop() {

@@ -18,13 +18,14 @@
 #include <sstream>
 #include <thread>
 
-#include "io/world_file.h"
+#include "config/world_config.h"
 #include "sim/server/host_impl.h"
 #include "sim/server/server.h"
+#include "sim/truth_files.h"
 #include "station/replay.h"
-#include "station/scoring.h"
+#include "evaluation/scoring.h"
 
-// ThreadSanitizer: GDAL (under OpenCV's imread, used by io::LoadWorld) takes its locks in an
+// ThreadSanitizer: GDAL (under OpenCV's imread, used by config::LoadWorld) takes its locks in an
 // order TSan reports as a potential deadlock; not manifold's code (as in usarsim_client tests).
 extern "C" const char* __tsan_default_suppressions() { return "deadlock:libgdal.so\n"; }
 
@@ -71,13 +72,13 @@ class Simulator {
  public:
   Simulator(double time_scale, const std::string& truth_dir, std::uint16_t port = 0) {
     sim::SimOptions sim_options;
-    auto world = io::LoadWorld(Testroom(), &sim_options);
+    auto world = config::LoadWorld(Testroom(), &sim_options);
     EXPECT_TRUE(world.ok());
     sim::server::ServerOptions o;
     o.port = port;
     o.time_scale = time_scale;
     o.physics_step_s = sim_options.physics_step_s;
-    o.truth_out_dir = truth_dir;
+    o.write_truth = [truth_dir](const sim::Truth& t) { return sim::WriteTruthFiles(truth_dir, t); };
     server_ = std::make_unique<sim::server::Server>(
         std::make_unique<sim::server::SimHost>(std::move(*world), sim_options, 3), o);
     EXPECT_TRUE(server_->Listen().ok());
@@ -101,7 +102,7 @@ class Simulator {
 
 MissionOptions Options(std::uint16_t port, const fs::path& out, int robots, double duration_s) {
   MissionOptions o;
-  o.config = io::DefaultMissionConfig();
+  o.config = config::DefaultMissionConfig();
   o.config.port = port;
   o.config.robot_count = robots;
   o.config.duration_s = duration_s;
@@ -150,7 +151,7 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
   EXPECT_NE(lines.text.find("Robot1: connected"), std::string::npos) << lines.text;
 
   // Against the simulator's truth: the office targets, on the small world.
-  auto score = ScoreMission((dir / "out").string(), Testroom(), (dir / "truth").string());
+  auto score = evaluation::ScoreMission((dir / "out").string(), Testroom(), (dir / "truth").string());
   ASSERT_TRUE(score.ok()) << score.error().Message();
   std::printf("testroom, 2 robots, 45 s: coverage %.3f, precision %.3f, RMSE %.3f / %.3f m\n",
               score->map.coverage, score->map.precision,
@@ -265,7 +266,7 @@ TEST(Mission, AnExistingSessionLogIsNeverOverwrittenWithoutOverwrite) {
 }
 
 TEST(ResolveRobots, FillsFreeStartTagsInTheServersOrderAndRejectsUnknownOnes) {
-  io::MissionConfig c = io::DefaultMissionConfig();
+  config::MissionConfig c = config::DefaultMissionConfig();
   c.robot_count = 3;
   auto r = ResolveRobots(c, {"S1", "S2", "S3", "S4"});
   ASSERT_TRUE(r.ok());

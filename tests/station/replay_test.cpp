@@ -14,7 +14,7 @@
 #include "io/atomic_file.h"
 #include "io/session_log.h"
 #include "io/tum.h"
-#include "synthetic_world.h"
+#include "support/synthetic_world.h"
 #include "usarsim/frames.h"
 #include "usarsim/laser.h"
 #include "usarsim/messages.h"
@@ -23,7 +23,7 @@ namespace manifold::station {
 namespace {
 
 using geometry::SE2;
-namespace synth = matching::testing;
+namespace synth = manifold::testing;
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
@@ -149,7 +149,7 @@ TEST(Replay, OnlineLoopClosingClosesTheLapWhileReplaying) {
   const auto path = synth::PolygonLaps({{-2, -2.5}, {12, -2.5}, {12, 4}, {-2, 4}}, 2);
   ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(path)));
   ReplayOptions o;
-  o.config.close_loops_every_nodes = 10;
+  o.config.online_every_nodes = 10;
   // Without re-localisation the second lap makes nodes of its own (with it, the robot goes on
   // from the first lap's nodes and there is no loop left to close).
   o.config.slam.relocalize = false;

@@ -13,7 +13,7 @@
 #include "usarsim/client/connection.h"
 #include "usarsim/messages.h"
 
-// ThreadSanitizer reads this when the test is built with -DMANIFOLD_SANITIZE=thread: io::LoadWorld
+// ThreadSanitizer reads this when the test is built with -DMANIFOLD_SANITIZE=thread: config::LoadWorld
 // reaches GDAL (uninstrumented, via OpenCV's image reader), whose two internal mutexes TSan sees
 // taken in both orders on the main thread. That is GDAL's, not the connection's; nothing else.
 extern "C" const char* __tsan_default_suppressions() { return "deadlock:libgdal.so\n"; }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "sim/truth.h"
 
 namespace manifold::sim::server {
 
@@ -41,8 +42,8 @@ class Host {
   virtual double time_s() const = 0;
   virtual std::string world_name() const = 0;
   virtual std::size_t robot_count() const = 0;
-  // Writes <dir>/<robot>.tum and <dir>/landmarks.csv atomically.
-  virtual Status WriteTruth(const std::string& dir) const = 0;
+  // The truth so far: every robot's pose at each of its laser scans, the tags and victims.
+  virtual Truth truth() const = 0;
 };
 
 }  // namespace manifold::sim::server

@@ -197,8 +197,8 @@ std::optional<RobotHandle> SimHost::RobotOf(ClientId client) const {
   return it->second.robot;
 }
 
-Status SimHost::WriteTruth(const std::string& dir) const {
-  return truth_.Write(dir, sim_.tags(), sim_.world().victims);
+Truth SimHost::truth() const {
+  return {truth_.trajectories(), sim_.tags(), sim_.world().victims};
 }
 
 }  // namespace manifold::sim::server

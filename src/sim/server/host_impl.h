@@ -11,7 +11,7 @@
 
 #include "sim/server/host.h"
 #include "sim/server/rate_limited_log.h"
-#include "sim/server/truth_recorder.h"
+#include "sim/truth.h"
 #include "sim/server/wire_encoding.h"
 #include "sim/simulation.h"
 #include "usarsim/messages.h"
@@ -37,10 +37,9 @@ class SimHost final : public Host {
   double time_s() const override { return sim_.time_s(); }
   std::string world_name() const override { return sim_.world().name; }
   std::size_t robot_count() const override { return sim_.robot_count(); }
-  Status WriteTruth(const std::string& dir) const override;
+  Truth truth() const override;
 
   const Simulation& simulation() const { return sim_; }
-  const TruthRecorder& truth() const { return truth_; }
   // The robot a client owns, if any.
   std::optional<RobotHandle> RobotOf(ClientId client) const;
 

@@ -119,8 +119,8 @@ Status Server::Impl::Run() {
   io_.restart();
   io_.poll();
   spdlog::info("sim server: stopped at sim time {:.3f} s", host_->time_s());
-  if (options_.truth_out_dir.empty()) return OkStatus();
-  return host_->WriteTruth(options_.truth_out_dir);
+  if (!options_.write_truth) return OkStatus();
+  return options_.write_truth(host_->truth());
 }
 
 void Server::Impl::DoAccept() {

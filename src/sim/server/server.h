@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -29,7 +30,9 @@ struct ServerOptions {
   std::size_t max_queued_bytes = 1 << 20;  // per connection; a client beyond it is cut off
   int socket_send_buffer_bytes = 0;        // SO_SNDBUF of accepted sockets; 0 = system default
   bool handle_signals = false;             // stop on SIGINT / SIGTERM
-  std::string truth_out_dir;               // when set, Run() writes truth files there at the end
+  // When set, Run() hands it the truth at the end (e.g. sim::WriteTruthFiles) and returns its
+  // status.
+  std::function<Status(const Truth&)> write_truth;
 };
 
 class Server {
@@ -45,7 +48,7 @@ class Server {
   // The bound port (after Listen()).
   std::uint16_t port() const;
   // Serves until Stop(), a signal or the duration; then closes every connection and, when
-  // truth_out_dir is set, writes the truth files. Blocks the calling thread.
+  // write_truth is set, hands it the truth. Blocks the calling thread.
   Status Run();
   // Asks Run() to return; thread-safe, idempotent.
   void Stop();

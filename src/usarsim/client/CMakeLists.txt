@@ -2,4 +2,4 @@
 # moves bytes and cuts lines with the codec's framer; decoding is the caller's. Asio stays here.
 manifold_module(usarsim_client
   SOURCES connection.cpp connection_options.cpp
-  DEPS manifold::usarsim Boost::headers Threads::Threads spdlog::spdlog)
+  DEPS manifold::usarsim manifold::common Boost::headers Threads::Threads spdlog::spdlog)

@@ -1,0 +1,178 @@
+#include "config/slam_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "config/yaml_fields.h"
+
+namespace manifold::config {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Section SlamSection(slam::SlamOptions& s, std::string& prior) {
+  auto& m = s.matcher;
+  Section matcher{{{"max_iterations", &m.max_iterations, 1, 1000},
+                   {"initial_gate_m", &m.initial_gate_m, 0.0, 10.0, true},
+                   {"final_gate_m", &m.final_gate_m, 0.0, 10.0, true},
+                   {"gate_shrink", &m.gate_shrink, 0.0, 1.0, true},
+                   {"max_window_beams", &m.max_window_beams, 1, 1000},
+                   {"min_correspondences", &m.min_correspondences, 3, 100000},
+                   {"min_overlap_ratio", &m.min_overlap_ratio, 0.0, 1.0},
+                   {"max_correction_m", &m.max_correction_m, 0.0, 100.0, true},
+                   {"max_correction_rad", &m.max_correction_rad, 0.0, kPi, true},
+                   {"degenerate_eigen_ratio", &m.degenerate_eigen_ratio, 0.0, 1.0},
+                   {"min_degenerate_sigma_m", &m.min_degenerate_sigma_m, 0.0, 100.0},
+                   {"max_degenerate_sigma_m", &m.max_degenerate_sigma_m, 0.0, 100.0},
+                   {"range_sigma_m", &m.model.range_sigma_m, 0.0, 1.0, true},
+                   {"max_usable_range_m", &m.model.filter.max_usable_range_m, 0.0, 1000.0},
+                   {"min_range_m", &m.model.filter.min_range_m, 0.0, 100.0},
+                   {"drop_blobs_narrower_than_m", &m.model.drop_blobs_narrower_than_m, 0.0, 10.0},
+                   {"blob_jump_m", &m.model.blob_jump_m, 0.0, 10.0, true}},
+                  {}};
+  Section new_node{{{"distance_m", &s.new_node_distance_m, 0.0, 100.0, true},
+                    {"rotation_rad", &s.new_node_rotation_rad, 0.0, kPi, true},
+                    {"max_sigma_m", &s.new_node_max_sigma_m, 0.0, 100.0, true},
+                    {"max_sigma_rad", &s.new_node_max_sigma_rad, 0.0, kPi, true},
+                    {"min_overlap_ratio", &s.new_node_min_overlap_ratio, 0.0, 1.0}},
+                   {}};
+  Section reloc{{{"enabled", &s.relocalize},
+                 {"radius_m", &s.reloc_radius_m, 0.0, 100.0},
+                 {"max_candidates", &s.reloc_max_candidates, 0, 1000},
+                 {"min_overlap_ratio", &s.reloc_min_overlap_ratio, 0.0, 1.0},
+                 {"old_node_gap", &s.reloc_old_node_gap, 1, 1000000},
+                 {"old_radius_m", &s.reloc_old_radius_m, 0.0, 100.0},
+                 {"old_window_m", &s.reloc_old_window_m, 0.0, 10.0, true},
+                 {"old_window_rad", &s.reloc_old_window_rad, 0.0, kPi, true},
+                 {"retry_after_nodes", &s.reloc_retry_after_nodes, 0, 1000000}},
+                {}};
+  Section fallback{{{"enabled", &s.correlative_fallback},
+                    {"window_m", &s.correlative_window_m, 0.0, 10.0, true},
+                    {"window_rad", &s.correlative_window_rad, 0.0, kPi, true}},
+                   {}};
+  Section bridge{{{"enabled", &s.odometry_bridges_failures},
+                  {"sigma_floor_m", &s.odometry_sigma_floor_m, 0.0, 10.0, true},
+                  {"sigma_per_m", &s.odometry_sigma_per_m, 0.0, 10.0},
+                  {"sigma_floor_rad", &s.odometry_sigma_floor_rad, 0.0, kPi, true},
+                  {"sigma_rad_per_rad", &s.odometry_sigma_rad_per_rad, 0.0, 10.0},
+                  {"sigma_rad_per_m", &s.odometry_sigma_rad_per_m, 0.0, 10.0}},
+                 {}};
+  Section gate{{{"translation_m", &s.odometry_gate_m, 0.0, 100.0},
+                {"rotation_rad", &s.odometry_gate_rad, 0.0, kPi},
+                {"unsettled", &s.odometry_gate_unsettled}},
+               {}};
+  return Section{
+      {{"motion_prior", &prior, 0, 0, false, {"none", "constant_velocity", "odometry"}},
+       {"lost_after_failures", &s.lost_after_failures, 1, 100000},
+       {"degenerate_keeps_prediction", &s.degenerate_keeps_prediction}},
+      {{"matcher", matcher},
+       {"new_node", new_node},
+       {"relocalization", reloc},
+       {"correlative_fallback", fallback},
+       {"odometry_bridge", bridge},
+       {"odometry_gate", gate}}};
+}
+
+Section MapSection(SlamConfig& c) {
+  return Section{{{"resolution_m", &c.map.resolution_m, 0.001, 10.0},
+                  {"max_range_m", &c.map.max_range_m, 0.0, 1000.0, true},
+                  {"margin_m", &c.map_margin_m, 0.0, 100.0},
+                  {"clear_no_echo_beams", &c.map.clear_no_echo_beams},
+                  {"occupied_probability", &c.map.occupied_probability, 0.5, 1.0},
+                  {"free_probability", &c.map.free_probability, 0.0, 0.5}},
+                 {}};
+}
+
+const char* PriorName(slam::MotionPrior p) {
+  switch (p) {
+    case slam::MotionPrior::kOdometry: return "odometry";
+    case slam::MotionPrior::kConstantVelocity: return "constant_velocity";
+    case slam::MotionPrior::kNone: return "none";
+  }
+  return "none";
+}
+
+}  // namespace
+
+std::optional<slam::MotionPrior> ParseMotionPrior(const std::string& name) {
+  if (name == "none") return slam::MotionPrior::kNone;
+  if (name == "constant_velocity") return slam::MotionPrior::kConstantVelocity;
+  if (name == "odometry") return slam::MotionPrior::kOdometry;
+  return std::nullopt;
+}
+
+SlamConfig DefaultSlamConfig() {
+  SlamConfig c;
+  // Real lasers report "no return" for glass, black surfaces and open space alike, so a beam
+  // without echo clears nothing by default; echoes are used up to 30 m.
+  c.map.max_range_m = 30.0;
+  c.map.clear_no_echo_beams = false;
+  return c;
+}
+
+Section SlamConfigSection(SlamConfig& c, std::string& prior) {
+  slam::LoopClosureOptions& lc = c.loop_closure;
+  Section loop{{{"enabled", &c.close_loops},
+                {"min_node_gap", &lc.min_node_gap, 1, 1000000},
+                {"max_node_distance_m", &lc.max_node_distance_m, 0.0, 100.0, true},
+                {"max_correction_m", &lc.max_correction_m, 0.0, 100.0, true},
+                {"search_window_m", &lc.search_window_m, 0.0, 10.0, true},
+                {"search_window_rad", &lc.search_window_rad, 0.0, 3.2, true},
+                {"min_overlap_ratio", &lc.min_overlap_ratio, 0.0, 1.0},
+                {"max_match_from_guess_m", &lc.max_match_from_guess_m, 0.0, 100.0, true},
+                {"max_pairs_per_landmark", &lc.max_pairs_per_landmark, 1, 1000},
+                {"loss_scale", &lc.loss_scale, 0.0, 1e6},
+                {"covariance_floor_m", &lc.covariance_floor_m, 0.0, 10.0},
+                {"covariance_floor_rad", &lc.covariance_floor_rad, 0.0, 3.2},
+                {"proximity", &lc.proximity},
+                {"proximity_stride", &lc.proximity_stride, 1, 1000},
+                {"proximity_passes", &lc.proximity_passes, 1, 100},
+                {"online_every_nodes", &c.online_every_nodes, 0, 1000000},
+                {"proximity_min_node_gap", &lc.proximity_min_node_gap, 1, 1000000},
+                {"proximity_radius_m", &lc.proximity_radius_m, 0.0, 100.0, true},
+                {"proximity_max_heading_rad", &lc.proximity_max_heading_rad, 0.0, 3.2},
+                {"proximity_window_m", &lc.proximity_window_m, 0.0, 10.0, true},
+                {"proximity_window_rad", &lc.proximity_window_rad, 0.0, 3.2, true},
+                {"proximity_max_match_from_guess_m", &lc.proximity_max_match_from_guess_m, 0.0,
+                 100.0, true},
+                {"proximity_recent_max_match_from_guess_m",
+                 &lc.proximity_recent_max_match_from_guess_m, 0.0, 100.0, true}},
+               {}};
+  return Section{{},
+                 {{"slam", SlamSection(c.slam, prior)},
+                  {"map", MapSection(c)},
+                  {"loop_closure", loop}}};
+}
+
+Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
+  auto loaded = LoadYamlFile(yaml_path);
+  if (!loaded) return loaded.error();
+  const YAML::Node& root = *loaded;
+  SlamConfig c = DefaultSlamConfig();
+  std::string prior = PriorName(c.slam.motion_prior);
+  try {
+    if (root.IsNull()) return c;
+    if (!root.IsMap()) {
+      return Error{"expected a mapping with 'slam', 'map' and/or 'loop_closure'", yaml_path};
+    }
+    if (Status s = ReadSection(root, yaml_path, SlamConfigSection(c, prior)); !s) return s.error();
+  } catch (const YAML::Exception& e) {
+    return Error{e.what(), yaml_path};
+  }
+  c.slam.motion_prior = *ParseMotionPrior(prior);  // the field's choices admit only valid names
+  if (c.slam.matcher.final_gate_m > c.slam.matcher.initial_gate_m) {
+    return Error{"final_gate_m must not exceed initial_gate_m", yaml_path + ": slam.matcher"};
+  }
+  if (c.map.free_probability >= c.map.occupied_probability) {
+    return Error{"free_probability must be below occupied_probability", yaml_path + ": map"};
+  }
+  return c;
+}
+
+std::string WriteSlamConfig(const SlamConfig& config) {
+  SlamConfig c = config;
+  std::string prior = PriorName(c.slam.motion_prior);
+  return WriteSection(SlamConfigSection(c, prior));
+}
+
+}  // namespace manifold::config

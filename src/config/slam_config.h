@@ -1,0 +1,67 @@
+// Loads the SLAM configuration (config/slam.yaml) in one validating layer: the per-robot
+// pipeline (slam::SlamOptions, with the Weighted Scan Matcher's options) and the map
+// renderer's grid options. Unknown keys, wrong types and out-of-range values are errors that
+// name the file and the key ("config/slam.yaml: slam.matcher.max_iterations").
+//
+//   slam:
+//     motion_prior: none | constant_velocity | odometry
+//     new_node: {distance_m, rotation_rad, max_sigma_m, max_sigma_rad, min_overlap_ratio}
+//     relocalization: {enabled, radius_m, max_candidates, min_overlap_ratio, old_node_gap,
+//                      old_radius_m, old_window_m, old_window_rad, retry_after_nodes}
+//     correlative_fallback: {enabled, window_m, window_rad}
+//     lost_after_failures: 8
+//     matcher: {max_iterations, initial_gate_m, final_gate_m, gate_shrink, max_window_beams,
+//               min_correspondences, min_overlap_ratio, max_correction_m, max_correction_rad,
+//               degenerate_eigen_ratio, min_degenerate_sigma_m, max_degenerate_sigma_m,
+//               range_sigma_m, max_usable_range_m, min_range_m}
+//   map: {resolution_m, max_range_m, margin_m, clear_no_echo_beams, occupied_probability,
+//         free_probability}
+//   loop_closure: {enabled, min_node_gap, max_node_distance_m, max_correction_m,
+//                  search_window_m, search_window_rad, min_overlap_ratio,
+//                  max_pairs_per_landmark, loss_scale}
+//
+// Every key is optional; absent keys keep the defaults of the structs.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "common/result.h"
+#include "grid/occupancy_grid.h"
+#include "slam/loop_closure.h"
+#include "slam/robot_slam.h"
+#include "config/yaml_fields.h"
+
+namespace manifold::config {
+
+struct SlamConfig {
+  slam::SlamOptions slam;
+  grid::GridOptions map;
+  double map_margin_m = 1.0;
+  // Before outputs are written, loop closing through landmarks refits a copy of the graph
+  // (slam/loop_closure.h); its matcher is slam.matcher.
+  bool close_loops = true;
+  // Offline replays only: also close loops (and refit the graph the SLAM goes on from) every
+  // this many new nodes, while the drift is still small; 0 = only before the outputs.
+  int online_every_nodes = 0;
+  slam::LoopClosureOptions loop_closure;
+};
+
+// "none", "constant_velocity" or "odometry"; nullopt for anything else.
+std::optional<slam::MotionPrior> ParseMotionPrior(const std::string& name);
+
+// The defaults of every struct, unchanged.
+SlamConfig DefaultSlamConfig();
+
+// Reads a file with `slam:`, `map:` and/or `loop_closure:` sections over the defaults.
+Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path);
+
+// The file's text for `config` (every key of the tables below), which LoadSlamConfig reads back
+// to the same values.
+std::string WriteSlamConfig(const SlamConfig& config);
+
+// The key table over `c` (its motion prior as the name in `prior`): the one place that knows
+// the keys, for loading, writing and tests that visit every field.
+Section SlamConfigSection(SlamConfig& c, std::string& prior);
+
+}  // namespace manifold::config

@@ -1,0 +1,6 @@
+# evaluation: metrics against references and truth (relations, ATE, map quality) and the
+# scoring of a mission's outputs against a simulator's truth. Used by app and tests only: a
+# mission never sees the truth.
+manifold_module(evaluation
+  SOURCES trajectory_metrics.cpp map_quality.cpp scoring.cpp
+  DEPS manifold::common manifold::geometry manifold::grid manifold::io manifold::sim_config)

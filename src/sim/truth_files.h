@@ -1,0 +1,19 @@
+// The truth files of `manifold sim --truth-out DIR`: DIR/<robot>.tum (TUM trajectory, `t x y z
+// qx qy qz qw`, world frame; Sturm et al., IROS 2012) for every robot seen and DIR/landmarks.csv
+// (`type,id,x,y`, tags then victims). Written atomically. A leaf module over sim and io, so
+// that neither the simulator nor its server depends on file formats.
+#pragma once
+
+#include <string>
+
+#include "common/result.h"
+#include "sim/truth.h"
+
+namespace manifold::sim {
+
+Status WriteTruthFiles(const std::string& dir, const Truth& truth);
+
+// landmarks.csv text: header `type,id,x,y`, tags then victims (4 decimals).
+std::string TruthLandmarksCsv(const Truth& truth);
+
+}  // namespace manifold::sim
