@@ -203,7 +203,11 @@ std::string WriteMissionConfig(const MissionConfig& config) {
   MissionConfig c = config;
   int port = c.port;
   std::string slam_config = c.slam_config_path;
-  return WriteSection(MissionConfigSection(c, port, slam_config));
+  Section section = MissionConfigSection(c, port, slam_config);
+  if (slam_config.empty()) {  // the built-in SLAM defaults: no file to name
+    std::erase_if(section.fields, [](const Field& f) { return std::string(f.key) == "slam_config"; });
+  }
+  return WriteSection(section);
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include <regex>
 #include <string>
 #include <vector>
+#include "support/files.h"
 
 namespace {
 
@@ -51,8 +52,7 @@ TEST(EvalMap, AWorldAgainstItselfIsPerfect) {
 }
 
 TEST(EvalMap, AShiftedMapLosesPrecision) {
-  const fs::path dir = fs::temp_directory_path() / ("manifold_eval_map_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = manifold::testing::FreshTestDir("eval_map");
   fs::copy_file(fs::path(kWorld).parent_path() / "map.pgm", dir / "map.pgm",
                 fs::copy_options::overwrite_existing);
   std::ofstream(dir / "map.yaml") << "image: map.pgm\nresolution: 0.05\norigin: [0.3, 0.3, 0.0]\n"
@@ -87,10 +87,7 @@ void WriteTum(const fs::path& path, const std::vector<std::array<double, 4>>& po
 class EvalTrajectory : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manifold_eval_traj_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = manifold::testing::FreshTestDir("eval_cli");
     std::vector<std::array<double, 4>> truth, alpha, bravo;
     for (int i = 0; i < 10; ++i) {
       const double t = 100.0 + 0.2 * i;

@@ -12,18 +12,13 @@
 #include <string>
 #include <thread>
 #include <vector>
+#include "support/files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Starts MANIFOLD_BINARY with args, stdout/stderr to files in dir.
 pid_t Spawn(const std::vector<std::string>& args, const fs::path& dir, const std::string& tag) {
@@ -60,11 +55,7 @@ int Wait(pid_t pid, std::chrono::milliseconds timeout) {
 class MissionCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("mission_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = manifold::testing::FreshTestDir("mission_cli");
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
@@ -75,9 +66,9 @@ TEST_F(MissionCli, SigtermStopsTheRobotsWritesTheOutputsAndExitsZero) {
   const pid_t sim = Spawn({"sim", "--world", world, "--port", "0", "--port-file",
                            (dir_ / "port").string(), "--time-scale", "4"},
                           dir_, "sim");
-  for (int i = 0; i < 500 && ReadText(dir_ / "port").empty(); ++i) std::this_thread::sleep_for(10ms);
-  const std::string port = ReadText(dir_ / "port");
-  ASSERT_FALSE(port.empty()) << ReadText(dir_ / "sim.err");
+  for (int i = 0; i < 500 && manifold::testing::ReadText(dir_ / "port").empty(); ++i) std::this_thread::sleep_for(10ms);
+  const std::string port = manifold::testing::ReadText(dir_ / "port");
+  ASSERT_FALSE(port.empty()) << manifold::testing::ReadText(dir_ / "sim.err");
   const fs::path out = dir_ / "out";
   const pid_t mission =
       Spawn({"mission", "--server", "127.0.0.1:" + port.substr(0, port.find('\n')), "--robots", "2",
@@ -95,24 +86,24 @@ TEST_F(MissionCli, SigtermStopsTheRobotsWritesTheOutputsAndExitsZero) {
   const int code = Wait(mission, 20s);
   ::kill(sim, SIGINT);
   EXPECT_EQ(Wait(sim, 10s), 0);
-  EXPECT_EQ(code, 0) << ReadText(dir_ / "mission.err");
-  EXPECT_NE(ReadText(dir_ / "mission.out").find("mission ended (stop requested)"), std::string::npos)
-      << ReadText(dir_ / "mission.out");
+  EXPECT_EQ(code, 0) << manifold::testing::ReadText(dir_ / "mission.err");
+  EXPECT_NE(manifold::testing::ReadText(dir_ / "mission.out").find("mission ended (stop requested)"), std::string::npos)
+      << manifold::testing::ReadText(dir_ / "mission.out");
   for (const char* f : {"map.png", "map.yaml", "map.pgm", "graph.g2o", "summary.yaml",
                         "landmarks.csv", "trajectories/Robot1.tum", "trajectories/Robot2.tum"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   // The recording ends with the DRIVE that stopped the robots.
-  const std::string log = ReadText(out / "session.log");
+  const std::string log = manifold::testing::ReadText(out / "session.log");
   EXPECT_NE(log.rfind("> DRIVE {Left 0.0000} {Right 0.0000}"), std::string::npos);
   // `manifold replay` of the recording, with no flags beyond the folder, uses the live SLAM
   // settings and gives back the mission's trajectories and map, byte for byte.
   const fs::path again = dir_ / "replay";
   const pid_t replay = Spawn({"replay", (out / "session.log").string(), "--out", again.string()},
                              dir_, "replay");
-  ASSERT_EQ(Wait(replay, 60s), 0) << ReadText(dir_ / "replay.err");
+  ASSERT_EQ(Wait(replay, 60s), 0) << manifold::testing::ReadText(dir_ / "replay.err");
   for (const char* f : {"trajectories/Robot1.tum", "trajectories/Robot2.tum", "map.pgm"}) {
-    EXPECT_EQ(ReadText(again / f), ReadText(out / f)) << f;
+    EXPECT_EQ(manifold::testing::ReadText(again / f), manifold::testing::ReadText(out / f)) << f;
   }
 }
 
@@ -121,21 +112,21 @@ TEST_F(MissionCli, BadServerAndMissionFileAreExitTwoWithAMessage) {
                                  dir_, "bad_server");
   EXPECT_EQ(Wait(bad_server, 10s), 2);
   // The log goes to stdout or stderr depending on the logger: look at both.
-  EXPECT_NE((ReadText(dir_ / "bad_server.out") + ReadText(dir_ / "bad_server.err")).find("--server"),
+  EXPECT_NE((manifold::testing::ReadText(dir_ / "bad_server.out") + manifold::testing::ReadText(dir_ / "bad_server.err")).find("--server"),
             std::string::npos);
   { std::ofstream(dir_ / "m.yaml") << "duration_s: -3\n"; }
   const pid_t bad_file = Spawn({"mission", "--config", (dir_ / "m.yaml").string(), "--out",
                                 (dir_ / "b").string()},
                                dir_, "bad_file");
   EXPECT_EQ(Wait(bad_file, 10s), 2);
-  const std::string said = ReadText(dir_ / "bad_file.out") + ReadText(dir_ / "bad_file.err");
+  const std::string said = manifold::testing::ReadText(dir_ / "bad_file.out") + manifold::testing::ReadText(dir_ / "bad_file.err");
   EXPECT_NE(said.find("duration_s"), std::string::npos) << said;
 }
 
 TEST_F(MissionCli, HelpNamesEveryOption) {
   const pid_t help = Spawn({"mission", "--help"}, dir_, "help");
   EXPECT_EQ(Wait(help, 10s), 0);
-  const std::string text = ReadText(dir_ / "help.out");
+  const std::string text = manifold::testing::ReadText(dir_ / "help.out");
   for (const char* o : {"--config", "--server", "--robots", "--out", "--duration", "SIGTERM"}) {
     EXPECT_NE(text.find(o), std::string::npos) << o;
   }

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "config/world_config.h"
+#include "support/files.h"
 
 namespace manifold::config {
 namespace {
@@ -18,10 +19,7 @@ namespace fs = std::filesystem;
 class MissionConfigTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("manifold_mission_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    dir_ = manifold::testing::FreshTestDir("mission_config");
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -237,21 +235,8 @@ TEST(MissionConfig, ShippedMissionsLoadAndStartAtTheirWorldsStartPoses) {
   EXPECT_NEAR(office->autosave_period_s, 30.0, 1e-12);
   EXPECT_EQ(office->slam_config_path,
             fs::path(root + "/config/missions/slam-live.yaml").lexically_normal().string());
-  // The shipped live SLAM file spells out the built-in mission defaults.
-  const SlamConfig live = DefaultMissionSlamConfig();
-  EXPECT_EQ(office->slam.slam.motion_prior, live.slam.motion_prior);
-  EXPECT_EQ(office->slam.slam.degenerate_keeps_prediction, live.slam.degenerate_keeps_prediction);
-  EXPECT_EQ(office->slam.slam.correlative_fallback, live.slam.correlative_fallback);
-  EXPECT_NEAR(office->slam.slam.reloc_old_window_m, live.slam.reloc_old_window_m, 1e-12);
-  EXPECT_NEAR(office->slam.slam.matcher.model.drop_blobs_narrower_than_m,
-              live.slam.matcher.model.drop_blobs_narrower_than_m, 1e-12);
-  EXPECT_NEAR(office->slam.slam.odometry_gate_m, live.slam.odometry_gate_m, 1e-12);
-  EXPECT_EQ(office->slam.slam.odometry_gate_unsettled, live.slam.odometry_gate_unsettled);
-  EXPECT_TRUE(live.slam.odometry_gate_unsettled);
-  EXPECT_EQ(office->slam.loop_closure.proximity_stride, live.loop_closure.proximity_stride);
-  EXPECT_EQ(office->slam.loop_closure.proximity_min_node_gap, live.loop_closure.proximity_min_node_gap);
-  EXPECT_NEAR(office->slam.loop_closure.proximity_radius_m, live.loop_closure.proximity_radius_m, 1e-12);
-  EXPECT_EQ(live.loop_closure.proximity_min_node_gap, 3);
+  // The office mission's SLAM file states the built-in mission defaults, every key.
+  EXPECT_EQ(WriteSlamConfig(office->slam), WriteSlamConfig(DefaultMissionSlamConfig()));
 }
 
 TEST(MissionConfig, ParsesHostPort) {

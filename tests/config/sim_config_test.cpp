@@ -6,16 +6,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include "support/files.h"
 
 namespace manifold::config {
 namespace {
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / ("manifold_sim_config_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream(path) << text;
-  return path;
+  return manifold::testing::WriteText(manifold::testing::FreshTestDir("sim_config") / name, text);
 }
 
 TEST(SimConfigTest, ShippedConfigLoadsWithTheProtocolDefaults) {

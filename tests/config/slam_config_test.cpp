@@ -5,40 +5,17 @@
 
 #include <filesystem>
 #include <fstream>
+#include "support/files.h"
 
 namespace manifold::config {
 namespace {
 
 std::string Write(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("manifold_slamcfg_" + std::to_string(::getpid()) + "_" + name + ".yaml");
-  std::ofstream(path) << text;
-  return path.string();
+  return manifold::testing::WriteText(manifold::testing::FreshTestDir("slam_config") / (name + ".yaml"), text);
 }
 
-TEST(SlamConfig, ShippedFileLoadsAndEqualsTheBuiltInDefaults) {
-  auto c = LoadSlamConfig(std::string(MANIFOLD_SOURCE_DIR) + "/config/slam.yaml");
-  ASSERT_TRUE(c.ok()) << c.error().Message();
-  const SlamConfig d = DefaultSlamConfig();
-  EXPECT_EQ(c->slam.motion_prior, d.slam.motion_prior);
-  EXPECT_DOUBLE_EQ(c->slam.new_node_distance_m, d.slam.new_node_distance_m);
-  EXPECT_DOUBLE_EQ(c->slam.reloc_old_radius_m, d.slam.reloc_old_radius_m);
-  EXPECT_EQ(c->slam.matcher.max_iterations, d.slam.matcher.max_iterations);
-  EXPECT_DOUBLE_EQ(c->map.max_range_m, d.map.max_range_m);
-  EXPECT_EQ(c->map.clear_no_echo_beams, d.map.clear_no_echo_beams);
-  EXPECT_EQ(c->slam.odometry_bridges_failures, d.slam.odometry_bridges_failures);
-  EXPECT_DOUBLE_EQ(c->slam.odometry_sigma_per_m, d.slam.odometry_sigma_per_m);
-  EXPECT_EQ(c->close_loops, d.close_loops);
-  EXPECT_EQ(c->loop_closure.proximity, d.loop_closure.proximity);
-  EXPECT_EQ(c->loop_closure.proximity_stride, d.loop_closure.proximity_stride);
-  EXPECT_DOUBLE_EQ(c->loop_closure.proximity_radius_m, d.loop_closure.proximity_radius_m);
-  EXPECT_DOUBLE_EQ(c->loop_closure.proximity_window_m, d.loop_closure.proximity_window_m);
-  EXPECT_DOUBLE_EQ(c->loop_closure.covariance_floor_m, d.loop_closure.covariance_floor_m);
-  EXPECT_DOUBLE_EQ(c->loop_closure.covariance_floor_rad, d.loop_closure.covariance_floor_rad);
-  EXPECT_EQ(c->loop_closure.proximity_passes, d.loop_closure.proximity_passes);
-  EXPECT_DOUBLE_EQ(c->loop_closure.proximity_recent_max_match_from_guess_m,
-                   d.loop_closure.proximity_recent_max_match_from_guess_m);
-  EXPECT_EQ(c->online_every_nodes, d.online_every_nodes);
-  EXPECT_EQ(d.online_every_nodes, 0);  // online closing is opt-in
+TEST(SlamConfig, OnlineLoopClosingIsOptIn) {  // every other default: round_trip_test.cpp
+  EXPECT_EQ(DefaultSlamConfig().online_every_nodes, 0);
 }
 
 TEST(SlamConfig, KeyframeLogSettingsLoad) {

@@ -8,17 +8,14 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "sim/simulation.h"
+#include "support/files.h"
 
 namespace manifold::config {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path TempDir() {
-  const fs::path dir = fs::temp_directory_path() / ("manifold_world_file_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path TempDir() { return manifold::testing::FreshTestDir("world_config"); }
 
 // A 40 x 30 pixel map (2 x 1.5 m at 0.05 m) with a 3-pixel black border, a black pixel in the
 // image's top-left interior corner and a grey (unknown) block.

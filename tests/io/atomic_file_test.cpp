@@ -3,16 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include "support/files.h"
 
 namespace manifold::io {
 namespace {
 
-std::filesystem::path TempDir() {
-  auto d = std::filesystem::temp_directory_path() /
-           ("manifold_atomic_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::filesystem::remove_all(d);
-  return d;
+std::filesystem::path TempDir() {  // not created yet
+  return manifold::testing::FreshTestDir("atomic") / "dir";
 }
 
 TEST(AtomicFile, WritesAndReplacesWholeFiles) {

@@ -6,16 +6,13 @@
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include "support/files.h"
 
 namespace manifold::io {
 namespace {
 
-std::filesystem::path TempDir() {
-  auto d = std::filesystem::temp_directory_path() /
-           ("manifold_image_file_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::filesystem::remove_all(d);
-  return d;
+std::filesystem::path TempDir() {  // not created yet
+  return manifold::testing::FreshTestDir("image_file") / "dir";
 }
 
 TEST(WritePng, WritesALosslessPngCreatingFolders) {

@@ -8,18 +8,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "io/atomic_file.h"
+#include "support/files.h"
 
 namespace manifold::io {
 namespace {
 
-std::filesystem::path TempDir() {
-  auto d = std::filesystem::temp_directory_path() /
-           ("manifold_map_server_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::filesystem::path TempDir() { return manifold::testing::FreshTestDir("map_server"); }
 
 // 4 x 3 cells: row y = 2 (top) occupied, row 1 free, row 0 unknown except cell (0, 0) occupied.
 grid::OccupancyGrid Small() {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "test_client.h"
+#include "support/files.h"
 
 namespace manifold::sim::server::testing {
 namespace {
@@ -25,12 +26,6 @@ struct Outcome {
   std::string err;
 };
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Runs MANIFOLD_BINARY with args; kills it after `timeout`.
 Outcome RunManifold(const std::vector<std::string>& args, std::chrono::milliseconds timeout,
@@ -64,19 +59,15 @@ Outcome RunManifold(const std::vector<std::string>& args, std::chrono::milliseco
     }
     std::this_thread::sleep_for(10ms);
   }
-  outcome.out = ReadText(out);
-  outcome.err = ReadText(err);
+  outcome.out = manifold::testing::ReadText(out);
+  outcome.err = manifold::testing::ReadText(err);
   return outcome;
 }
 
 class SimCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sim_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = manifold::testing::FreshTestDir("sim_cli");
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
@@ -95,7 +86,7 @@ TEST_F(SimCliTest, BadKeyInWorldExitsTwoNamingFileAndKey) {
   // A copy of the testroom with an unknown key, beside its image.
   const fs::path copy =
       fs::path(world_).parent_path() / ("bad_key_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(copy) << ReadText(world_) << "\nno_such_key: 1\n";
+  std::ofstream(copy) << manifold::testing::ReadText(world_) << "\nno_such_key: 1\n";
   const Outcome o = RunManifold({"sim", "--world", copy.string(), "--port", "0"}, 5s, dir_);
   fs::remove(copy);
   EXPECT_EQ(o.exit_code, 2);
@@ -112,7 +103,7 @@ TEST_F(SimCliTest, DurationEndsTheServerWithExitZeroAndWritesTruth) {
     const auto end = std::chrono::steady_clock::now() + 3s;
     while (!fs::exists(port_file) && std::chrono::steady_clock::now() < end)
       std::this_thread::sleep_for(5ms);
-    const int port = std::atoi(ReadText(port_file).c_str());
+    const int port = std::atoi(manifold::testing::ReadText(port_file).c_str());
     TestClient c;
     if (port <= 0 || !c.Connect(static_cast<std::uint16_t>(port))) return;
     c.SendLine("GETSTARTPOSES");
@@ -133,7 +124,7 @@ TEST_F(SimCliTest, DurationEndsTheServerWithExitZeroAndWritesTruth) {
   EXPECT_NE(o.out.find("manifold sim: serving world"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("INIT {ClassName USARBot.P2AT}"), std::string::npos) << o.out;
   EXPECT_TRUE(fs::exists(truth / "landmarks.csv"));
-  const std::string tum = ReadText(truth / "Cli1.tum");
+  const std::string tum = manifold::testing::ReadText(truth / "Cli1.tum");
   EXPECT_GT(std::count(tum.begin(), tum.end(), '\n'), 50) << "20 s at 5 Hz, less the start-up";
 }
 

@@ -14,6 +14,7 @@
 #include "sim/truth_files.h"
 #include "test_client.h"
 #include "usarsim/frames.h"
+#include "support/files.h"
 
 namespace manifold::sim::server::testing {
 namespace {
@@ -67,12 +68,6 @@ int CountLasers(TestClient& client, std::chrono::milliseconds window) {
   return n;
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class SimServerTest : public ::testing::Test {
  protected:
@@ -212,9 +207,7 @@ TEST_F(SimServerTest, GetConfAndGetGeoDescribeRobotAndSensors) {
 }
 
 TEST_F(SimServerTest, RfidReleaserAnswersOkAndTagIsInTruth) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("sim_server_rfid_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const auto dir = manifold::testing::FreshTestDir("sim_server");
   ServerOptions options = FastOptions();
   options.write_truth = [d = dir.string()](const Truth& t) { return sim::WriteTruthFiles(d, t); };
   RunningServer server(options);
@@ -228,7 +221,7 @@ TEST_F(SimServerTest, RfidReleaserAnswersOkAndTagIsInTruth) {
   EXPECT_EQ(Segment(*res, "Type"), "RFIDReleaser");
   client.Close();
   ASSERT_TRUE(server.Stop().ok());
-  const std::string csv = ReadText((dir / "landmarks.csv").string());
+  const std::string csv = manifold::testing::ReadText((dir / "landmarks.csv").string());
   // Released ids start at 10000 (ReleaserOptions); the tag lies under the robot (world frame).
   const auto at = csv.find("rfid,10000,");
   ASSERT_NE(at, std::string::npos) << csv;
@@ -348,9 +341,7 @@ TEST_F(SimServerTest, DisconnectRobotCutsOnlyThatRobotsConnection) {
 }
 
 TEST_F(SimServerTest, WritesTruthFilesWhenStopped) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("sim_server_truth_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const auto dir = manifold::testing::FreshTestDir("sim_server");
   ServerOptions options = FastOptions();
   options.write_truth = [d = dir.string()](const Truth& t) { return sim::WriteTruthFiles(d, t); };
   RunningServer server(options);
@@ -359,7 +350,7 @@ TEST_F(SimServerTest, WritesTruthFilesWhenStopped) {
   const int lasers = CountLasers(client, 300ms);
   client.Close();
   ASSERT_TRUE(server.Stop().ok());
-  const std::string tum = ReadText((dir / "Truthy.tum").string());
+  const std::string tum = manifold::testing::ReadText((dir / "Truthy.tum").string());
   const auto poses = std::count(tum.begin(), tum.end(), '\n');
   EXPECT_GE(poses, lasers);
   EXPECT_LE(poses, lasers + 20);
@@ -368,7 +359,7 @@ TEST_F(SimServerTest, WritesTruthFilesWhenStopped) {
   ASSERT_EQ(std::sscanf(tum.c_str(), "%lf %lf %lf", &t, &x, &y), 3);
   EXPECT_NEAR(x, start.x(), 0.02);  // world frame
   EXPECT_NEAR(y, start.y(), 0.02);
-  const std::string csv = ReadText((dir / "landmarks.csv").string());
+  const std::string csv = manifold::testing::ReadText((dir / "landmarks.csv").string());
   EXPECT_TRUE(csv.starts_with("type,id,x,y\n"));
   const auto lines = std::count(csv.begin(), csv.end(), '\n');
   EXPECT_EQ(static_cast<std::size_t>(lines),

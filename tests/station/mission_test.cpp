@@ -24,6 +24,7 @@
 #include "sim/truth_files.h"
 #include "station/replay.h"
 #include "evaluation/scoring.h"
+#include "support/files.h"
 
 // ThreadSanitizer: GDAL (under OpenCV's imread, used by config::LoadWorld) takes its locks in an
 // order TSan reports as a potential deadlock; not manifold's code (as in usarsim_client tests).
@@ -37,21 +38,7 @@ using namespace std::chrono_literals;
 
 std::string Testroom() { return std::string(MANIFOLD_SOURCE_DIR) + "/maps/testroom/world.yaml"; }
 
-fs::path TempDir() {
-  auto d = fs::temp_directory_path() /
-           ("manifold_mission_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A loopback port nothing listens on right now.
 std::uint16_t FreePort() {
@@ -126,7 +113,7 @@ struct Lines {
 };
 
 TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   Simulator sim(10.0, (dir / "truth").string());
   MissionOptions o = Options(sim.port(), dir / "out", 2, 45.0);
   Lines lines;
@@ -166,7 +153,7 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
     EXPECT_LE(r.agreement.ate_rmse_m, 0.10) << r.name;
   }
   // The testroom has RFID tags and victims everywhere: both robots saw some.
-  EXPECT_NE(ReadText(dir / "out" / "landmarks.csv").find("rfid,"), std::string::npos);
+  EXPECT_NE(testing::ReadText(dir / "out" / "landmarks.csv").find("rfid,"), std::string::npos);
 
   // Live/replay agreement: the session log replays to the same trajectories and map, bit for
   // bit (no scan was dropped live, checked above).
@@ -176,12 +163,12 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
   ASSERT_TRUE(replayed.ok()) << replayed.error().Message();
   for (const char* f : {"trajectories/Robot1.tum", "trajectories/Robot2.tum", "map.pgm",
                         "landmarks.csv", "graph.g2o"}) {
-    EXPECT_EQ(ReadText(dir / "out" / f), ReadText(dir / "replay" / f)) << f;
+    EXPECT_EQ(testing::ReadText(dir / "out" / f), testing::ReadText(dir / "replay" / f)) << f;
   }
 }
 
 TEST(Mission, WaitsForAServerThatStartsLateAndSaysSo) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   const std::uint16_t port = FreePort();
   MissionOptions o = Options(port, dir / "out", 1, 5.0);
   Lines lines;
@@ -200,7 +187,7 @@ TEST(Mission, WaitsForAServerThatStartsLateAndSaysSo) {
 }
 
 TEST(Mission, NoServerWithinTheStartupTimeoutIsAClearError) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   MissionOptions o = Options(FreePort(), dir / "out", 1, 5.0);
   o.startup_timeout_s = 1.0;
   auto result = RunMission(o);
@@ -210,7 +197,7 @@ TEST(Mission, NoServerWithinTheStartupTimeoutIsAClearError) {
 }
 
 TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   Simulator sim(8.0, "");
   MissionOptions o = Options(sim.port(), dir / "out", 2, 30.0);
   o.reconnect_delay_s = 0.3;
@@ -237,7 +224,7 @@ TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
 }
 
 TEST(Mission, AStopRequestEndsTheMissionAndWritesTheOutputs) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   Simulator sim(4.0, "");
   std::atomic<bool> stop{false};
   MissionOptions o = Options(sim.port(), dir / "out", 2, 1000.0);
@@ -251,18 +238,18 @@ TEST(Mission, AStopRequestEndsTheMissionAndWritesTheOutputs) {
   EXPECT_EQ(result->stop_reason, "stop requested");
   EXPECT_LT(result->sim_duration_s, 100.0);
   EXPECT_TRUE(fs::exists(dir / "out" / "map.png"));
-  EXPECT_NE(ReadText(dir / "out" / "summary.yaml").find("stop_reason: \"stop requested\""),
+  EXPECT_NE(testing::ReadText(dir / "out" / "summary.yaml").find("stop_reason: \"stop requested\""),
             std::string::npos);
 }
 
 TEST(Mission, AnExistingSessionLogIsNeverOverwrittenWithoutOverwrite) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   fs::create_directories(dir / "out");
   { std::ofstream(dir / "out" / "session.log") << "precious\n"; }
   MissionOptions o = Options(FreePort(), dir / "out", 1, 5.0);
   auto result = RunMission(o);
   ASSERT_FALSE(result.ok());
-  EXPECT_EQ(ReadText(dir / "out" / "session.log"), "precious\n");
+  EXPECT_EQ(testing::ReadText(dir / "out" / "session.log"), "precious\n");
 }
 
 TEST(ResolveRobots, FillsFreeStartTagsInTheServersOrderAndRejectsUnknownOnes) {

@@ -18,6 +18,7 @@
 #include "usarsim/frames.h"
 #include "usarsim/laser.h"
 #include "usarsim/messages.h"
+#include "support/files.h"
 
 namespace manifold::station {
 namespace {
@@ -26,12 +27,6 @@ using geometry::SE2;
 namespace synth = manifold::testing;
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  auto d = fs::temp_directory_path() / ("manifold_replay_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 synth::World Building() {
   synth::World w;
@@ -75,10 +70,9 @@ std::string CarmenLog(const std::vector<SE2>& path) {
   return text;
 }
 
-std::string Slurp(const fs::path& p) { return *io::ReadFile(p.string()); }
 
 TEST(Replay, CarmenLogGivesOutputsWithOnePosePerScanAndReportsCorruptLines) {
-  const auto dir = TempDir("carmen");
+  const auto dir = testing::FreshTestDir("replay");
   const auto path = Drive(SE2(), 120);
   ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(path)));
   auto r = Replay((dir / "log.clf").string(), (dir / "out").string(), {});
@@ -97,14 +91,14 @@ TEST(Replay, CarmenLogGivesOutputsWithOnePosePerScanAndReportsCorruptLines) {
     // Laser only, 9.5 m of driving: within 5 cm of the truth.
     EXPECT_LT(((*traj)[i].pose.translation() - path[i].translation()).Norm(), 0.05) << i;
   }
-  EXPECT_NE(Slurp(dir / "out" / "summary.yaml").find("lines_skipped: 1"), std::string::npos);
+  EXPECT_NE(testing::ReadText(dir / "out" / "summary.yaml").find("lines_skipped: 1"), std::string::npos);
 }
 
 // A GMapping-corrected log: after each scan an ODOM line with ipc_timestamp 0 resets the raw
 // odometry to the corrected pose; the raw lines after it go on from there. The scans' odometry
 // must chain the raw increments and skip the resets (a jump of frame, not motion).
 TEST(Replay, OdometryResetsOfCorrectedLogsAreNotMotion) {
-  const fs::path dir = TempDir("resets");
+  const fs::path dir = testing::FreshTestDir("replay");
   auto s = synth::Cast(Building(), SE2(), synth::LaserSpec{}, 3);
   std::string text = "ODOM 0 0 0 0 0 0 0.100000 host 0.1\n";
   text += FlaserLine(s, SE2(), 0.2);
@@ -132,19 +126,19 @@ TEST(Replay, OdometryResetsOfCorrectedLogsAreNotMotion) {
 }
 
 TEST(Replay, SameInputGivesBitIdenticalOutputs) {
-  const auto dir = TempDir("determinism");
+  const auto dir = testing::FreshTestDir("replay");
   ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(Drive(SE2(), 80))));
   ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "a").string(), {}).ok());
   ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "b").string(), {}).ok());
   for (const char* f : {"trajectory.tum", "graph.g2o", "map.pgm", "map.yaml", "map.png"})
-    EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
+    EXPECT_EQ(testing::ReadText(dir / "a" / f), testing::ReadText(dir / "b" / f)) << f;
 }
 
 // Online loop closing (loop_closure.online_every_nodes): closures are found and refitted while
 // the log is replayed, the SLAM goes on from the refitted poses, the outputs stay accurate and
 // deterministic.
 TEST(Replay, OnlineLoopClosingClosesTheLapWhileReplaying) {
-  const auto dir = TempDir("online");
+  const auto dir = testing::FreshTestDir("replay");
   // Two laps around the building's middle.
   const auto path = synth::PolygonLaps({{-2, -2.5}, {12, -2.5}, {12, 4}, {-2, 4}}, 2);
   ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(path)));
@@ -166,16 +160,16 @@ TEST(Replay, OnlineLoopClosingClosesTheLapWhileReplaying) {
     worst = std::max(worst, ((*traj)[i].pose.translation() - path[i].translation()).Norm());
   }
   EXPECT_LT(worst, 0.05);  // 2 x 41 m of laser-only driving
-  EXPECT_NE(Slurp(dir / "a" / "summary.yaml").find("online_closure_links: " +
+  EXPECT_NE(testing::ReadText(dir / "a" / "summary.yaml").find("online_closure_links: " +
                                                   std::to_string(r->online_closure_links)),
             std::string::npos);
   ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "b").string(), o).ok());
   for (const char* f : {"trajectory.tum", "graph.g2o", "map.pgm"})
-    EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
+    EXPECT_EQ(testing::ReadText(dir / "a" / f), testing::ReadText(dir / "b" / f)) << f;
 }
 
 TEST(Replay, UnreadableInputIsAnErrorAndWritesNothing) {
-  const auto dir = TempDir("unreadable");
+  const auto dir = testing::FreshTestDir("replay");
   auto r = Replay((dir / "missing.clf").string(), (dir / "out").string(), {});
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().Message().find("missing.clf"), std::string::npos);
@@ -189,7 +183,7 @@ TEST(Replay, UnreadableInputIsAnErrorAndWritesNothing) {
 
 // A two-robot session log as the station records it: start poses, INIT by tag, then lasers.
 TEST(Replay, SessionLogReplaysEveryRobotFromItsStartPose) {
-  const auto dir = TempDir("session");
+  const auto dir = testing::FreshTestDir("replay");
   const std::string log = (dir / "session.log").string();
   auto writer = io::SessionLogWriter::Create(log, {{"world", "synthetic"}});
   ASSERT_TRUE(writer.ok()) << writer.error().Message();

@@ -19,7 +19,12 @@ fs::path FreshTestDir(std::string_view prefix) {
   const fs::path dir = fs::temp_directory_path() /
                        ("manifold_" + std::string(prefix) + "_" + std::to_string(::getpid()) +
                         "_" + name);
-  fs::remove_all(dir);
+  // Emptied the first time the running test asks for it; the same folder afterwards.
+  static std::string last;
+  if (dir.string() != last) {
+    fs::remove_all(dir);
+    last = dir.string();
+  }
   fs::create_directories(dir);
   return dir;
 }

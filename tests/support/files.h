@@ -7,8 +7,9 @@
 
 namespace manifold::testing {
 
-// An empty folder of its own for the running test: <tmp>/manifold_<prefix>_<pid>_<test name>,
-// removed first if it exists. Left behind afterwards, for a look at what the test wrote.
+// A folder of its own for the running test: <tmp>/manifold_<prefix>_<pid>_<test name>, empty
+// the first time the test asks for it (later calls in the same test return it as it is). Left
+// behind afterwards, for a look at what the test wrote.
 std::filesystem::path FreshTestDir(std::string_view prefix);
 
 // The whole file; "" when it cannot be read.
