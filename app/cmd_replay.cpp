@@ -78,8 +78,8 @@ int Run() {
       "%zu loop-closure links (landmarks), %zu (nearby nodes)\n"
       "outputs in %s\n",
       s.scans, s.data_duration_s, s.wall_time_s, s.slam_time_s, s.real_time_factor, s.nodes,
-      s.links, s.components, s.relocalizations, s.match_failures, s.lost, s.fallback_matches,
-      s.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
+      s.links, s.components, s.slam.relocalizations, s.slam.failures, s.slam.lost,
+      s.slam.fallbacks, s.slam.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
       args.out.c_str());
   if (s.online_closings > 0) {
     std::printf("online loop closing: %zu passes added %zu links\n", s.online_closings,

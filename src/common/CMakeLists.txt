@@ -1,1 +1,1 @@
-manifold_module(common SOURCES ids.cpp result.cpp DEPS)
+manifold_module(common SOURCES ids.cpp result.cpp text.cpp DEPS)

@@ -62,37 +62,43 @@ Traversal StartTraversal(double gx, double gy, double dx, double dy) {
   return tr;
 }
 
-}  // namespace
-
-double OccupancyMap::CastRay(Point2 from, double angle_rad, double max_range_m) const {
-  const double gx = (from.x - origin_.x) / resolution_m_;
-  const double gy = (from.y - origin_.y) / resolution_m_;
-  if (!(gx >= 0 && gy >= 0 && gx < width_ && gy < height_)) return max_range_m;
-  const double dx = std::cos(angle_rad), dy = std::sin(angle_rad);
-  Traversal tr = StartTraversal(gx, gy, dx, dy);
-  const std::uint8_t* cells = cells_.data();
-  std::ptrdiff_t index = static_cast<std::ptrdiff_t>(tr.row) * width_ + tr.col;
-  if (cells[index]) return 0.0;
-  const double max_t = max_range_m / resolution_m_;
-  const std::ptrdiff_t step_index_row = tr.step_row * static_cast<std::ptrdiff_t>(width_);
+// Steps the traversal into the next cell, again and again, calling step(col, row, t) with the
+// ray parameter t at which the ray enters that cell, while step returns true.
+template <typename Step>
+void Walk(Traversal tr, Step&& step) {
   while (true) {
     double t;
     if (tr.t_max_x < tr.t_max_y) {
       t = tr.t_max_x;
       tr.t_max_x += tr.t_delta_x;
       tr.col += tr.step_col;
-      if (tr.col < 0 || tr.col >= width_) return max_range_m;
-      index += tr.step_col;
     } else {
       t = tr.t_max_y;
       tr.t_max_y += tr.t_delta_y;
       tr.row += tr.step_row;
-      if (tr.row < 0 || tr.row >= height_) return max_range_m;
-      index += step_index_row;
     }
-    if (t > max_t) return max_range_m;
-    if (cells[index]) return t * resolution_m_;
+    if (!step(tr.col, tr.row, t)) return;
   }
+}
+
+}  // namespace
+
+double OccupancyMap::CastRay(Point2 from, double angle_rad, double max_range_m) const {
+  const double gx = (from.x - origin_.x) / resolution_m_;
+  const double gy = (from.y - origin_.y) / resolution_m_;
+  if (!(gx >= 0 && gy >= 0 && gx < width_ && gy < height_)) return max_range_m;
+  const Traversal tr = StartTraversal(gx, gy, std::cos(angle_rad), std::sin(angle_rad));
+  const std::uint8_t* cells = cells_.data();
+  if (cells[static_cast<std::ptrdiff_t>(tr.row) * width_ + tr.col]) return 0.0;
+  const double max_t = max_range_m / resolution_m_;
+  double range = max_range_m;
+  Walk(tr, [&](int col, int row, double t) {
+    if (col < 0 || col >= width_ || row < 0 || row >= height_ || t > max_t) return false;
+    if (!cells[static_cast<std::ptrdiff_t>(row) * width_ + col]) return true;
+    range = t * resolution_m_;
+    return false;
+  });
+  return range;
 }
 
 bool OccupancyMap::LineOfSight(Point2 a, Point2 b) const {
@@ -102,22 +108,14 @@ bool OccupancyMap::LineOfSight(Point2 a, Point2 b) const {
   if (length <= 0.0) return true;
   const double gx = (a.x - origin_.x) / resolution_m_;
   const double gy = (a.y - origin_.y) / resolution_m_;
-  Traversal tr = StartTraversal(gx, gy, d.x / length, d.y / length);
   const double max_t = length / resolution_m_;
-  while (true) {
-    double t;
-    if (tr.t_max_x < tr.t_max_y) {
-      t = tr.t_max_x;
-      tr.t_max_x += tr.t_delta_x;
-      tr.col += tr.step_col;
-    } else {
-      t = tr.t_max_y;
-      tr.t_max_y += tr.t_delta_y;
-      tr.row += tr.step_row;
-    }
-    if (t >= max_t) return true;
-    if (Blocked(tr.col, tr.row)) return false;
-  }
+  bool clear = true;
+  Walk(StartTraversal(gx, gy, d.x / length, d.y / length), [&](int col, int row, double t) {
+    if (t >= max_t) return false;
+    clear = !Blocked(col, row);
+    return clear;
+  });
+  return clear;
 }
 
 bool OccupancyMap::DiscCollides(Point2 centre, double radius_m) const {

@@ -8,6 +8,20 @@
 
 namespace manifold::slam {
 
+SlamStats& SlamStats::operator+=(const SlamStats& o) {
+  scans += o.scans;
+  nodes += o.nodes;
+  links += o.links;
+  relocalizations += o.relocalizations;
+  failures += o.failures;
+  lost += o.lost;
+  fallbacks += o.fallbacks;
+  reloc_searches += o.reloc_searches;
+  bridges += o.bridges;
+  odometry_rejections += o.odometry_rejections;
+  return *this;
+}
+
 using geometry::SE2;
 
 const char* ToString(ScanEvent e) {

@@ -115,6 +115,9 @@ struct SlamStats {
   std::size_t reloc_searches = 0;  // correlative searches against old nodes
   std::size_t bridges = 0;         // nodes linked by odometry alone (odometry_bridges_failures)
   std::size_t odometry_rejections = 0;  // matches refused by the odometry gate
+
+  // Sums another track's counts into these (a robot's tracks, a replay's robots).
+  SlamStats& operator+=(const SlamStats& other);
 };
 
 class RobotSlam {

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "common/text.h"
 #include "exploration/cost_grid.h"
 #include "exploration/frontier.h"
 #include "exploration/planner.h"
@@ -15,11 +16,7 @@ namespace manifold::station {
 
 namespace {
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
+std::string Num(double v) { return FixedDecimals(v, 1); }
 
 }  // namespace
 

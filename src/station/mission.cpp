@@ -12,6 +12,7 @@
 #include <set>
 #include <thread>
 
+#include "common/text.h"
 #include "exploration/explorer.h"
 #include "graph/graph.h"
 #include "io/atomic_file.h"
@@ -29,11 +30,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using usarsim::client::ConnectionState;
 
-std::string Num(double v, int decimals = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
+std::string Num(double v, int decimals = 2) { return FixedDecimals(v, decimals); }
 
 std::string UtcNow() {
   const std::time_t t = std::time(nullptr);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "common/text.h"
 #include "graph/graph.h"
 #include "io/atomic_file.h"
 #include "slam/loop_closure.h"
@@ -24,11 +25,7 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-std::string Num(double v, int decimals = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
+std::string Num(double v, int decimals = 3) { return FixedDecimals(v, decimals); }
 
 std::string SummaryText(const ReplaySummary& s, const std::string& input) {
   return FormatSummaryYaml({{"input", "\"" + input + "\""},
@@ -37,13 +34,13 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"nodes", std::to_string(s.nodes)},
                             {"links", std::to_string(s.links)},
                             {"components", std::to_string(s.components)},
-                            {"relocalizations", std::to_string(s.relocalizations)},
-                            {"match_failures", std::to_string(s.match_failures)},
-                            {"lost", std::to_string(s.lost)},
-                            {"fallback_matches", std::to_string(s.fallback_matches)},
-                            {"odometry_bridges", std::to_string(s.odometry_bridges)},
-                            {"odometry_rejections", std::to_string(s.odometry_rejections)},
-                            {"reloc_searches", std::to_string(s.reloc_searches)},
+                            {"relocalizations", std::to_string(s.slam.relocalizations)},
+                            {"match_failures", std::to_string(s.slam.failures)},
+                            {"lost", std::to_string(s.slam.lost)},
+                            {"fallback_matches", std::to_string(s.slam.fallbacks)},
+                            {"odometry_bridges", std::to_string(s.slam.bridges)},
+                            {"odometry_rejections", std::to_string(s.slam.odometry_rejections)},
+                            {"reloc_searches", std::to_string(s.slam.reloc_searches)},
                             {"landmarks", std::to_string(s.landmarks)},
                             {"loop_closure_landmarks", std::to_string(s.loop_landmarks)},
                             {"loop_closure_candidates", std::to_string(s.loop_candidates)},
@@ -135,14 +132,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   for (const auto& [name, robot] : robots) {
     if (!robot->started()) continue;
     entries.push_back({name, robot->robot(), robot->TrajectoryEntries()});
-    const slam::SlamStats& st = robot->stats().slam;
-    s.relocalizations += st.relocalizations;
-    s.match_failures += st.failures;
-    s.lost += st.lost;
-    s.fallback_matches += st.fallbacks;
-    s.odometry_bridges += st.bridges;
-    s.odometry_rejections += st.odometry_rejections;
-    s.reloc_searches += st.reloc_searches;
+    s.slam += robot->stats().slam;
     s.landmark_sightings += robot->stats().sightings;
   }
   auto final_graph = Finalize(graph.Snapshot(), entries, options.config, (*source)->StartsKnown());

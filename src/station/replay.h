@@ -8,6 +8,7 @@
 
 #include "common/result.h"
 #include "config/slam_config.h"
+#include "slam/robot_slam.h"
 
 namespace manifold::station {
 
@@ -19,9 +20,8 @@ struct ReplayOptions {
 
 struct ReplaySummary {
   std::size_t scans = 0, nodes = 0, links = 0, components = 0, robots = 0;
-  std::size_t relocalizations = 0, match_failures = 0, lost = 0, lines_skipped = 0;
-  std::size_t fallback_matches = 0, reloc_searches = 0, odometry_bridges = 0;
-  std::size_t odometry_rejections = 0;
+  slam::SlamStats slam;  // summed over the robots (their scans, nodes and links are above)
+  std::size_t lines_skipped = 0;
   std::size_t landmarks = 0, landmark_sightings = 0, loop_links = 0;
   std::size_t loop_candidates = 0, loop_landmarks = 0;
   std::size_t proximity_candidates = 0, proximity_links = 0;  // loop closing without landmarks

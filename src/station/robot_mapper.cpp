@@ -48,20 +48,8 @@ geometry::SE2 RobotMapper::world_T_robot() const {
 MapperStats RobotMapper::stats() const {
   MapperStats s = stats_;
   s.slam = {};
-  auto add = [&s](const slam::SlamStats& t) {
-    s.slam.scans += t.scans;
-    s.slam.nodes += t.nodes;
-    s.slam.links += t.links;
-    s.slam.relocalizations += t.relocalizations;
-    s.slam.failures += t.failures;
-    s.slam.lost += t.lost;
-    s.slam.fallbacks += t.fallbacks;
-    s.slam.reloc_searches += t.reloc_searches;
-    s.slam.bridges += t.bridges;
-    s.slam.odometry_rejections += t.odometry_rejections;
-  };
-  for (const auto& f : finished_) add(f->stats());
-  if (slam_) add(slam_->stats());
+  for (const auto& f : finished_) s.slam += f->stats();
+  if (slam_) s.slam += slam_->stats();
   return s;
 }
 

@@ -4,18 +4,12 @@
 #include <cmath>
 #include <system_error>
 
+#include "common/text.h"
 #include "usarsim/segments.h"
 
 namespace manifold::usarsim {
 namespace {
 
-bool IsSpace(char c) { return c == ' ' || c == '\t'; }
-
-std::string_view Trim(std::string_view s) {
-  while (!s.empty() && IsSpace(s.front())) s.remove_prefix(1);
-  while (!s.empty() && IsSpace(s.back())) s.remove_suffix(1);
-  return s;
-}
 
 Error NotANumber(std::string_view text, const char* why = "is not a number") {
   return Error{"value '" + Quote(text) + "' " + why, ""};
@@ -45,7 +39,7 @@ Result<double> ParseFixed(std::string_view text) {
 }  // namespace
 
 Result<double> ParseReal(std::string_view text, bool allow_decimal_comma) {
-  const std::string_view t = Trim(text);
+  const std::string_view t = TrimBlanks(text);
   const std::size_t comma = t.find(',');
   if (allow_decimal_comma && comma != std::string_view::npos &&
       t.find_first_of(".,", comma + 1) == std::string_view::npos && t.find('.') > comma) {
@@ -57,7 +51,7 @@ Result<double> ParseReal(std::string_view text, bool allow_decimal_comma) {
 }
 
 Result<std::int64_t> ParseInt(std::string_view text) {
-  std::string_view t = Trim(text);
+  std::string_view t = TrimBlanks(text);
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
   if (t.empty() || t.front() == '+') return NotANumber(text, "is not an integer");
   std::int64_t v = 0;
@@ -68,7 +62,7 @@ Result<std::int64_t> ParseInt(std::string_view text) {
 }
 
 Result<bool> ParseBool(std::string_view text) {
-  const std::string_view t = Trim(text);
+  const std::string_view t = TrimBlanks(text);
   if (EqualsIgnoreCase(t, "true")) return true;
   if (EqualsIgnoreCase(t, "false")) return false;
   return Error{"value '" + Quote(text) + "' is not True or False", ""};
@@ -76,11 +70,11 @@ Result<bool> ParseBool(std::string_view text) {
 
 Result<std::vector<double>> ParseRealList(std::string_view text, std::size_t max_items) {
   std::vector<double> out;
-  std::string_view rest = Trim(text);
+  std::string_view rest = TrimBlanks(text);
   if (rest.empty()) return Error{"empty list", ""};
   while (true) {
     std::size_t end = 0;
-    while (end < rest.size() && rest[end] != ',' && !IsSpace(rest[end])) ++end;
+    while (end < rest.size() && rest[end] != ',' && rest[end] != ' ' && rest[end] != '\t') ++end;
     const std::string_view item = rest.substr(0, end);
     if (item.empty()) return Error{"empty item in list '" + Quote(text) + "'", ""};
     if (out.size() >= max_items)
@@ -91,8 +85,8 @@ Result<std::vector<double>> ParseRealList(std::string_view text, std::size_t max
     rest.remove_prefix(end);
     if (rest.empty()) break;
     // Separator: spaces, or one comma with optional spaces around it.
-    rest = Trim(rest);
-    if (!rest.empty() && rest.front() == ',') rest = Trim(rest.substr(1));
+    rest = TrimBlanks(rest);
+    if (!rest.empty() && rest.front() == ',') rest = TrimBlanks(rest.substr(1));
     if (rest.empty()) return Error{"list '" + Quote(text) + "' ends with a separator", ""};
   }
   return out;

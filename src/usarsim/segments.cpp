@@ -1,15 +1,9 @@
 #include "usarsim/segments.h"
 
+#include "common/text.h"
+
 namespace manifold::usarsim {
 namespace {
-
-bool IsSpace(char c) { return c == ' ' || c == '\t'; }
-
-std::string_view Trim(std::string_view s) {
-  while (!s.empty() && IsSpace(s.front())) s.remove_prefix(1);
-  while (!s.empty() && IsSpace(s.back())) s.remove_suffix(1);
-  return s;
-}
 
 char Lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
@@ -31,7 +25,7 @@ Status CheckBytes(std::string_view line) {
 
 // The text before the first '{': the command word.
 Status ParseCommand(std::string_view head, ParsedLine& out, const ParseOptions& options) {
-  head = Trim(head);
+  head = TrimBlanks(head);
   if (head.find('}') != std::string_view::npos)
     return ParseError("stray '}' before any segment", 0);
   const std::size_t space = head.find_first_of(" \t");
@@ -43,18 +37,18 @@ Status ParseCommand(std::string_view head, ParsedLine& out, const ParseOptions& 
     return ParseError("text outside braces: '" + Quote(head.substr(space)) + "'", space);
   }
   out.command = std::string(head.substr(0, space));
-  out.stray.emplace_back(Trim(head.substr(space)));
+  out.stray.emplace_back(TrimBlanks(head.substr(space)));
   return OkStatus();
 }
 
 // Splits the inside of one brace pair at its first space.
 Result<Segment> ParseSegment(std::string_view inside, std::size_t column) {
-  inside = Trim(inside);
+  inside = TrimBlanks(inside);
   const std::size_t space = inside.find_first_of(" \t");
   Segment seg;
   seg.key = std::string(inside.substr(0, space));
   if (seg.key.empty()) return ParseError("empty key", column);
-  if (space != std::string_view::npos) seg.value = std::string(Trim(inside.substr(space)));
+  if (space != std::string_view::npos) seg.value = std::string(TrimBlanks(inside.substr(space)));
   return seg;
 }
 
@@ -84,7 +78,7 @@ bool ParsedLine::CommandIs(std::string_view word) const { return EqualsIgnoreCas
 
 Result<ParsedLine> ParseLine(std::string_view line, const ParseOptions& options) {
   while (!line.empty() && (line.back() == '\r' || line.back() == '\n')) line.remove_suffix(1);
-  if (Trim(line).empty()) return ParseError("empty line", 0);
+  if (TrimBlanks(line).empty()) return ParseError("empty line", 0);
   if (auto ok = CheckBytes(line); !ok) return ok.error();
   ParsedLine out;
   std::size_t pos = line.find('{');
@@ -100,11 +94,11 @@ Result<ParsedLine> ParseLine(std::string_view line, const ParseOptions& options)
     // Between segments only spaces are allowed (or stray text, when the caller says so).
     const std::string_view between = line.substr(
         close + 1, open == std::string_view::npos ? std::string_view::npos : open - close - 1);
-    if (!Trim(between).empty()) {
+    if (!TrimBlanks(between).empty()) {
       if (!options.allow_stray_text) {
-        return ParseError("text outside braces: '" + Quote(Trim(between)) + "'", close + 1);
+        return ParseError("text outside braces: '" + Quote(TrimBlanks(between)) + "'", close + 1);
       }
-      out.stray.emplace_back(Trim(between));
+      out.stray.emplace_back(TrimBlanks(between));
     }
     pos = open;
   }
@@ -113,12 +107,12 @@ Result<ParsedLine> ParseLine(std::string_view line, const ParseOptions& options)
 
 Result<std::vector<Segment>> SplitGrouped(const Segment& segment) {
   std::vector<std::string_view> tokens{segment.key};
-  std::string_view rest = Trim(segment.value);
+  std::string_view rest = TrimBlanks(segment.value);
   while (!rest.empty()) {
     std::size_t end = rest.find_first_of(" \t");
     if (end == std::string_view::npos) end = rest.size();
     tokens.push_back(rest.substr(0, end));
-    rest = Trim(rest.substr(end));
+    rest = TrimBlanks(rest.substr(end));
   }
   std::vector<Segment> out;
   for (std::size_t i = 0; i < tokens.size();) {
