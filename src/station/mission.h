@@ -20,6 +20,7 @@
 #include "common/result.h"
 #include "grid/occupancy_grid.h"
 #include "config/mission_config.h"
+#include "station/mission_clock.h"
 
 namespace manifold::station {
 
@@ -28,6 +29,7 @@ struct MissionOptions {
   std::string out_dir;
   bool overwrite = false;                   // an existing DIR/session.log is replaced
   const std::atomic<bool>* stop = nullptr;  // e.g. set by a signal handler
+  MissionClock* clock = nullptr;            // wall time; null = the steady clock
   double startup_timeout_s = 0.0;           // wall s without start poses -> error; 0 = none
   double control_period_s = 0.02;           // wall
   double plan_period_sim_s = 0.1;           // drive commands at most this often (sim time)
@@ -74,10 +76,5 @@ struct MissionSummary {
 // Runs a mission to its end. Errors: the output folder or session log cannot be made, a
 // configured start tag the server does not have, no start poses within startup_timeout_s.
 Result<MissionSummary> RunMission(const MissionOptions& options);
-
-// The robots a config spawns: its `robots`, or robot_count robots named Robot1.. at the first
-// start poses. Spawns without tag or location take the next unused tag of `start_tags`.
-Result<std::vector<config::MissionRobot>> ResolveRobots(const config::MissionConfig& config,
-                                                    const std::vector<std::string>& start_tags);
 
 }  // namespace manifold::station

@@ -252,31 +252,5 @@ TEST(Mission, AnExistingSessionLogIsNeverOverwrittenWithoutOverwrite) {
   EXPECT_EQ(testing::ReadText(dir / "out" / "session.log"), "precious\n");
 }
 
-TEST(ResolveRobots, FillsFreeStartTagsInTheServersOrderAndRejectsUnknownOnes) {
-  config::MissionConfig c = config::DefaultMissionConfig();
-  c.robot_count = 3;
-  auto r = ResolveRobots(c, {"S1", "S2", "S3", "S4"});
-  ASSERT_TRUE(r.ok());
-  ASSERT_EQ(r->size(), 3u);
-  EXPECT_EQ((*r)[0].name, "Robot1");
-  EXPECT_EQ((*r)[2].start_tag.value_or(""), "S3");
-
-  c.robots = {{"A", "USARBot.P2AT", std::string("S2"), std::nullopt},
-              {"B", "USARBot.P2AT", std::nullopt, std::nullopt}};
-  r = ResolveRobots(c, {"S1", "S2"});
-  ASSERT_TRUE(r.ok());
-  EXPECT_EQ((*r)[1].start_tag.value_or(""), "S1");  // S2 is taken by A
-
-  c.robots[0].start_tag = "Nowhere";
-  r = ResolveRobots(c, {"S1", "S2"});
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().Message().find("Nowhere"), std::string::npos);
-  EXPECT_NE(r.error().Message().find("robots[0].start"), std::string::npos);
-
-  c.robots.clear();
-  c.robot_count = 3;
-  EXPECT_FALSE(ResolveRobots(c, {"S1", "S2"}).ok());  // more robots than start poses
-}
-
 }  // namespace
 }  // namespace manifold::station

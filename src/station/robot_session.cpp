@@ -1,4 +1,4 @@
-#include "station/robot_worker.h"
+#include "station/robot_session.h"
 
 #include <spdlog/spdlog.h>
 
@@ -21,9 +21,9 @@ std::string_view StripLineEnd(std::string_view line) {
 
 }  // namespace
 
-RobotWorker::RobotWorker(RobotId id, RobotSpawn spawn, WorkerOptions options,
-                         graph::Graph* graph, const slam::SlamOptions& slam,
-                         SessionRecorder* recorder)
+RobotSession::RobotSession(RobotId id, RobotSpawn spawn, RobotSessionOptions options,
+                           graph::Graph* graph, const slam::SlamOptions& slam,
+                           SessionRecorder* recorder)
     : id_(id),
       spawn_(std::move(spawn)),
       options_(std::move(options)),
@@ -32,9 +32,9 @@ RobotWorker::RobotWorker(RobotId id, RobotSpawn spawn, WorkerOptions options,
   options_.connection.label = spawn_.name;
 }
 
-RobotWorker::~RobotWorker() { StopSession(); }
+RobotSession::~RobotSession() { StopSession(); }
 
-Status RobotWorker::Connect() {
+Status RobotSession::Connect() {
   StopSession();
   {
     std::lock_guard lock(mu_);
@@ -61,7 +61,7 @@ Status RobotWorker::Connect() {
   return OkStatus();
 }
 
-Status RobotWorker::Spawn(const std::map<std::string, geometry::SE2>& start_poses) {
+Status RobotSession::Spawn(const std::map<std::string, geometry::SE2>& start_poses) {
   {
     std::lock_guard lock(stream_mu_);
     decoder_.SetStartPoses(start_poses);
@@ -81,7 +81,7 @@ Status RobotWorker::Spawn(const std::map<std::string, geometry::SE2>& start_pose
   return Send(usarsim::GetGeo{"RangeScanner", std::nullopt});
 }
 
-Status RobotWorker::Send(const usarsim::Message& message) {
+Status RobotSession::Send(const usarsim::Message& message) {
   usarsim::client::Connection* connection = connection_.get();
   if (connection == nullptr || SessionEnded()) {
     return Error{"no session", spawn_.name};
@@ -103,7 +103,7 @@ Status RobotWorker::Send(const usarsim::Message& message) {
   return connection->Send(line);
 }
 
-void RobotWorker::OnLine(std::string_view line) {
+void RobotSession::OnLine(std::string_view line) {
   const double now = Now();
   std::lock_guard stream(stream_mu_);
   if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kReceived, line);
@@ -130,7 +130,7 @@ void RobotWorker::OnLine(std::string_view line) {
   for (auto& e : decoded_) Push(std::move(e), now);
 }
 
-void RobotWorker::Push(StreamEvent event, double receive_s) {
+void RobotSession::Push(StreamEvent event, double receive_s) {
   {
     std::lock_guard lock(mu_);
     if (const auto* scan = std::get_if<ScanEventIn>(&event)) {
@@ -154,7 +154,7 @@ void RobotWorker::Push(StreamEvent event, double receive_s) {
   cv_.notify_one();
 }
 
-void RobotWorker::FlushDecoder() {
+void RobotSession::FlushDecoder() {
   const double now = Now();
   std::vector<StreamEvent> held;
   {
@@ -164,7 +164,7 @@ void RobotWorker::FlushDecoder() {
   for (auto& e : held) Push(std::move(e), now);
 }
 
-void RobotWorker::OnState(ConnectionState state) {
+void RobotSession::OnState(ConnectionState state) {
   // Readings still held for the laser's CONF / GEO, and the last scan held for its odometry,
   // go to this session's SLAM thread before it is told to end (the replay releases them at the
   // robot's next INIT or the end of the log).
@@ -182,7 +182,7 @@ void RobotWorker::OnState(ConnectionState state) {
   }
 }
 
-void RobotWorker::SlamLoop() {
+void RobotSession::SlamLoop() {
   std::unique_lock lock(mu_);
   while (true) {
     cv_.wait(lock, [this] { return !queue_.empty() || session_ended_; });
@@ -221,12 +221,12 @@ void RobotWorker::SlamLoop() {
   status_.session_running = false;
 }
 
-bool RobotWorker::SessionEnded() const {
+bool RobotSession::SessionEnded() const {
   std::lock_guard lock(mu_);
   return connection_ended_;
 }
 
-void RobotWorker::JoinEnded() {
+void RobotSession::JoinEnded() {
   if (SessionEnded() && slam_thread_.joinable()) {
     {
       std::lock_guard lock(mu_);
@@ -238,7 +238,7 @@ void RobotWorker::JoinEnded() {
   }
 }
 
-void RobotWorker::StopSession() {
+void RobotSession::StopSession() {
   if (connection_) connection_->Stop();
   FlushDecoder();
   {
@@ -259,18 +259,18 @@ void RobotWorker::StopSession() {
   }
 }
 
-std::map<std::string, geometry::SE2> RobotWorker::StartPoses() const {
+std::map<std::string, geometry::SE2> RobotSession::StartPoses() const {
   std::lock_guard lock(stream_mu_);
   return decoder_.start_poses();
 }
 
-std::vector<std::string> RobotWorker::StartTags() const {
+std::vector<std::string> RobotSession::StartTags() const {
   std::lock_guard lock(stream_mu_);
   return decoder_.start_tags();
 }
 
-WorkerStatus RobotWorker::status() const {
-  WorkerStatus s;
+LiveRobotStatus RobotSession::status() const {
+  LiveRobotStatus s;
   {
     std::lock_guard lock(mu_);
     s = status_;
@@ -279,7 +279,7 @@ WorkerStatus RobotWorker::status() const {
   return s;
 }
 
-std::vector<slam::TrajectoryEntry> RobotWorker::TrajectoryEntries() const {
+std::vector<slam::TrajectoryEntry> RobotSession::TrajectoryPoses() const {
   std::lock_guard lock(mu_);
   return trajectory_;
 }

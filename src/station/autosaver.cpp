@@ -1,0 +1,55 @@
+#include "station/autosaver.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "io/atomic_file.h"
+#include "station/mission_report.h"
+
+namespace manifold::station {
+
+Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
+                                                    const config::SlamConfig& slam) {
+  auto final_graph = Finalize(job.graph, job.tracks, slam, true);
+  if (!final_graph) return final_graph.error();
+  const slam::LoopClosureReport& loops = final_graph->loops;
+  MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
+  if (Status st = WriteMapAndGraph(dir, *final_graph->graph, final_graph->tracks, map); !st) {
+    return st.error();
+  }
+  if (Status st = WriteTrajectories(dir, final_graph->tracks, false); !st) return st.error();
+  const std::string summary =
+      job.summary + LoopClosureYaml(loops, final_graph->graph->components().size());
+  if (Status st = io::WriteFileAtomically(dir + "/summary.yaml", summary); !st) return st.error();
+  return loops;
+}
+
+Autosaver::Autosaver(std::string dir, config::SlamConfig slam)
+    : dir_(std::move(dir)), slam_(std::move(slam)) {}
+
+Autosaver::~Autosaver() { Join(); }
+
+bool Autosaver::Start(OutputJob job) {
+  if (busy_.load()) return false;  // the last one is still writing: skip this one
+  Join();
+  busy_ = true;
+  ++started_;
+  thread_ = std::thread([this, job = std::move(job)] {
+    const auto t = std::chrono::steady_clock::now();
+    if (job.graph->num_nodes() > 0) {
+      if (auto st = WriteMissionOutputs(dir_, job, slam_); !st) {
+        spdlog::warn("autosave: {}", st.error().Message());
+      }
+    }
+    time_s_ = time_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    busy_ = false;
+  });
+  return true;
+}
+
+void Autosaver::Join() {
+  if (thread_.joinable()) thread_.join();
+}
+
+}  // namespace manifold::station

@@ -1,0 +1,57 @@
+// A mission's outputs (outputs.h), written from a snapshot: at the end, and every autosave
+// period while it runs, on a thread of their own so that neither the control loop nor a SLAM
+// thread waits for loop closing and file writing. An autosave that finds the last one still
+// writing is skipped.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/result.h"
+#include "config/slam_config.h"
+#include "graph/graph_data.h"
+#include "slam/loop_closure.h"
+#include "station/outputs.h"
+
+namespace manifold::station {
+
+// Everything a set of outputs needs, captured on the control thread.
+struct OutputJob {
+  std::shared_ptr<const graph::GraphData> graph;
+  std::vector<TrackEntries> tracks;
+  std::string summary;  // summary.yaml without the loop-closing lines
+};
+
+// Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file in dir.
+Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
+                                                    const config::SlamConfig& slam);
+
+class Autosaver {
+ public:
+  Autosaver(std::string dir, config::SlamConfig slam);
+  ~Autosaver();  // Join()
+  Autosaver(const Autosaver&) = delete;
+  Autosaver& operator=(const Autosaver&) = delete;
+
+  // Starts writing `job` in the background; false (and nothing started) while the last one
+  // still writes. A job without nodes writes nothing. Errors are logged.
+  bool Start(OutputJob job);
+  // Waits for the one being written, if any.
+  void Join();
+  bool busy() const { return busy_.load(); }
+  std::size_t started() const { return started_; }
+  double time_s() const { return time_s_.load(); }  // wall time spent writing, in total
+
+ private:
+  std::string dir_;
+  config::SlamConfig slam_;
+  std::thread thread_;
+  std::atomic<bool> busy_{false};
+  std::atomic<double> time_s_{0.0};
+  std::size_t started_ = 0;
+};
+
+}  // namespace manifold::station

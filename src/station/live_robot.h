@@ -1,0 +1,87 @@
+// One robot of a live mission as the mission's control units see it (startup, reconnection,
+// tag drops, driving, status): its spawn, its sessions with the server and what it reports.
+// RobotSession (robot_session.h) is the real one, over TCP with a SLAM thread; the units' tests
+// drive fakes.
+//
+// Threads: every method is for the control thread only (the one that runs the mission), but
+// StartPoses(), StartTags() and TrajectoryPoses(), which any thread may call (they return
+// copies under the robot's locks).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/ids.h"
+#include "common/result.h"
+#include "geometry/se2.h"
+#include "scan/laser_scan.h"
+#include "slam/robot_slam.h"
+#include "station/robot_mapper.h"
+#include "usarsim/client/connection.h"
+#include "usarsim/messages.h"
+
+namespace manifold::station {
+
+struct RobotSpawn {
+  std::string name;
+  std::string class_name = "USARBot.P2AT";
+  std::optional<std::string> start_tag;        // INIT {Start tag}...
+  std::optional<geometry::SE2> world_T_start;  // ...or INIT {Location} {Rotation}
+};
+
+struct LiveRobotStatus {
+  usarsim::client::ConnectionState connection = usarsim::client::ConnectionState::kIdle;
+  bool session_running = false;  // connected or connecting, or its SLAM thread still draining
+  int sessions = 0;
+  std::uint64_t connect_attempts = 0;  // of the current session
+  std::size_t lines_received = 0, malformed_lines = 0;
+  std::size_t scans_received = 0, scans_processed = 0, scans_dropped = 0;
+  std::size_t queue_depth = 0, max_queue_depth = 0;
+  std::size_t tags_released = 0, releases_failed = 0;
+  MapperStats mapper;
+  double last_lag_s = 0.0, max_lag_s = 0.0;  // receipt -> processed, wall seconds
+  double slam_time_s = 0.0;  // wall time the SLAM thread spent processing (not waiting)
+  std::size_t late_scans = 0;
+  double last_scan_receive_s = -1.0;  // mission clock
+  double sim_time_s = -1.0;           // latest sensor time
+  std::optional<geometry::SE2> world_T_robot;
+  std::shared_ptr<const scan::LaserScan> last_scan;
+  std::string last_error;
+};
+
+class LiveRobot {
+ public:
+  virtual ~LiveRobot() = default;
+
+  // Opens a new session (connection retried with backoff; its SLAM thread started). No INIT.
+  virtual Status Connect() = 0;
+  // Sends INIT at the spawn (`start_poses`: the server's, by tag), then asks for the laser's
+  // CONF and GEO.
+  virtual Status Spawn(const std::map<std::string, geometry::SE2>& start_poses) = 0;
+  // Encodes, records and queues one message for the server. An error when no session runs.
+  virtual Status Send(const usarsim::Message& message) = 0;
+  // Ends the session: closes the connection, lets the SLAM thread drain its queue, joins it.
+  virtual void StopSession() = 0;
+  // True when the session's connection has ended (lost or failed) or none was opened.
+  virtual bool SessionEnded() const = 0;
+  // Joins the SLAM thread of an ended session (after it drained the queue).
+  virtual void JoinEnded() = 0;
+
+  virtual LiveRobotStatus status() const = 0;
+  // The start poses the server announced on this robot's connection (empty until they come),
+  // and their tags in the server's order.
+  virtual std::map<std::string, geometry::SE2> StartPoses() const = 0;
+  virtual std::vector<std::string> StartTags() const = 0;
+  // Every processed scan's pose relative to its node (all sessions), a copy.
+  virtual std::vector<slam::TrajectoryEntry> TrajectoryPoses() const = 0;
+
+  virtual RobotId id() const = 0;
+  virtual const RobotSpawn& spawn() const = 0;
+  // Where the next Spawn() puts the robot (same name).
+  virtual void set_spawn(RobotSpawn spawn) = 0;
+};
+
+}  // namespace manifold::station

@@ -1,0 +1,112 @@
+// One robot of a live mission: its TCP session to the simulator (usarsim::client::Connection),
+// its SLAM thread on the shared graph, and the bounded queue between them (live_robot.h says
+// which methods are for which thread).
+//
+//   connection thread: line -> session log -> StreamDecoder -> queue (bounded; when full the
+//                      oldest scan is dropped and counted, so memory never grows without bound)
+//   SLAM thread:       queue -> RobotMapper (slam::RobotSlam + landmark sightings) -> graph
+//   control thread:    Connect, Spawn, Send (recorded and fed to the decoder like received
+//                      lines), StopSession, JoinEnded
+//
+// Every line is recorded and decoded under one per-robot lock, so the decoder sees this robot's
+// lines in exactly the order of the session log, and a replay rebuilds the same track.
+// A session ends when the connection is lost (or StopSession); the SLAM thread then drains the
+// queue and ends. Connect() again reconnects and respawns: the new track is a new component.
+// Readers (status, trajectory) take short copies and never wait for a SLAM step.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "common/ids.h"
+#include "common/result.h"
+#include "geometry/se2.h"
+#include "graph/graph.h"
+#include "scan/laser_scan.h"
+#include "slam/robot_slam.h"
+#include "station/live_robot.h"
+#include "station/robot_mapper.h"
+#include "station/session_recorder.h"
+#include "station/stream_decoder.h"
+#include "usarsim/client/connection.h"
+
+namespace manifold::station {
+
+struct RobotSessionOptions {
+  usarsim::client::ConnectionOptions connection;
+  std::size_t max_queued_events = 256;  // ~50 s of scans at 5 Hz
+  double late_lag_s = 1.0;              // a scan processed later than this after receipt is late
+};
+
+class RobotSession final : public LiveRobot {
+ public:
+  RobotSession(RobotId id, RobotSpawn spawn, RobotSessionOptions options, graph::Graph* graph,
+               const slam::SlamOptions& slam, SessionRecorder* recorder);
+  ~RobotSession() override;  // StopSession()
+  RobotSession(const RobotSession&) = delete;
+  RobotSession& operator=(const RobotSession&) = delete;
+
+  Status Connect() override;
+  Status Spawn(const std::map<std::string, geometry::SE2>& start_poses) override;
+  // The decoder reads the encoded line too (INIT sets the start pose), in the session log's
+  // order; the line waits in the send queue until the connection is up.
+  Status Send(const usarsim::Message& message) override;
+  void StopSession() override;
+  bool SessionEnded() const override;
+  void JoinEnded() override;
+
+  LiveRobotStatus status() const override;
+  std::map<std::string, geometry::SE2> StartPoses() const override;
+  std::vector<std::string> StartTags() const override;
+  std::vector<slam::TrajectoryEntry> TrajectoryPoses() const override;
+
+  RobotId id() const override { return id_; }
+  const RobotSpawn& spawn() const override { return spawn_; }
+  void set_spawn(RobotSpawn spawn) override { spawn_ = std::move(spawn); }
+
+ private:
+  struct Queued {
+    StreamEvent event;
+    double receive_s = 0.0;
+  };
+  void OnLine(std::string_view line);
+  void OnState(usarsim::client::ConnectionState state);
+  void Push(StreamEvent event, double receive_s);
+  // Releases the decoder's held readings of this robot into the queue (end of a session).
+  void FlushDecoder();
+  // The session clock (the recorder's), 0 without a recorder.
+  double Now() const { return recorder_ != nullptr ? recorder_->Now() : 0.0; }
+  void SlamLoop();
+
+  RobotId id_;
+  RobotSpawn spawn_;
+  RobotSessionOptions options_;
+  SessionRecorder* recorder_;
+  RobotMapper mapper_;  // SLAM thread only (and after it is joined)
+
+  std::unique_ptr<usarsim::client::Connection> connection_;
+  std::thread slam_thread_;
+
+  mutable std::mutex stream_mu_;  // recording + decoding order
+  StreamDecoder decoder_;
+  std::vector<StreamEvent> decoded_;
+
+  mutable std::mutex mu_;  // queue and status
+  std::condition_variable cv_;
+  std::deque<Queued> queue_;
+  bool session_ended_ = true;  // no more input for the SLAM thread
+  bool connection_ended_ = true;
+  LiveRobotStatus status_;
+  std::vector<slam::TrajectoryEntry> trajectory_;
+};
+
+}  // namespace manifold::station
