@@ -2,7 +2,8 @@
 # itself with the registry (command.h); main.cpp only parses and dispatches.
 add_executable(manifold
   main.cpp command.cpp progress.cpp mission_cli.cpp
-  cmd_demo.cpp cmd_eval.cpp cmd_mission.cpp cmd_replay.cpp cmd_sim.cpp cmd_version.cpp)
+  cmd_demo.cpp cmd_eval.cpp eval_common.cpp eval_relations.cpp eval_poses.cpp eval_map.cpp
+  eval_trajectory.cpp cmd_mission.cpp cmd_replay.cpp cmd_sim.cpp cmd_version.cpp)
 target_include_directories(manifold PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(manifold PRIVATE
   manifold::common manifold::geometry manifold::io manifold::config manifold::evaluation

@@ -13,7 +13,9 @@
 #include <thread>
 
 #include "command.h"
+#include "common/text.h"
 #include "io/atomic_file.h"
+#include "io/flat_yaml.h"
 #include "config/mission_config.h"
 #include "config/world_config.h"
 #include "mission_cli.h"
@@ -32,9 +34,9 @@ struct Args {
   std::string world = "maps/office/world.yaml";
   double time_scale = 5.0;
   std::uint64_t seed = 1;
-} args;
+};
 
-void Add(CLI::App& sub) {
+void Add(CLI::App& sub, Args& args) {
   sub.add_option("--robots", args.robots, "team size")->check(CLI::Range(1, 8))->capture_default_str();
   sub.add_option("--duration", args.duration_s, "simulated seconds")
       ->check(CLI::PositiveNumber)
@@ -65,7 +67,7 @@ void ClearOutputs(const std::string& dir) {
   fs::remove_all(fs::path(dir) / "truth", ec);
 }
 
-int Run() {
+int Run(const Args& args) {
   using namespace manifold;
   namespace server = sim::server;
   sim::SimOptions sim_options;
@@ -133,23 +135,23 @@ int Run() {
     spdlog::error("scoring: {}", score.error().Message());
     return app::kExitFailure;
   }
-  std::string yaml = "world: \"" + args.world + "\"\n";
-  char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "coverage: %.4f\nprecision: %.4f\nwall_recall: %.4f\nwall_tolerance_m: 0.10\n"
-                "worst_trajectory_rmse_m: %.4f\ntrajectory_rmse_m:\n",
-                score->map.coverage, score->map.precision, score->map.wall_recall,
-                score->worst_rmse_m);
-  yaml += buf;
+  io::YamlFields per_robot_rmse;
   std::string per_robot;
   for (const auto& r : score->robots) {
     if (!r.has_truth) continue;
-    std::snprintf(buf, sizeof buf, "  %s: %.4f\n", r.name.c_str(), r.agreement.ate_rmse_m);
-    yaml += buf;
-    std::snprintf(buf, sizeof buf, "%s%s %.3f m", per_robot.empty() ? "" : ", ", r.name.c_str(),
-                  r.agreement.ate_rmse_m);
-    per_robot += buf;
+    per_robot_rmse.push_back({r.name, FixedDecimals(r.agreement.ate_rmse_m, 4)});
+    per_robot += (per_robot.empty() ? "" : ", ") + r.name + " " +
+                 FixedDecimals(r.agreement.ate_rmse_m, 3) + " m";
   }
+  const std::string yaml =
+      io::FormatFlatYaml({{"world", "\"" + args.world + "\""},
+                          {"coverage", FixedDecimals(score->map.coverage, 4)},
+                          {"precision", FixedDecimals(score->map.precision, 4)},
+                          {"wall_recall", FixedDecimals(score->map.wall_recall, 4)},
+                          {"wall_tolerance_m", "0.10"},
+                          {"worst_trajectory_rmse_m", FixedDecimals(score->worst_rmse_m, 4)},
+                          {"trajectory_rmse_m", ""}}) +
+      io::FormatFlatYaml(per_robot_rmse, 2);
   if (Status st = io::WriteFileAtomically(args.out + "/score.yaml", yaml); !st) {
     spdlog::warn("{}", st.error().Message());
   }
@@ -165,7 +167,7 @@ int Run() {
 }
 
 const bool kRegistered = manifold::app::RegisterCommand(
-    {"demo", "Simulator + 4-robot mission + scoring, in one command", Add, Run, 5});
+    {"demo", "Simulator + 4-robot mission + scoring, in one command", manifold::app::WithArgs(Add, Run), 5});
 
 }  // namespace
 

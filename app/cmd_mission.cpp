@@ -21,9 +21,9 @@ struct Args {
   double duration_s = -1.0;
   bool force = false;
   double startup_timeout_s = 0.0;
-} args;
+};
 
-void Add(CLI::App& sub) {
+void Add(CLI::App& sub, Args& args) {
   sub.add_option("--config", args.config,
                  "mission file, e.g. config/missions/office-4.yaml (default: built-in "
                  "defaults, 2 robots at 127.0.0.1:3000)");
@@ -52,7 +52,7 @@ void Add(CLI::App& sub) {
       "the robots, write the outputs and exit 0.");
 }
 
-int Run() {
+int Run(const Args& args) {
   using namespace manifold;
   station::MissionOptions options;
   options.config = config::DefaultMissionConfig();
@@ -97,6 +97,6 @@ int Run() {
 }
 
 const bool kRegistered = manifold::app::RegisterCommand(
-    {"mission", "Run a live multi-robot mission against a simulator", Add, Run, 10});
+    {"mission", "Run a live multi-robot mission against a simulator", manifold::app::WithArgs(Add, Run), 10});
 
 }  // namespace

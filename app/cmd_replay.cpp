@@ -18,9 +18,9 @@ struct Args {
   std::string out;
   std::string config;
   std::string motion_prior;
-} args;
+};
 
-void Add(CLI::App& sub) {
+void Add(CLI::App& sub, Args& args) {
   sub.add_option("LOG", args.log,
                  "CARMEN log (FLASER/ROBOTLASER1/ODOM, plain or .gz) or manifold session.log")
       ->required();
@@ -42,7 +42,7 @@ void Add(CLI::App& sub) {
       "reported with their line number and skipped.");
 }
 
-int Run() {
+int Run(const Args& args) {
   using namespace manifold;
   station::ReplayOptions options;
   if (!args.config.empty()) {
@@ -89,6 +89,6 @@ int Run() {
 }
 
 const bool kRegistered = manifold::app::RegisterCommand(
-    {"replay", "Run the SLAM offline on a CARMEN log or a session log", Add, Run, 20});
+    {"replay", "Run the SLAM offline on a CARMEN log or a session log", manifold::app::WithArgs(Add, Run), 20});
 
 }  // namespace

@@ -25,7 +25,7 @@ using manifold::app::kExitFailure;
 using manifold::app::kExitOk;
 namespace server = manifold::sim::server;
 
-struct SimArgs {
+struct Args {
   std::string world;
   std::string config;
   std::string bind = "127.0.0.1";
@@ -37,9 +37,8 @@ struct SimArgs {
   std::string port_file;
 };
 
-SimArgs args;
 
-void Add(CLI::App& sub) {
+void Add(CLI::App& sub, Args& args) {
   sub.add_option("--world", args.world, "World file, e.g. maps/office/world.yaml")->required();
   sub.add_option("--port", args.port, "TCP port (0 = pick a free one)")
       ->check(CLI::Range(0, 65535))
@@ -63,7 +62,7 @@ int Fail(int code, const std::string& message) {
   return code;
 }
 
-int Run() {
+int Run(const Args& args) {
   if (!(args.time_scale > 0.0) || !std::isfinite(args.time_scale)) {
     return Fail(kExitBadInput, "--time-scale must be a positive number");
   }
@@ -120,7 +119,7 @@ int Run() {
 }
 
 const bool kRegistered = manifold::app::RegisterCommand(
-    {"sim", "Serve a world as a USARSim-compatible simulator", Add, Run, 30});
+    {"sim", "Serve a world as a USARSim-compatible simulator", manifold::app::WithArgs(Add, Run), 30});
 
 }  // namespace
 

@@ -1,10 +1,13 @@
 // Subcommand registry of the manifold executable. A command file defines
-//   static const bool kRegistered = manifold::app::RegisterCommand({"sim", Add, Run});
-// where Add declares its options on a CLI11 subcommand and Run executes it and returns the
-// process exit code (0 ok, 1 runtime failure, 2 bad input / configuration).
+//   struct Args {...};                      // its options, no global state
+//   void Add(CLI::App& sub, Args& args);    // declares them on the CLI11 subcommand
+//   int Run(const Args& args);              // runs it: the process exit code
+//   const bool kRegistered = RegisterCommand({"sim", "...", WithArgs(Add, Run)});
+// (0 ok, 1 runtime failure, 2 bad input / configuration).
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,11 +20,22 @@ namespace manifold::app {
 struct Command {
   std::string name;
   std::string description;
-  // Declares options on `sub`; captured state lives in the command's own file.
-  std::function<void(CLI::App& sub)> add;
-  std::function<int()> run;
+  // Declares the options on `sub`, bound to state the returned function owns, and returns the
+  // function that runs the command once the command line is parsed.
+  std::function<std::function<int()>(CLI::App& sub)> setup;
   int order = 100;  // position in --help
 };
+
+// The setup of a command whose options live in an Args value of its own.
+template <typename Args>
+std::function<std::function<int()>(CLI::App&)> WithArgs(void (*add)(CLI::App&, Args&),
+                                                        int (*run)(const Args&)) {
+  return [add, run](CLI::App& sub) {
+    auto args = std::make_shared<Args>();
+    add(sub, *args);
+    return std::function<int()>([args, run] { return run(*args); });
+  };
+}
 
 bool RegisterCommand(Command command);
 std::vector<Command>& Commands();

@@ -21,11 +21,10 @@ int main(int argc, char** argv) {
   auto& commands = Commands();
   std::stable_sort(commands.begin(), commands.end(),
                    [](const auto& a, const auto& b) { return a.order < b.order; });
-  std::vector<std::pair<CLI::App*, const manifold::app::Command*>> subs;
+  std::vector<std::pair<CLI::App*, std::function<int()>>> subs;
   for (const auto& c : commands) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);
-    c.add(*sub);
-    subs.emplace_back(sub, &c);
+    subs.emplace_back(sub, c.setup(*sub));
   }
   try {
     app.parse(argc, argv);
@@ -35,8 +34,8 @@ int main(int argc, char** argv) {
   }
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
-  for (auto& [sub, command] : subs) {
-    if (sub->parsed()) return command->run();
+  for (auto& [sub, run] : subs) {
+    if (sub->parsed()) return run();
   }
   return manifold::app::kExitBadInput;
 }

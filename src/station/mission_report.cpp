@@ -1,5 +1,6 @@
 #include "station/mission_report.h"
 
+#include "io/flat_yaml.h"
 #include "common/text.h"
 #include "station/outputs.h"
 
@@ -54,7 +55,7 @@ std::vector<std::string> StatusLines(const MissionProgress& p, std::size_t nodes
 
 std::string SummaryYaml(const std::string& stop_reason, const MissionProgress& p,
                         const graph::GraphData& data, const std::vector<RobotReport>& robots) {
-  std::string out = FormatSummaryYaml({{"stop_reason", "\"" + stop_reason + "\""},
+  std::string out = io::FormatFlatYaml({{"stop_reason", "\"" + stop_reason + "\""},
                                        {"server", "\"" + p.server + "\""},
                                        {"robots", std::to_string(robots.size())},
                                        {"sim_duration_s", Num(p.sim_elapsed_s, 3)},
@@ -76,7 +77,7 @@ std::string SummaryYaml(const std::string& stop_reason, const MissionProgress& p
 }
 
 std::string LoopClosureYaml(const slam::LoopClosureReport& loops, std::size_t components_after) {
-  return FormatSummaryYaml(
+  return io::FormatFlatYaml(
       {{"loop_closure_links", std::to_string(loops.links)},
        {"loop_closure_candidates", std::to_string(loops.candidates)},
        {"proximity_closure_links", std::to_string(loops.proximity_links)},

@@ -143,10 +143,4 @@ Status WriteTrajectory(const std::string& path, const RobotTrack& track) {
   return io::WriteTum(path, track.poses);
 }
 
-std::string FormatSummaryYaml(const std::vector<std::pair<std::string, std::string>>& fields) {
-  std::string out;
-  for (const auto& [k, v] : fields) out += k + ": " + v + "\n";
-  return out;
-}
-
 }  // namespace manifold::station

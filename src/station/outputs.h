@@ -89,7 +89,4 @@ Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrack>& 
 // One TUM file.
 Status WriteTrajectory(const std::string& path, const RobotTrack& track);
 
-// A flat `key: value` YAML document, keys in the given order.
-std::string FormatSummaryYaml(const std::vector<std::pair<std::string, std::string>>& fields);
-
 }  // namespace manifold::station

@@ -6,6 +6,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "io/flat_yaml.h"
 #include "common/text.h"
 #include "graph/graph.h"
 #include "io/atomic_file.h"
@@ -28,7 +29,7 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 std::string Num(double v, int decimals = 3) { return FixedDecimals(v, decimals); }
 
 std::string SummaryText(const ReplaySummary& s, const std::string& input) {
-  return FormatSummaryYaml({{"input", "\"" + input + "\""},
+  return io::FormatFlatYaml({{"input", "\"" + input + "\""},
                             {"robots", std::to_string(s.robots)},
                             {"scans", std::to_string(s.scans)},
                             {"nodes", std::to_string(s.nodes)},
