@@ -84,7 +84,7 @@ std::vector<NodePair> ProximityPairs(const graph::GraphData& data, const LoopClo
               a->id.index + static_cast<std::uint32_t>(o.proximity_min_node_gap) > b.id.index) {
             continue;  // own track: only nodes well before b
           }
-          if (!o.components_share_frame && a->component != b.component) continue;
+          if (!o.shares_world_frame && a->component != b.component) continue;
           const double d = (a->world_T_node.translation() - b.world_T_node.translation()).Norm();
           if (d > best_d) continue;
           const double dtheta =

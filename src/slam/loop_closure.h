@@ -55,7 +55,7 @@ struct LoopClosureOptions {
   // Nodes of different components share one frame (a mission: every track starts at a known
   // world pose), so a proximity match may merge them. False for logs whose lost tracks restart
   // in a frame of their own.
-  bool components_share_frame = true;
+  bool shares_world_frame = true;
   matching::WeightedScanMatcherOptions matcher;
   // Cauchy loss scale in whitened residual units; 0 = no robust loss. Off by default: WSM's
   // link covariances are tight, so a true closure after drift looks like a many-sigma outlier

@@ -11,16 +11,16 @@ namespace manifold::station {
 
 Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
                                                     const config::SlamConfig& slam) {
-  auto final_graph = Finalize(job.graph, job.tracks, slam, true);
-  if (!final_graph) return final_graph.error();
-  const slam::LoopClosureReport& loops = final_graph->loops;
+  auto output_graph = MakeOutputGraph(job.graph, job.tracks, slam, true);
+  if (!output_graph) return output_graph.error();
+  const slam::LoopClosureReport& loops = output_graph->loops;
   MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
-  if (Status st = WriteMapAndGraph(dir, *final_graph->graph, final_graph->tracks, map); !st) {
+  if (Status st = WriteMapAndGraph(dir, *output_graph->graph, output_graph->tracks, map); !st) {
     return st.error();
   }
-  if (Status st = WriteTrajectories(dir, final_graph->tracks, false); !st) return st.error();
+  if (Status st = WriteTrajectories(dir, output_graph->tracks, false); !st) return st.error();
   const std::string summary =
-      job.summary + LoopClosureYaml(loops, final_graph->graph->components().size());
+      job.summary + LoopClosureYaml(loops, output_graph->graph->components().size());
   if (Status st = io::WriteFileAtomically(dir + "/summary.yaml", summary); !st) return st.error();
   return loops;
 }

@@ -21,7 +21,7 @@ namespace manifold::station {
 // Everything a set of outputs needs, captured on the control thread.
 struct OutputJob {
   std::shared_ptr<const graph::GraphData> graph;
-  std::vector<TrackEntries> tracks;
+  std::vector<AnchoredTrajectory> tracks;
   std::string summary;  // summary.yaml without the loop-closing lines
 };
 

@@ -19,7 +19,7 @@
 #include "geometry/se2.h"
 #include "scan/laser_scan.h"
 #include "slam/robot_slam.h"
-#include "station/robot_mapper.h"
+#include "station/robot_tracks.h"
 #include "usarsim/client/connection.h"
 #include "usarsim/messages.h"
 
@@ -41,7 +41,7 @@ struct LiveRobotStatus {
   std::size_t scans_received = 0, scans_processed = 0, scans_dropped = 0;
   std::size_t queue_depth = 0, max_queue_depth = 0;
   std::size_t tags_released = 0, releases_failed = 0;
-  MapperStats mapper;
+  MappingStats mapping;
   double last_lag_s = 0.0, max_lag_s = 0.0;  // receipt -> processed, wall seconds
   double slam_time_s = 0.0;  // wall time the SLAM thread spent processing (not waiting)
   std::size_t late_scans = 0;

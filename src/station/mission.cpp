@@ -143,12 +143,12 @@ void MissionRun::DropTags(const graph::GraphData& data) {
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     const LiveRobotStatus& s = statuses_[i];
     if (!s.world_T_robot || life_[i].reconnect_pending || life_[i].gone) continue;
-    if (!ShouldDropTag(config_.rfid_drop, drops_[i], s.mapper.distance_m,
+    if (!ShouldDropTag(config_.rfid_drop, drops_[i], s.mapping.distance_m,
                        s.world_T_robot->translation(), landmarks_)) {
       continue;
     }
     if (robots_[i]->Send(usarsim::Set{"RFIDReleaser", "Gun", "Release", std::nullopt})) {
-      NoteTagDropped(drops_[i], s.mapper.distance_m);
+      NoteTagDropped(drops_[i], s.mapping.distance_m);
     }
   }
 }

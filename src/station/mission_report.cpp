@@ -13,7 +13,7 @@ std::string Num(double v, int decimals = 2) { return FixedDecimals(v, decimals);
 std::string RobotLine(const RobotReport& r, double now_s) {
   const LiveRobotStatus& s = r.status;
   std::string line = "  " + r.name + ": " + ToString(s.connection) + ", " + r.state;
-  line += "; nodes " + std::to_string(s.mapper.slam.nodes) + ", " + Num(s.mapper.distance_m, 1) +
+  line += "; nodes " + std::to_string(s.mapping.slam.nodes) + ", " + Num(s.mapping.distance_m, 1) +
           " m, queue " + std::to_string(s.queue_depth) + ", lag " + Num(s.last_lag_s, 2) +
           " s (max " + Num(s.max_lag_s, 2) + ")";
   line += ", last scan " + (s.last_scan_receive_s < 0 ? std::string("never")
@@ -27,13 +27,13 @@ std::string RobotLine(const RobotReport& r, double now_s) {
 
 std::string RobotYaml(const RobotReport& r) {
   const LiveRobotStatus& s = r.status;
-  return "  " + r.name + ": {distance_m: " + Num(s.mapper.distance_m, 2) +
+  return "  " + r.name + ": {distance_m: " + Num(s.mapping.distance_m, 2) +
          ", scans: " + std::to_string(s.scans_processed) +
          ", scans_dropped: " + std::to_string(s.scans_dropped) +
-         ", nodes: " + std::to_string(s.mapper.slam.nodes) +
-         ", tracks: " + std::to_string(s.mapper.tracks) +
+         ", nodes: " + std::to_string(s.mapping.slam.nodes) +
+         ", tracks: " + std::to_string(s.mapping.tracks) +
          ", sessions: " + std::to_string(s.sessions) +
-         ", sightings: " + std::to_string(s.mapper.sightings) +
+         ", sightings: " + std::to_string(s.mapping.sightings) +
          ", tags_released: " + std::to_string(s.tags_released) +
          ", malformed_lines: " + std::to_string(s.malformed_lines) +
          ", max_lag_s: " + Num(s.max_lag_s, 3) + ", late_scans: " + std::to_string(s.late_scans) +
@@ -109,14 +109,14 @@ MissionSummary MakeMissionSummary(const std::string& stop_reason, const MissionP
     const LiveRobotStatus& s = r.status;
     RobotSummary out;
     out.name = r.name;
-    out.distance_m = s.mapper.distance_m;
+    out.distance_m = s.mapping.distance_m;
     out.scans_received = s.scans_received;
     out.scans_processed = s.scans_processed;
     out.scans_dropped = s.scans_dropped;
-    out.nodes = s.mapper.slam.nodes;
-    out.tracks = s.mapper.tracks;
+    out.nodes = s.mapping.slam.nodes;
+    out.tracks = s.mapping.tracks;
     out.sessions = static_cast<std::size_t>(s.sessions);
-    out.sightings = s.mapper.sightings;
+    out.sightings = s.mapping.sightings;
     out.tags_released = s.tags_released;
     out.malformed_lines = s.malformed_lines;
     out.late_scans = s.late_scans;

@@ -45,11 +45,11 @@ std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks) {
 }
 
 grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& options,
-                              const std::vector<RobotTrack>& tracks) {
-  std::vector<TeamTrack> team;
+                              const std::vector<RobotTrajectory>& tracks) {
+  std::vector<TeammatePositions> team;
   for (const auto& t : tracks) {
     if (!t.robot) continue;
-    TeamTrack tt{*t.robot, {}};
+    TeammatePositions tt{*t.robot, {}};
     tt.positions.reserve(t.poses.size());
     for (const auto& p : t.poses) tt.positions.push_back({p.timestamp_s, p.pose.translation()});
     team.push_back(std::move(tt));
@@ -66,26 +66,26 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
   return mapping::RenderGrid(scans, options.grid, options.margin_m);
 }
 
-slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool starts_known) {
+slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool shares_world_frame) {
   slam::LoopClosureOptions lc = config.loop_closure;
   lc.matcher = config.slam.matcher;
-  lc.components_share_frame = starts_known;
+  lc.shares_world_frame = shares_world_frame;
   return lc;
 }
 
-Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snapshot,
-                            const std::vector<TrackEntries>& tracks, const config::SlamConfig& config,
-                            bool starts_known) {
-  FinalGraph out;
+Result<OutputGraph> MakeOutputGraph(const std::shared_ptr<const graph::GraphData>& snapshot,
+                            const std::vector<AnchoredTrajectory>& tracks, const config::SlamConfig& config,
+                            bool shares_world_frame) {
+  OutputGraph out;
   out.graph = snapshot;
   if (config.close_loops) {
-    auto closed = slam::CloseLoops(*snapshot, LoopClosureOptionsOf(config, starts_known));
+    auto closed = slam::CloseLoops(*snapshot, LoopClosureOptionsOf(config, shares_world_frame));
     if (!closed) return closed.error();
     out.graph = closed->graph;
     out.loops = closed->report;
   }
   for (const auto& t : tracks) {
-    RobotTrack track{t.name, {}, t.robot};
+    RobotTrajectory track{t.name, {}, t.robot};
     for (const auto& [time, pose] : slam::WorldTrajectory(t.entries, *out.graph)) {
       track.poses.push_back({time, pose});
     }
@@ -95,7 +95,7 @@ Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snaps
 }
 
 Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
-                        const std::vector<RobotTrack>& tracks, const MapOptions& options) {
+                        const std::vector<RobotTrajectory>& tracks, const MapOptions& options) {
   const grid::OccupancyGrid grid = RenderMap(data, options, tracks);
   if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s;
   mapping::Annotations annotations;
@@ -123,7 +123,7 @@ Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
   return io::WriteGraphG2o(dir + "/graph.g2o", data);
 }
 
-Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrack>& tracks,
+Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrajectory>& tracks,
                          bool single_file) {
   for (const auto& track : tracks) {
     std::string path = dir;
@@ -139,7 +139,7 @@ Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrack>& 
   return OkStatus();
 }
 
-Status WriteTrajectory(const std::string& path, const RobotTrack& track) {
+Status WriteTrajectory(const std::string& path, const RobotTrajectory& track) {
   return io::WriteTum(path, track.poses);
 }
 

@@ -19,7 +19,7 @@
 
 namespace manifold::station {
 
-struct RobotTrack {
+struct RobotTrajectory {
   std::string name;
   std::vector<io::StampedPose> poses;  // one per scan, world frame
   // The robot's graph id; when set, its body is masked out of its teammates' scans in the map
@@ -42,29 +42,29 @@ std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks);
 
 // One robot's scan poses relative to nodes (slam::RobotSlam's trajectory), so that a refit
 // graph moves them.
-struct TrackEntries {
+struct AnchoredTrajectory {
   std::string name;
   RobotId robot;
   std::vector<slam::TrajectoryEntry> entries;
 };
 
 // The loop-closing options of `config` (its loop_closure section with the SLAM's matcher);
-// starts_known: every track starts at a known world pose (ScanSource::StartsKnown).
-slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool starts_known);
+// shares_world_frame: every track starts at a known world pose (ScanSource::SharesWorldFrame).
+slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool shares_world_frame);
 
 // The graph the outputs are written from: the snapshot, refitted by loop closing when the
-// config enables it, and every robot's track at its nodes' poses there. With starts_known
+// config enables it, and every robot's track at its nodes' poses there. With shares_world_frame
 // (a mission: every track begins at a server start pose) all components share the world frame
 // and nearby nodes of different components may be linked; otherwise (a CARMEN log, whose lost
 // tracks restart in frames of their own) proximity closures stay within a component.
-struct FinalGraph {
+struct OutputGraph {
   std::shared_ptr<const graph::GraphData> graph;
-  std::vector<RobotTrack> tracks;  // robots without a pose are left out
+  std::vector<RobotTrajectory> tracks;  // robots without a pose are left out
   slam::LoopClosureReport loops;
 };
-Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snapshot,
-                            const std::vector<TrackEntries>& tracks, const config::SlamConfig& config,
-                            bool starts_known);
+Result<OutputGraph> MakeOutputGraph(const std::shared_ptr<const graph::GraphData>& snapshot,
+                            const std::vector<AnchoredTrajectory>& tracks, const config::SlamConfig& config,
+                            bool shares_world_frame);
 
 struct MapOptions {
   grid::GridOptions grid;
@@ -75,18 +75,18 @@ struct MapOptions {
 // Renders every node's raw scan at the node's pose in `data`, with the teammates in `tracks`
 // (those with a robot id) masked out of each scan.
 grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& options,
-                              const std::vector<RobotTrack>& tracks = {});
+                              const std::vector<RobotTrajectory>& tracks = {});
 
 // DIR/map.pgm, map.yaml, map.png (with the tracks and landmarks drawn), graph.g2o and
 // landmarks.csv.
 Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
-                        const std::vector<RobotTrack>& tracks, const MapOptions& options);
+                        const std::vector<RobotTrajectory>& tracks, const MapOptions& options);
 
 // The tracks as DIR/trajectories/<name>.tum, or DIR/trajectory.tum for a single unnamed log.
-Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrack>& tracks,
+Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrajectory>& tracks,
                          bool single_file);
 
 // One TUM file.
-Status WriteTrajectory(const std::string& path, const RobotTrack& track);
+Status WriteTrajectory(const std::string& path, const RobotTrajectory& track);
 
 }  // namespace manifold::station

@@ -12,7 +12,7 @@
 #include "io/atomic_file.h"
 #include "slam/loop_closure.h"
 #include "slam/robot_slam.h"
-#include "station/robot_mapper.h"
+#include "station/robot_tracks.h"
 #include "station/outputs.h"
 #include "station/scan_source.h"
 
@@ -62,8 +62,8 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
 // Closes loops on the graph so far and applies the result to it: the closures become links, the
 // refitted poses the nodes' poses. Returns the number of links added.
 Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const config::SlamConfig& config,
-                                     bool starts_known) {
-  auto closed = slam::CloseLoops(*graph.Snapshot(), LoopClosureOptionsOf(config, starts_known));
+                                     bool shares_world_frame) {
+  auto closed = slam::CloseLoops(*graph.Snapshot(), LoopClosureOptionsOf(config, shares_world_frame));
   if (!closed) return closed.error();
   for (const auto& link : closed->added_links) {
     if (Status st = graph.AddLink(link); !st) return st.error();
@@ -88,17 +88,17 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   if (!source) return source.error();
 
   graph::Graph graph;
-  std::map<std::string, std::unique_ptr<RobotMapper>> robots;  // by name: deterministic
+  std::map<std::string, std::unique_ptr<RobotTracks>> robots;  // by name: deterministic
   std::uint32_t next_id = 0;
-  auto mapper = [&](const std::string& name) -> RobotMapper& {
+  auto tracks_of = [&](const std::string& name) -> RobotTracks& {
     auto& slot = robots[name];
     if (!slot) {
-      slot = std::make_unique<RobotMapper>(RobotId{next_id++}, name, &graph,
+      slot = std::make_unique<RobotTracks>(RobotId{next_id++}, name, &graph,
                                            options.config.slam);
     }
     return *slot;
   };
-  for (const auto& name : (*source)->RobotOrder()) mapper(name);
+  for (const auto& name : (*source)->RobotOrder()) tracks_of(name);
   const auto t_slam = Clock::now();
   std::size_t events = 0;
   bool any_scan = false;
@@ -107,12 +107,12 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   int new_nodes = 0;
   std::size_t online_links = 0, online_passes = 0;
   while (auto e = (*source)->Next()) {
-    if (const auto* scan = std::get_if<ScanEventIn>(&*e)) {
-      const slam::ScanEvent event = mapper(scan->robot).OnScan(*scan);
+    if (const auto* scan = std::get_if<ScanInput>(&*e)) {
+      const slam::ScanEvent event = tracks_of(scan->robot).OnScan(*scan);
       any_scan = true;
       if (every > 0 && MadeANode(event) && ++new_nodes >= every) {
         new_nodes = 0;
-        auto added = CloseLoopsOnline(graph, options.config, (*source)->StartsKnown());
+        auto added = CloseLoopsOnline(graph, options.config, (*source)->SharesWorldFrame());
         if (!added) return added.error();
         online_links += *added;
         ++online_passes;
@@ -120,15 +120,15 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
         for (auto& [name, robot] : robots) robot->Resync(*refitted);
       }
     } else {
-      const auto& sighting = std::get<SightingIn>(*e);
-      mapper(sighting.robot).OnSighting(sighting);
+      const auto& sighting = std::get<SightingInput>(*e);
+      tracks_of(sighting.robot).OnSighting(sighting);
     }
     if (options.progress && (++events % 64) == 0) options.progress((*source)->Progress());
   }
   const auto t_slam_end = Clock::now();
   if (!any_scan) return Error{"no laser scans to replay", log_path};
 
-  std::vector<TrackEntries> entries;
+  std::vector<AnchoredTrajectory> entries;
   ReplaySummary s;
   for (const auto& [name, robot] : robots) {
     if (!robot->started()) continue;
@@ -136,17 +136,17 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     s.slam += robot->stats().slam;
     s.landmark_sightings += robot->stats().sightings;
   }
-  auto final_graph = Finalize(graph.Snapshot(), entries, options.config, (*source)->StartsKnown());
-  if (!final_graph) return final_graph.error();
-  const auto& snapshot = final_graph->graph;
-  const std::vector<RobotTrack>& tracks = final_graph->tracks;
+  auto output_graph = MakeOutputGraph(graph.Snapshot(), entries, options.config, (*source)->SharesWorldFrame());
+  if (!output_graph) return output_graph.error();
+  const auto& snapshot = output_graph->graph;
+  const std::vector<RobotTrajectory>& tracks = output_graph->tracks;
   s.online_closure_links = online_links;
   s.online_closings = online_passes;
-  s.loop_links = final_graph->loops.links;
-  s.loop_candidates = final_graph->loops.candidates;
-  s.loop_landmarks = final_graph->loops.landmarks;
-  s.proximity_candidates = final_graph->loops.proximity_candidates;
-  s.proximity_links = final_graph->loops.proximity_links;
+  s.loop_links = output_graph->loops.links;
+  s.loop_candidates = output_graph->loops.candidates;
+  s.loop_landmarks = output_graph->loops.landmarks;
+  s.proximity_candidates = output_graph->loops.proximity_candidates;
+  s.proximity_links = output_graph->loops.proximity_links;
   const SourceStats& in = (*source)->stats();
   s.robots = tracks.size();
   s.landmarks = EstimateLandmarks(*snapshot).size();

@@ -88,7 +88,7 @@ Status RobotSession::Send(const usarsim::Message& message) {
   }
   const std::string encoded = usarsim::Encode(message);
   const std::string_view line = StripLineEnd(encoded);
-  std::vector<StreamEvent> events;
+  std::vector<StreamInput> events;
   {
     std::lock_guard lock(stream_mu_);
     if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kSent, line);
@@ -130,10 +130,10 @@ void RobotSession::OnLine(std::string_view line) {
   for (auto& e : decoded_) Push(std::move(e), now);
 }
 
-void RobotSession::Push(StreamEvent event, double receive_s) {
+void RobotSession::Push(StreamInput event, double receive_s) {
   {
     std::lock_guard lock(mu_);
-    if (const auto* scan = std::get_if<ScanEventIn>(&event)) {
+    if (const auto* scan = std::get_if<ScanInput>(&event)) {
       ++status_.scans_received;
       status_.last_scan_receive_s = receive_s;
       status_.sim_time_s = std::max(status_.sim_time_s, scan->scan->timestamp_s);
@@ -141,10 +141,10 @@ void RobotSession::Push(StreamEvent event, double receive_s) {
     if (queue_.size() >= options_.max_queued_events) {
       // Drop the oldest scan (sightings are tiny and rare: they stay).
       auto it = std::find_if(queue_.begin(), queue_.end(), [](const Queued& q) {
-        return std::holds_alternative<ScanEventIn>(q.event);
+        return std::holds_alternative<ScanInput>(q.event);
       });
       if (it == queue_.end()) it = queue_.begin();
-      if (std::holds_alternative<ScanEventIn>(it->event)) ++status_.scans_dropped;
+      if (std::holds_alternative<ScanInput>(it->event)) ++status_.scans_dropped;
       queue_.erase(it);
     }
     queue_.push_back(Queued{std::move(event), receive_s});
@@ -156,7 +156,7 @@ void RobotSession::Push(StreamEvent event, double receive_s) {
 
 void RobotSession::FlushDecoder() {
   const double now = Now();
-  std::vector<StreamEvent> held;
+  std::vector<StreamInput> held;
   {
     std::lock_guard stream(stream_mu_);
     decoder_.Flush(spawn_.name, &held);
@@ -192,21 +192,21 @@ void RobotSession::SlamLoop() {
     status_.queue_depth = queue_.size();
     lock.unlock();
 
-    const bool is_scan = std::holds_alternative<ScanEventIn>(q.event);
+    const bool is_scan = std::holds_alternative<ScanInput>(q.event);
     const auto work_start = std::chrono::steady_clock::now();
     if (is_scan) {
-      mapper_.OnScan(std::get<ScanEventIn>(q.event));
+      mapper_.OnScan(std::get<ScanInput>(q.event));
     } else {
-      mapper_.OnSighting(std::get<SightingIn>(q.event));
+      mapper_.OnSighting(std::get<SightingInput>(q.event));
     }
-    MapperStats stats = mapper_.stats();
+    MappingStats stats = mapper_.stats();
     const slam::TrajectoryEntry* entry = is_scan ? mapper_.last_entry() : nullptr;
     const double lag = recorder_ != nullptr ? Now() - q.receive_s : 0.0;
     const double work_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - work_start).count();
 
     lock.lock();
-    status_.mapper = stats;
+    status_.mapping = stats;
     status_.slam_time_s += work_s;
     if (is_scan) {
       ++status_.scans_processed;

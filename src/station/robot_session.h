@@ -4,7 +4,7 @@
 //
 //   connection thread: line -> session log -> StreamDecoder -> queue (bounded; when full the
 //                      oldest scan is dropped and counted, so memory never grows without bound)
-//   SLAM thread:       queue -> RobotMapper (slam::RobotSlam + landmark sightings) -> graph
+//   SLAM thread:       queue -> RobotTracks (slam::RobotSlam + landmark sightings) -> graph
 //   control thread:    Connect, Spawn, Send (recorded and fed to the decoder like received
 //                      lines), StopSession, JoinEnded
 //
@@ -34,7 +34,7 @@
 #include "scan/laser_scan.h"
 #include "slam/robot_slam.h"
 #include "station/live_robot.h"
-#include "station/robot_mapper.h"
+#include "station/robot_tracks.h"
 #include "station/session_recorder.h"
 #include "station/stream_decoder.h"
 #include "usarsim/client/connection.h"
@@ -75,12 +75,12 @@ class RobotSession final : public LiveRobot {
 
  private:
   struct Queued {
-    StreamEvent event;
+    StreamInput event;
     double receive_s = 0.0;
   };
   void OnLine(std::string_view line);
   void OnState(usarsim::client::ConnectionState state);
-  void Push(StreamEvent event, double receive_s);
+  void Push(StreamInput event, double receive_s);
   // Releases the decoder's held readings of this robot into the queue (end of a session).
   void FlushDecoder();
   // The session clock (the recorder's), 0 without a recorder.
@@ -91,14 +91,14 @@ class RobotSession final : public LiveRobot {
   RobotSpawn spawn_;
   RobotSessionOptions options_;
   SessionRecorder* recorder_;
-  RobotMapper mapper_;  // SLAM thread only (and after it is joined)
+  RobotTracks mapper_;  // SLAM thread only (and after it is joined)
 
   std::unique_ptr<usarsim::client::Connection> connection_;
   std::thread slam_thread_;
 
   mutable std::mutex stream_mu_;  // recording + decoding order
   StreamDecoder decoder_;
-  std::vector<StreamEvent> decoded_;
+  std::vector<StreamInput> decoded_;
 
   mutable std::mutex mu_;  // queue and status
   std::condition_variable cv_;

@@ -40,7 +40,7 @@ class CarmenSource final : public ScanSource {
   // that resets the raw odometry to the corrected pose; the raw ODOM records in between carry
   // on from there. Such a reset is a jump of the odometry frame, not motion: it is skipped,
   // and the increments of the raw records are chained, so the prior is the raw odometry.
-  std::optional<StreamEvent> Next() override {
+  std::optional<StreamInput> Next() override {
     while (next_ < log_.records.size()) {
       auto& record = log_.records[next_++];
       if (const auto* odom = std::get_if<io::OdomRecord>(&record)) {
@@ -59,7 +59,7 @@ class CarmenSource final : public ScanSource {
                                                       : laser.odom_pose;
       // The map is built in the log's frame: the robot starts at the first scan's pose.
       if (!start_) start_ = laser.laser_pose * laser.scan.robot_T_laser.Inverse();
-      return ScanEventIn{"robot", std::make_shared<const scan::LaserScan>(std::move(laser.scan)),
+      return ScanInput{"robot", std::make_shared<const scan::LaserScan>(std::move(laser.scan)),
                          odom, start_, false};
     }
     return std::nullopt;
@@ -86,7 +86,7 @@ class SessionSource final : public ScanSource {
   SessionSource(io::SessionLogReader reader, std::uintmax_t file_bytes)
       : reader_(std::move(reader)), total_(file_bytes) {}
 
-  std::optional<StreamEvent> Next() override {
+  std::optional<StreamInput> Next() override {
     while (pending_.empty()) {
       auto rec = reader_.Next();
       if (!rec) {
@@ -104,7 +104,7 @@ class SessionSource final : public ScanSource {
       TakeDecoded();
     }
     if (!pending_.empty()) {
-      StreamEvent e = std::move(pending_.front());
+      StreamInput e = std::move(pending_.front());
       pending_.pop_front();
       return e;
     }
@@ -118,7 +118,7 @@ class SessionSource final : public ScanSource {
     return total_ == 0 ? 1.0 : std::min(1.0, static_cast<double>(done_) / total_);
   }
   const SourceStats& stats() const override { return stats_; }
-  bool StartsKnown() const override { return true; }
+  bool SharesWorldFrame() const override { return true; }
   std::vector<std::string> RobotOrder() const override {
     std::vector<std::string> out;
     for (const auto& [key, value] : reader_.metadata()) {
@@ -142,7 +142,7 @@ class SessionSource final : public ScanSource {
   // Moves what the decoder yielded into pending_, counting the scans.
   void TakeDecoded() {
     for (auto& e : decoded_) {
-      if (const auto* scan = std::get_if<ScanEventIn>(&e)) CountScan(stats_, scan->scan->timestamp_s);
+      if (const auto* scan = std::get_if<ScanInput>(&e)) CountScan(stats_, scan->scan->timestamp_s);
       pending_.push_back(std::move(e));
     }
     decoded_.clear();
@@ -150,8 +150,8 @@ class SessionSource final : public ScanSource {
 
   StreamDecoder decoder_;
   bool flushed_ = false;
-  std::vector<StreamEvent> decoded_;
-  std::deque<StreamEvent> pending_;
+  std::vector<StreamInput> decoded_;
+  std::deque<StreamInput> pending_;
   SourceStats stats_;
 };
 

@@ -29,7 +29,7 @@ class ScanSource {
  public:
   virtual ~ScanSource() = default;
   // The next scan or landmark sighting, or nullopt at the end of the input.
-  virtual std::optional<StreamEvent> Next() = 0;
+  virtual std::optional<StreamInput> Next() = 0;
   // Progress through the input, 0..1.
   virtual double Progress() const = 0;
   virtual const SourceStats& stats() const = 0;
@@ -38,7 +38,7 @@ class ScanSource {
   virtual std::vector<std::string> RobotOrder() const { return {}; }
   // Whether every track starts at a known world pose (a session log: the server's start poses),
   // so all components share one frame and nearby nodes may be matched across them.
-  virtual bool StartsKnown() const { return false; }
+  virtual bool SharesWorldFrame() const { return false; }
 };
 
 // Whether the file starts with the session log's header ("# manifold-session").

@@ -15,7 +15,7 @@ struct StreamDecoder::Robot {
   // The last scan, held until the odometry of its time arrives (the server sends the laser
   // line just before the odometry line of the same Time: without holding, every scan would
   // carry the odometry of 0.1 s before).
-  std::optional<ScanEventIn> scan_held;
+  std::optional<ScanInput> scan_held;
   usarsim::LaserScanOptions laser;
   bool scanned = false;        // a scan was emitted since the last INIT
   bool pending_new_track = false;
@@ -46,7 +46,7 @@ geometry::SE2 Interpolate(const geometry::SE2& a, double ta, const geometry::SE2
   return a * geometry::SE2(f * d.x(), f * d.y(), f * d.theta());
 }
 
-void ReleaseScan(std::optional<ScanEventIn>& held, std::vector<StreamEvent>* out) {
+void ReleaseScan(std::optional<ScanInput>& held, std::vector<StreamInput>* out) {
   if (!held) return;
   out->push_back(std::move(*held));
   held.reset();
@@ -55,14 +55,14 @@ void ReleaseScan(std::optional<ScanEventIn>& held, std::vector<StreamEvent>* out
 }  // namespace
 
 Status StreamDecoder::Feed(const std::string& robot_name, std::string_view line,
-                           std::vector<StreamEvent>* out) {
+                           std::vector<StreamInput>* out) {
   auto decoded = usarsim::Decode(line);
   if (!decoded) return decoded.error();
   return Feed(robot_name, *decoded, out);
 }
 
 Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message& m,
-                           std::vector<StreamEvent>* out) {
+                           std::vector<StreamInput>* out) {
   auto& slot = robots_[robot_name];
   if (!slot) slot = std::make_unique<Robot>();
   Robot& robot = *slot;
@@ -110,7 +110,7 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
 }
 
 void StreamDecoder::Release(const std::string& robot_name, Robot& robot,
-                            std::vector<StreamEvent>* out) {
+                            std::vector<StreamInput>* out) {
   robot.conf_pending = robot.geo_pending = false;
   std::vector<usarsim::Message> waiting = std::move(robot.waiting);
   robot.waiting.clear();
@@ -119,11 +119,11 @@ void StreamDecoder::Release(const std::string& robot_name, Robot& robot,
   for (const auto& m : waiting) static_cast<void>(Decode(robot_name, robot, m, out));
 }
 
-void StreamDecoder::Flush(std::vector<StreamEvent>* out) {
+void StreamDecoder::Flush(std::vector<StreamInput>* out) {
   for (auto& [name, robot] : robots_) Flush(name, out);
 }
 
-void StreamDecoder::Flush(const std::string& robot_name, std::vector<StreamEvent>* out) {
+void StreamDecoder::Flush(const std::string& robot_name, std::vector<StreamInput>* out) {
   auto it = robots_.find(robot_name);
   if (it == robots_.end()) return;
   Release(robot_name, *it->second, out);
@@ -131,7 +131,7 @@ void StreamDecoder::Flush(const std::string& robot_name, std::vector<StreamEvent
 }
 
 Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
-                             const usarsim::Message& m, std::vector<StreamEvent>* out) {
+                             const usarsim::Message& m, std::vector<StreamInput>* out) {
   if (const auto* poses = std::get_if<usarsim::NfoStartPoses>(&m)) {
     start_tags_.clear();
     for (const auto& p : poses->poses) {
@@ -183,7 +183,7 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
     robot.last_time_s = scan->timestamp_s;
     ReleaseScan(robot.scan_held, out);  // no odometry came for the previous one: it keeps the last
     const double t = scan->timestamp_s;
-    robot.scan_held = ScanEventIn{robot_name,
+    robot.scan_held = ScanInput{robot_name,
                                   std::make_shared<const scan::LaserScan>(std::move(*scan)),
                                   robot.odom, robot.world_T_start, robot.pending_new_track};
     robot.pending_new_track = false;
@@ -193,13 +193,13 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
   } else if (const auto* rfid = std::get_if<usarsim::RfidReading>(&m)) {
     const double t = rfid->time_s.value_or(robot.last_time_s);
     for (const auto& tag : rfid->tags) {
-      out->push_back(SightingIn{robot_name, LandmarkId{LandmarkType::kRfid, tag.id},
+      out->push_back(SightingInput{robot_name, LandmarkId{LandmarkType::kRfid, tag.id},
                                 RobotPoint(tag.location), t, ""});
     }
   } else if (const auto* vict = std::get_if<usarsim::VictRfidReading>(&m)) {
     const double t = vict->time_s.value_or(robot.last_time_s);
     for (const auto& v : vict->victims) {
-      out->push_back(SightingIn{robot_name, LandmarkId{LandmarkType::kVictim, v.id},
+      out->push_back(SightingInput{robot_name, LandmarkId{LandmarkType::kVictim, v.id},
                                 RobotPoint(v.location), t, v.name + " " + v.status});
     }
   }

@@ -37,7 +37,7 @@
 
 namespace manifold::station {
 
-struct ScanEventIn {
+struct ScanInput {
   std::string robot;  // robot name ("robot" for a CARMEN log)
   std::shared_ptr<const scan::LaserScan> scan;
   std::optional<geometry::SE2> odom_T_robot;   // odometry pose at the scan, when known
@@ -47,7 +47,7 @@ struct ScanEventIn {
 };
 
 // An RFID tag or a victim seen by a robot, relative to the robot (REP-103 robot frame).
-struct SightingIn {
+struct SightingInput {
   std::string robot;
   LandmarkId landmark;
   geometry::Point2 robot_p_landmark;
@@ -55,7 +55,7 @@ struct SightingIn {
   std::string info;  // victim name and status, empty for tags
 };
 
-using StreamEvent = std::variant<ScanEventIn, SightingIn>;
+using StreamInput = std::variant<ScanInput, SightingInput>;
 
 class StreamDecoder {
  public:
@@ -66,15 +66,15 @@ class StreamDecoder {
 
   // Decodes one protocol line of `robot` (either direction) and appends what it yields to
   // `out`. An undecodable line is an Error (what only) and changes nothing.
-  Status Feed(const std::string& robot, std::string_view line, std::vector<StreamEvent>* out);
+  Status Feed(const std::string& robot, std::string_view line, std::vector<StreamInput>* out);
   // The same for a line already decoded (the live station decodes once and looks at RES too).
   Status Feed(const std::string& robot, const usarsim::Message& message,
-            std::vector<StreamEvent>* out);
+            std::vector<StreamInput>* out);
 
   // Releases every held reading and scan (all robots, or one whose session ended) with the
   // laser settings and odometry known now.
-  void Flush(std::vector<StreamEvent>* out);
-  void Flush(const std::string& robot, std::vector<StreamEvent>* out);
+  void Flush(std::vector<StreamInput>* out);
+  void Flush(const std::string& robot, std::vector<StreamInput>* out);
 
   // Readings held for an unanswered GETCONF / GETGEO at most (5 s of a 5 Hz laser).
   static constexpr int kMaxHeldScans = 25;
@@ -90,9 +90,9 @@ class StreamDecoder {
   struct Robot;
   // Decodes one message with the robot's current settings (never holds).
   Status Decode(const std::string& robot_name, Robot& robot, const usarsim::Message& message,
-                std::vector<StreamEvent>* out);
+                std::vector<StreamInput>* out);
   // Decodes the robot's held readings in order and stops waiting for replies.
-  void Release(const std::string& robot_name, Robot& robot, std::vector<StreamEvent>* out);
+  void Release(const std::string& robot_name, Robot& robot, std::vector<StreamInput>* out);
   std::map<std::string, geometry::SE2> start_poses_;
   std::vector<std::string> start_tags_;
   std::map<std::string, std::unique_ptr<Robot>> robots_;

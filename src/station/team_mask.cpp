@@ -6,10 +6,10 @@
 
 namespace manifold::station {
 
-std::vector<geometry::Point2> OthersAt(const std::vector<TeamTrack>& team, RobotId self,
+std::vector<geometry::Point2> OthersAt(const std::vector<TeammatePositions>& team, RobotId self,
                                        double time_s, double max_dt_s) {
   std::vector<geometry::Point2> out;
-  for (const TeamTrack& t : team) {
+  for (const TeammatePositions& t : team) {
     if (t.robot == self || t.positions.empty()) continue;
     auto it = std::lower_bound(t.positions.begin(), t.positions.end(), time_s,
                                [](const auto& p, double t) { return p.first < t; });

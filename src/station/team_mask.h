@@ -18,13 +18,13 @@
 namespace manifold::station {
 
 // One robot's positions over time, sorted by time.
-struct TeamTrack {
+struct TeammatePositions {
   RobotId robot;
   std::vector<std::pair<double, geometry::Point2>> positions;
 };
 
 // Positions of every robot but `self` within max_dt_s of time_s (nearest sample each).
-std::vector<geometry::Point2> OthersAt(const std::vector<TeamTrack>& team, RobotId self,
+std::vector<geometry::Point2> OthersAt(const std::vector<TeammatePositions>& team, RobotId self,
                                        double time_s, double max_dt_s = 0.3);
 
 // The scan with the beams ending within radius_m of any of `others` (world frame) set to NaN;

@@ -151,13 +151,13 @@ TEST(LoopClosure, NearbyNodesOfTwoRobotsAreLinkedWithoutALandmark) {
   EXPECT_NEAR(closed->graph->FindNode(NodeId{RobotId{1}, 0})->world_T_node.y(), 0.5, 1e-9);
 
   // Components that do not share a frame (a log's lost tracks) are never linked by proximity.
-  options.components_share_frame = false;
+  options.shares_world_frame = false;
   closed = CloseLoops(*before, options);
   ASSERT_TRUE(closed.ok());
   EXPECT_EQ(closed->report.proximity_candidates, 0u);
   EXPECT_EQ(closed->graph->components().size(), 2u);
   // Nor with proximity closing off.
-  options.components_share_frame = true;
+  options.shares_world_frame = true;
   options.proximity = false;
   closed = CloseLoops(*before, options);
   ASSERT_TRUE(closed.ok());

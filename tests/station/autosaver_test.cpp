@@ -31,7 +31,7 @@ OutputJob TwoNodeJob(graph::Graph& graph) {
   OutputJob job;
   job.graph = graph.Snapshot();
   std::vector<slam::TrajectoryEntry> poses = {{1.0, *n0, {}}, {2.0, *n1, {}}};
-  job.tracks.push_back(TrackEntries{"Robot1", RobotId{0}, poses});
+  job.tracks.push_back(AnchoredTrajectory{"Robot1", RobotId{0}, poses});
   job.summary = "stop_reason: \"test\"\n";
   return job;
 }

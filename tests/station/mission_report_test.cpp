@@ -10,8 +10,8 @@ namespace {
 RobotReport Robot(const std::string& name, double distance_m, std::size_t nodes) {
   RobotReport r{name, "going to frontier 2", {}};
   r.status.connection = usarsim::client::ConnectionState::kConnected;
-  r.status.mapper.distance_m = distance_m;
-  r.status.mapper.slam.nodes = nodes;
+  r.status.mapping.distance_m = distance_m;
+  r.status.mapping.slam.nodes = nodes;
   r.status.scans_processed = 40;
   r.status.last_scan_receive_s = 9.5;
   r.status.last_lag_s = 0.01;

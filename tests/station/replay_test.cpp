@@ -112,8 +112,8 @@ TEST(Replay, OdometryResetsOfCorrectedLogsAreNotMotion) {
   auto first = (*source)->Next();
   auto second = (*source)->Next();
   ASSERT_TRUE(first && second);
-  const auto& a = std::get<ScanEventIn>(*first);
-  const auto& b = std::get<ScanEventIn>(*second);
+  const auto& a = std::get<ScanInput>(*first);
+  const auto& b = std::get<ScanInput>(*second);
   ASSERT_TRUE(a.odom_T_robot && b.odom_T_robot);
   // Raw motion after the reset: a 0.1 rad turn (1.0 -> 1.1), then 1 m along raw heading 1.0,
   // which is straight ahead of the first scan's heading: (1, 0, 0.1) from scan one. Taking the
@@ -122,7 +122,7 @@ TEST(Replay, OdometryResetsOfCorrectedLogsAreNotMotion) {
   EXPECT_NEAR(d.x(), 1.0, 1e-5);
   EXPECT_NEAR(d.y(), 0.0, 1e-5);
   EXPECT_NEAR(d.theta(), 0.1, 1e-6);
-  EXPECT_FALSE((*source)->StartsKnown());
+  EXPECT_FALSE((*source)->SharesWorldFrame());
 }
 
 TEST(Replay, SameInputGivesBitIdenticalOutputs) {

@@ -11,8 +11,8 @@
 namespace manifold::station {
 namespace {
 
-std::vector<StreamEvent> Feed(StreamDecoder& d, const std::string& robot, const std::string& line) {
-  std::vector<StreamEvent> out;
+std::vector<StreamInput> Feed(StreamDecoder& d, const std::string& robot, const std::string& line) {
+  std::vector<StreamInput> out;
   const Status st = d.Feed(robot, line, &out);
   EXPECT_TRUE(st.ok()) << line << ": " << (st.ok() ? "" : st.error().Message());
   return out;
@@ -29,7 +29,7 @@ std::string ScanAt(const std::string& time) {
 }
 
 // A scan as the server sends it: the laser line, then the odometry line of the same Time.
-std::vector<StreamEvent> ScanWithOdometry(StreamDecoder& d, const std::string& robot,
+std::vector<StreamInput> ScanWithOdometry(StreamDecoder& d, const std::string& robot,
                                           const std::string& pose = "0,0,0") {
   EXPECT_TRUE(Feed(d, robot, kScan).empty());  // held for its odometry
   return Feed(d, robot, "SEN {Time 1.5} {Type Odometry} {Name Odometry} {Pose " + pose + "}");
@@ -44,7 +44,7 @@ TEST(StreamDecoder, AScanCarriesTheStartPoseOfItsInitTagAndTheOdometryOfItsTime)
   // The laser of Time 1.5 comes before the odometry of Time 1.5: the scan waits for it.
   auto events = ScanWithOdometry(d, "A", "0.5,0.25,0.1");
   ASSERT_EQ(events.size(), 1u);
-  const auto& scan = std::get<ScanEventIn>(events[0]);
+  const auto& scan = std::get<ScanInput>(events[0]);
   EXPECT_EQ(scan.robot, "A");
   ASSERT_TRUE(scan.world_T_start.has_value());
   // Wire (x fwd, y right, yaw cw) -> world: y and yaw negated.
@@ -66,25 +66,25 @@ TEST(StreamDecoder, AScanGetsTheOdometryInterpolatedAtItsTimeOrIsReleasedWithout
   EXPECT_TRUE(Feed(d, "A", kScan).empty());
   auto events = Feed(d, "A", "SEN {Time 1.6} {Type Odometry} {Name Odometry} {Pose 2.0,0.0,0.0}");
   ASSERT_EQ(events.size(), 1u);
-  const auto& scan = std::get<ScanEventIn>(events[0]);
+  const auto& scan = std::get<ScanInput>(events[0]);
   ASSERT_TRUE(scan.odom_T_robot.has_value());
   EXPECT_NEAR(scan.odom_T_robot->x(), 1.5, 1e-9);  // half way: Time 1.5
   // Two scans in a row: the first is released by the second, with the odometry it had.
   EXPECT_TRUE(Feed(d, "A", ScanAt("1.7")).empty());
   events = Feed(d, "A", ScanAt("1.8"));
   ASSERT_EQ(events.size(), 1u);
-  EXPECT_NEAR(std::get<ScanEventIn>(events[0]).odom_T_robot->x(), 2.0, 1e-9);
+  EXPECT_NEAR(std::get<ScanInput>(events[0]).odom_T_robot->x(), 2.0, 1e-9);
   // The odometry of 1.9 releases the scan of 1.8, interpolated from 1.6 (x 2) to 1.9 (x 3).
   events = Feed(d, "A", "SEN {Time 1.9} {Type Odometry} {Name Odometry} {Pose 3.0,0.0,0.0}");
   ASSERT_EQ(events.size(), 1u);
-  EXPECT_NEAR(std::get<ScanEventIn>(events[0]).odom_T_robot->x(), 2.0 + 2.0 / 3.0, 1e-9);
+  EXPECT_NEAR(std::get<ScanInput>(events[0]).odom_T_robot->x(), 2.0 + 2.0 / 3.0, 1e-9);
   // A server that sends the odometry of the scan's time first: the scan is not held.
   events = Feed(d, "A", ScanAt("1.9"));
   ASSERT_EQ(events.size(), 1u);
-  EXPECT_NEAR(std::get<ScanEventIn>(events[0]).odom_T_robot->x(), 3.0, 1e-9);
+  EXPECT_NEAR(std::get<ScanInput>(events[0]).odom_T_robot->x(), 3.0, 1e-9);
   EXPECT_TRUE(Feed(d, "A", ScanAt("2.0")).empty());
   // The end of the stream releases the last one; a robot without a held scan gives nothing.
-  std::vector<StreamEvent> out;
+  std::vector<StreamInput> out;
   d.Flush("B", &out);
   EXPECT_TRUE(out.empty());
   d.Flush(&out);
@@ -97,31 +97,31 @@ TEST(StreamDecoder, ASecondInitStartsANewTrackAtItsOwnPose) {
   StreamDecoder d;
   d.SetStartPoses({{"S1", geometry::SE2(1, 1, 0)}});
   Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Start S1}");
-  EXPECT_FALSE(std::get<ScanEventIn>(ScanWithOdometry(d, "A")[0]).new_track);
+  EXPECT_FALSE(std::get<ScanInput>(ScanWithOdometry(d, "A")[0]).new_track);
   EXPECT_TRUE(Feed(d, "A", ScanAt("1.7")).empty());
   // The respawn releases the old track's held scan (as part of the old track).
   auto released = Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Location 5.0,-6.0,0.0} {Rotation 0,0,1.0}");
   ASSERT_EQ(released.size(), 1u);
-  EXPECT_FALSE(std::get<ScanEventIn>(released[0]).new_track);
+  EXPECT_FALSE(std::get<ScanInput>(released[0]).new_track);
   EXPECT_TRUE(Feed(d, "A", ScanAt("1.8")).empty());
-  std::vector<StreamEvent> out;
+  std::vector<StreamInput> out;
   d.Flush("A", &out);
   ASSERT_EQ(out.size(), 1u);
-  const auto again = std::get<ScanEventIn>(out[0]);
+  const auto again = std::get<ScanInput>(out[0]);
   EXPECT_TRUE(again.new_track);
   ASSERT_TRUE(again.world_T_start.has_value());
   EXPECT_NEAR(again.world_T_start->x(), 5.0, 1e-9);
   EXPECT_NEAR(again.world_T_start->y(), 6.0, 1e-9);
   EXPECT_NEAR(again.world_T_start->theta(), -1.0, 1e-9);
   EXPECT_FALSE(again.odom_T_robot.has_value());  // the old odometry belonged to the old track
-  EXPECT_FALSE(std::get<ScanEventIn>(ScanWithOdometry(d, "A")[0]).new_track);
+  EXPECT_FALSE(std::get<ScanInput>(ScanWithOdometry(d, "A")[0]).new_track);
 }
 
 TEST(StreamDecoder, TagsAndVictimsAreSightingsInTheRobotFrame) {
   StreamDecoder d;
   auto tags = Feed(d, "A", "SEN {Time 2.0} {Type RFID} {Name RFID} {ID 7} {Location 1.0,0.5,0.0}");
   ASSERT_EQ(tags.size(), 1u);
-  const auto& tag = std::get<SightingIn>(tags[0]);
+  const auto& tag = std::get<SightingInput>(tags[0]);
   EXPECT_EQ(tag.landmark.type, LandmarkType::kRfid);
   EXPECT_EQ(tag.landmark.id, 7);
   EXPECT_NEAR(tag.robot_p_landmark.x, 1.0, 1e-9);
@@ -131,7 +131,7 @@ TEST(StreamDecoder, TagsAndVictimsAreSightingsInTheRobotFrame) {
                       "SEN {Time 2.2} {Type VictRFID} {Name VictRFID} {ID 3} {Name Victim3} "
                       "{Status alive} {Location 2.0,-1.0,0.0}");
   ASSERT_EQ(victims.size(), 1u);
-  const auto& v = std::get<SightingIn>(victims[0]);
+  const auto& v = std::get<SightingInput>(victims[0]);
   EXPECT_EQ(v.landmark.type, LandmarkType::kVictim);
   EXPECT_NEAR(v.robot_p_landmark.y, 1.0, 1e-9);
   EXPECT_EQ(v.info, "Victim3 alive");
@@ -139,7 +139,7 @@ TEST(StreamDecoder, TagsAndVictimsAreSightingsInTheRobotFrame) {
 
 TEST(StreamDecoder, AnUndecodableLineIsAnErrorAndChangesNothing) {
   StreamDecoder d;
-  std::vector<StreamEvent> out;
+  std::vector<StreamInput> out;
   EXPECT_FALSE(d.Feed("A", "SEN {Time 1} {Type RangeScanner} {Range 1,nan,3}", &out).ok());
   EXPECT_FALSE(d.Feed("A", "GARBAGE {", &out).ok());
   EXPECT_TRUE(out.empty());
@@ -171,17 +171,17 @@ TEST(StreamDecoder, ReadingsBeforeTheLaserRepliesWaitForThemAndGetTheMount) {
   EXPECT_TRUE(Feed(d, "A", "SEN {Time 1.5} {Type RFID} {Name RFID} {ID 7} {Location 1,0,0}").empty());
   const auto released = Feed(d, "A", kGeo);
   ASSERT_EQ(released.size(), 2u);  // the scan, then the tag, in their order
-  const auto& first = std::get<ScanEventIn>(released[0]);
+  const auto& first = std::get<ScanInput>(released[0]);
   EXPECT_NEAR(first.scan->robot_T_laser.x(), 0.144, 1e-9);
   EXPECT_NEAR(first.scan->range_max_m, 20.0, 1e-9);
   ASSERT_TRUE(first.odom_T_robot.has_value());  // the odometry of its time, held with it
   EXPECT_NEAR(first.odom_T_robot->x(), 0.5, 1e-9);
-  EXPECT_TRUE(std::holds_alternative<SightingIn>(released[1]));
+  EXPECT_TRUE(std::holds_alternative<SightingInput>(released[1]));
   // From now on nothing waits for the replies.
   EXPECT_TRUE(Feed(d, "A", ScanAt("1.7")).empty());  // only for its odometry
   const auto next = Feed(d, "A", "SEN {Time 1.7} {Type Odometry} {Name Odometry} {Pose 0.7,0,0}");
   ASSERT_EQ(next.size(), 1u);
-  const auto& scan = std::get<ScanEventIn>(next[0]);
+  const auto& scan = std::get<ScanInput>(next[0]);
   EXPECT_NEAR(scan.scan->robot_T_laser.x(), 0.144, 1e-9);
   EXPECT_NEAR(scan.odom_T_robot->x(), 0.7, 1e-9);
 }
@@ -194,7 +194,7 @@ TEST(StreamDecoder, AServerThatNeverAnswersHoldsNoScanForever) {
   const auto released = Feed(d, "A", kScan);
   EXPECT_EQ(released.size(), static_cast<std::size_t>(StreamDecoder::kMaxHeldScans));
   for (const auto& e : released) {
-    EXPECT_NEAR(std::get<ScanEventIn>(e).scan->robot_T_laser.x(), 0.0, 1e-12);  // no mount known
+    EXPECT_NEAR(std::get<ScanInput>(e).scan->robot_T_laser.x(), 0.0, 1e-12);  // no mount known
   }
   EXPECT_EQ(Feed(d, "A", kScan).size(), 1u);
 }
@@ -204,7 +204,7 @@ TEST(StreamDecoder, FlushAndANewSpawnReleaseWhatWasHeld) {
   SpawnAndAsk(d);
   Feed(d, "A", kScan);
   Feed(d, "A", kScan);
-  std::vector<StreamEvent> out;
+  std::vector<StreamInput> out;
   d.Flush("B", &out);  // another robot's: nothing
   EXPECT_TRUE(out.empty());
   d.Flush("A", &out);
@@ -217,13 +217,13 @@ TEST(StreamDecoder, FlushAndANewSpawnReleaseWhatWasHeld) {
   Feed(d, "A", kScan);
   const auto before_init = Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Start S1}");
   ASSERT_EQ(before_init.size(), 1u);  // released before the INIT: it belongs to the old spawn
-  EXPECT_TRUE(std::get<ScanEventIn>(before_init[0]).new_track);
+  EXPECT_TRUE(std::get<ScanInput>(before_init[0]).new_track);
 }
 
 TEST(StreamDecoder, ABadScanIsAnErrorWhenItComesEvenWhileReadingsWait) {
   StreamDecoder d;
   SpawnAndAsk(d);
-  std::vector<StreamEvent> out;
+  std::vector<StreamInput> out;
   // Decodable, but a scan of one beam.
   EXPECT_FALSE(d.Feed("A",
                       "SEN {Time 1.5} {Type RangeScanner} {Name Scanner1} {Resolution 0.7854} "

@@ -41,7 +41,7 @@ TEST(TeamMask, OnlyBeamsEndingOnATeammateAreTakenOut) {
 }
 
 TEST(TeamMask, OthersAreLookedUpAtTheScanTimeAndNeverIncludeTheRobotItself) {
-  std::vector<TeamTrack> team = {
+  std::vector<TeammatePositions> team = {
       {RobotId{0}, {{0.0, {0, 0}}, {1.0, {1, 0}}}},
       {RobotId{1}, {{0.0, {5, 5}}, {0.9, {6, 5}}, {2.0, {7, 5}}}},
   };

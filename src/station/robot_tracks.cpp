@@ -1,12 +1,12 @@
-#include "station/robot_mapper.h"
+#include "station/robot_tracks.h"
 
 namespace manifold::station {
 
-RobotMapper::RobotMapper(RobotId robot, std::string name, graph::Graph* graph,
+RobotTracks::RobotTracks(RobotId robot, std::string name, graph::Graph* graph,
                          const slam::SlamOptions& options)
     : robot_(robot), name_(std::move(name)), graph_(graph), options_(options) {}
 
-slam::ScanEvent RobotMapper::OnScan(const ScanEventIn& e) {
+slam::ScanEvent RobotTracks::OnScan(const ScanInput& e) {
   if (!slam_ || e.new_track) {
     if (slam_) finished_.push_back(std::move(slam_));
     slam_ = std::make_unique<slam::RobotSlam>(robot_, graph_, options_,
@@ -22,7 +22,7 @@ slam::ScanEvent RobotMapper::OnScan(const ScanEventIn& e) {
   return event;
 }
 
-void RobotMapper::OnSighting(const SightingIn& s) {
+void RobotTracks::OnSighting(const SightingInput& s) {
   ++stats_.sightings;
   if (!slam_ || !slam_->current_node()) {
     ++stats_.sightings_dropped;
@@ -37,23 +37,23 @@ void RobotMapper::OnSighting(const SightingIn& s) {
   if (!graph_->AddObservation(o)) ++stats_.sightings_dropped;
 }
 
-const slam::TrajectoryEntry* RobotMapper::last_entry() const {
+const slam::TrajectoryEntry* RobotTracks::last_entry() const {
   return slam_ && !slam_->trajectory().empty() ? &slam_->trajectory().back() : nullptr;
 }
 
-geometry::SE2 RobotMapper::world_T_robot() const {
+geometry::SE2 RobotTracks::world_T_robot() const {
   return slam_ ? slam_->world_T_robot() : geometry::SE2();
 }
 
-MapperStats RobotMapper::stats() const {
-  MapperStats s = stats_;
+MappingStats RobotTracks::stats() const {
+  MappingStats s = stats_;
   s.slam = {};
   for (const auto& f : finished_) s.slam += f->stats();
   if (slam_) s.slam += slam_->stats();
   return s;
 }
 
-std::vector<slam::TrajectoryEntry> RobotMapper::TrajectoryEntries() const {
+std::vector<slam::TrajectoryEntry> RobotTracks::TrajectoryEntries() const {
   std::vector<slam::TrajectoryEntry> out;
   for (const auto& f : finished_) out.insert(out.end(), f->trajectory().begin(), f->trajectory().end());
   if (slam_) out.insert(out.end(), slam_->trajectory().begin(), slam_->trajectory().end());

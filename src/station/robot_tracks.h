@@ -1,9 +1,9 @@
-// One robot's mapping on the shared graph: its SLAM pipeline (slam::RobotSlam) fed with the
-// decoded stream (stream_decoder.h), plus its landmark sightings, which are stored on the node
-// the robot is at (ARCHITECTURE.md: "tags/victims -> landmark observations"). A robot spawned
-// again (a new track) continues in a new component. Used the same way by the live station (one
-// per SLAM thread) and by the replay, so both build the same graph from the same lines.
-// Single-threaded; the Graph is shared and thread-safe.
+// One robot's tracks on the shared graph: a track is the robot from one spawn to the next, and
+// its SLAM pipeline (slam::RobotSlam) is fed with the decoded stream (stream_decoder.h); the
+// robot's landmark sightings are stored on the node it is at (ARCHITECTURE.md: "tags/victims ->
+// landmark observations"). A robot spawned again starts a new track in a new component. Used the
+// same way by the live station (one per SLAM thread) and by the replay, so both build the same
+// graph from the same lines. Single-threaded; the Graph is shared and thread-safe.
 #pragma once
 
 #include <memory>
@@ -19,20 +19,20 @@
 
 namespace manifold::station {
 
-struct MapperStats {
+struct MappingStats {
   slam::SlamStats slam;     // summed over the robot's tracks
   std::size_t tracks = 0;   // respawns + 1 once scanning
   std::size_t sightings = 0, sightings_dropped = 0;  // dropped: no node yet
   double distance_m = 0.0;  // travelled, from consecutive estimates
 };
 
-class RobotMapper {
+class RobotTracks {
  public:
-  RobotMapper(RobotId robot, std::string name, graph::Graph* graph,
+  RobotTracks(RobotId robot, std::string name, graph::Graph* graph,
               const slam::SlamOptions& options);
 
-  slam::ScanEvent OnScan(const ScanEventIn& scan);
-  void OnSighting(const SightingIn& sighting);
+  slam::ScanEvent OnScan(const ScanInput& scan);
+  void OnSighting(const SightingInput& sighting);
 
   RobotId robot() const { return robot_; }
   const std::string& name() const { return name_; }
@@ -44,7 +44,7 @@ class RobotMapper {
   // The current estimate (world frame); identity before the first scan.
   geometry::SE2 world_T_robot() const;
   const std::shared_ptr<const scan::LaserScan>& last_scan() const { return last_scan_; }
-  MapperStats stats() const;
+  MappingStats stats() const;
   // The pose entry of the last scan (nullptr before the first).
   const slam::TrajectoryEntry* last_entry() const;
   // Every scan's pose relative to its node (all tracks, in order).
@@ -59,7 +59,7 @@ class RobotMapper {
   std::vector<std::unique_ptr<slam::RobotSlam>> finished_;  // earlier tracks
   std::shared_ptr<const scan::LaserScan> last_scan_;
   std::optional<geometry::SE2> last_pose_;
-  MapperStats stats_;
+  MappingStats stats_;
 };
 
 }  // namespace manifold::station
