@@ -32,6 +32,14 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TIFF REQUIRED)
+# libgeotiff (Debian libgeotiff-dev) ships neither a CMake config nor a pkg-config file.
+find_path(GEOTIFF_INCLUDE_DIR geotiffio.h PATH_SUFFIXES geotiff REQUIRED)
+find_library(GEOTIFF_LIBRARY NAMES geotiff REQUIRED)
+add_library(GeoTIFF::GeoTIFF UNKNOWN IMPORTED)
+set_target_properties(GeoTIFF::GeoTIFF PROPERTIES IMPORTED_LOCATION ${GEOTIFF_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${GEOTIFF_INCLUDE_DIR}
+                      INTERFACE_LINK_LIBRARIES TIFF::TIFF)
 
 # manifold_module(NAME SOURCES ... DEPS ...): one library per src/ folder; it links only
 # what it may use (ARCHITECTURE.md), so a wrong include fails to build.

@@ -22,7 +22,8 @@ done
 
 packages=(build-essential cmake pkg-config zlib1g-dev
   libboost-dev libeigen3-dev libopencv-dev libyaml-cpp-dev libceres-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev)
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev
+  libtiff-dev libgeotiff-dev gdal-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
