@@ -1,11 +1,13 @@
 // landmarks.csv (ARCHITECTURE.md, Files): header `type,id,x,y`, one landmark per line (type
 // rfid | victim, metres, world frame), for a station's estimates and a simulator's truth alike.
+// The reader ignores extra columns after y.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "common/result.h"
 #include "geometry/se2.h"
 
 namespace manifold::io {
@@ -18,5 +20,11 @@ struct LandmarkRow {
 
 // The file's text, rows in the given order, coordinates with `decimals` decimals.
 std::string FormatLandmarksCsv(const std::vector<LandmarkRow>& rows, int decimals);
+
+// The rows of a landmarks.csv text; `where` names the source in errors ("path:line"). A type
+// other than rfid or victim, a malformed number or a missing header is an error.
+Result<std::vector<LandmarkRow>> ParseLandmarksCsv(const std::string& text,
+                                                   const std::string& where);
+Result<std::vector<LandmarkRow>> ReadLandmarksCsv(const std::string& path);
 
 }  // namespace manifold::io

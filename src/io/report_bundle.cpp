@@ -1,0 +1,96 @@
+#include "io/report_bundle.h"
+
+#include <opencv2/core.hpp>
+
+#include "io/atomic_file.h"
+#include "io/geojson.h"
+#include "io/geotiff.h"
+#include "io/image_file.h"
+#include "mapping/annotated_map.h"
+#include "mapping/jury_layer.h"
+#include "mapping/victim_merge.h"
+
+namespace manifold::io {
+namespace {
+
+GeoReference GeoOf(const mapping::RasterFrame& f, int epsg) {
+  return {f.top_left_world, f.pixel_size_m, epsg};
+}
+
+// Records each file's name as it is written; the first failure stops the bundle.
+class Writer {
+ public:
+  Writer(std::string dir, std::vector<std::string>& files) : dir_(std::move(dir)), files_(files) {}
+
+  Status Text(const std::string& name, const std::string& text) {
+    return Done(WriteFileAtomically(Path(name), text), {name});
+  }
+  Status Tiff(const std::string& name, const cv::Mat& img, const GeoReference& ref) {
+    return Done(WriteGeoTiff(img, ref, Path(name)), {name, WorldFilePath(name)});
+  }
+  Status Png(const std::string& name, const cv::Mat& img) {
+    return Done(WritePng(img, Path(name)), {name});
+  }
+
+ private:
+  std::string Path(const std::string& name) const { return dir_ + "/" + name; }
+  Status Done(Status s, std::vector<std::string> names) {
+    if (s) files_.insert(files_.end(), names.begin(), names.end());
+    return s;
+  }
+  std::string dir_;
+  std::vector<std::string>& files_;
+};
+
+Status WritePictures(Writer& w, const grid::OccupancyGrid& grid, const mapping::ReportInput& in,
+                     const mapping::ClearedArea& cleared, const BundleOptions& o) {
+  const mapping::RasterFrame frame = mapping::FrameOverGrid(grid, o.pixels_per_m);
+  const GeoReference map_ref = GeoOf(frame, o.projected_epsg);
+  if (Status s = w.Tiff("map.tif", mapping::RenderTrinaryMap(grid, frame), map_ref); !s) return s;
+  const cv::Mat jury = mapping::RenderJuryLayer(grid, cleared.cells, frame);
+  if (Status s = w.Tiff("jury.tif", jury, map_ref); !s) return s;
+  cv::Mat annotated;
+  const mapping::RasterFrame a = mapping::RenderAnnotatedMap(
+      grid, cleared.cells, in, annotated, {o.pixels_per_m, o.grid_spacing_m});
+  if (Status s = w.Png("annotated.png", annotated); !s) return s;
+  return w.Tiff("annotated.tif", annotated, GeoOf(a, o.projected_epsg));
+}
+
+Status WriteTexts(Writer& w, const mapping::ReportInput& in) {
+  if (Status s = w.Text("victims.txt", FormatVictimsTxt(in.victims)); !s) return s;
+  if (Status s = w.Text("victims.csv", FormatVictimsCsv(in.victims)); !s) return s;
+  if (Status s = w.Text("tags.csv", FormatTagsCsv(in.tags)); !s) return s;
+  if (Status s = w.Text("paths.geojson", FormatPathsGeoJson(in.paths)); !s) return s;
+  if (Status s = w.Text("victims.geojson", FormatVictimsGeoJson(in.victims)); !s) return s;
+  return w.Text("tags.geojson", FormatTagsGeoJson(in.tags));
+}
+
+}  // namespace
+
+Result<ReportSummary> WriteReportBundle(const std::string& dir, const grid::OccupancyGrid& grid,
+                                        const mapping::ReportInput& input,
+                                        std::span<const geometry::SE2> victim_sensor_poses,
+                                        const BundleOptions& options) {
+  if (!(options.pixels_per_m > 0.0)) return Error{"pixels_per_m must be positive", dir};
+  mapping::ReportInput in = input;
+  in.victims = mapping::MergeNearbyVictims(in.victims, options.victim_merge_radius_m);
+  const mapping::ClearedArea cleared = mapping::ComputeClearedArea(
+      grid, options.victim_sensor, victim_sensor_poses, options.cleared);
+  ReportSummary summary;
+  summary.info = in.info;
+  summary.explored_m2 = mapping::FreeArea(grid);
+  summary.cleared_m2 = cleared.area_m2;
+  summary.victims_found = in.victims.size();
+  summary.rfid_tags = in.tags.size();
+  for (const auto& p : in.paths) summary.distance_m.push_back({p.name, mapping::PathLength(p)});
+  Writer w(dir, summary.files);
+  if (Status s = WritePictures(w, grid, in, cleared, options); !s) return s.error();
+  if (Status s = WriteTexts(w, in); !s) return s.error();
+  summary.files.push_back("report.yaml");
+  if (Status s = WriteFileAtomically(dir + "/report.yaml", FormatReportYaml(summary)); !s) {
+    return s.error();
+  }
+  return summary;
+}
+
+}  // namespace manifold::io

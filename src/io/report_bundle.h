@@ -1,0 +1,40 @@
+// The bundle a mission hands the judges (issue 14), written into one folder, every file
+// atomically (a judge never gets half a file):
+//   map.tif + map.tfw            the map, map_saver's trinary greys, GeoTIFF at pixels_per_m
+//   jury.tif + jury.tfw          the jury layer: unknown blue, free white, obstacles black,
+//                                cleared green, nothing else (mapping/jury_layer.h)
+//   annotated.png, annotated.tif + annotated.tfw   the annotated map (mapping/annotated_map.h)
+//   victims.txt, victims.csv, tags.csv, report.yaml (io/mission_report.h)
+//   paths.geojson, victims.geojson, tags.geojson   (io/geojson.h)
+// Victims within victim_merge_radius_m are merged first, so every file shows the same list.
+// The cleared area is computed from the victim sensor's view and the poses at which it ran.
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "common/result.h"
+#include "grid/occupancy_grid.h"
+#include "io/mission_report.h"
+#include "mapping/cleared_area.h"
+#include "mapping/report_input.h"
+
+namespace manifold::io {
+
+struct BundleOptions {
+  double pixels_per_m = 30.0;
+  double victim_merge_radius_m = 2.0;
+  double grid_spacing_m = 1.0;
+  mapping::VictimSensorView victim_sensor;
+  mapping::ClearedOptions cleared;
+  int projected_epsg = 0;  // 0: the local engineering frame (io/geotiff.h)
+};
+
+// Writes the bundle into dir (created when missing) and returns what report.yaml says.
+// victim_sensor_poses: every world_T_robot at which a victim sensor ran (any robot).
+Result<ReportSummary> WriteReportBundle(const std::string& dir, const grid::OccupancyGrid& grid,
+                                        const mapping::ReportInput& input,
+                                        std::span<const geometry::SE2> victim_sensor_poses,
+                                        const BundleOptions& options = {});
+
+}  // namespace manifold::io
