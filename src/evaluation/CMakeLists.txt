@@ -1,6 +1,7 @@
-# evaluation: metrics against references and truth (relations, ATE, map quality) and the
+# evaluation: metrics against references and truth (relations, ATE, map quality, landmark RMS,
+# cleared area) and the
 # scoring of a mission's outputs against a simulator's truth. Used by app and tests only: a
 # mission never sees the truth.
 manifold_module(evaluation
-  SOURCES trajectory_metrics.cpp map_quality.cpp scoring.cpp
+  SOURCES trajectory_metrics.cpp map_quality.cpp scoring.cpp landmark_score.cpp cleared_score.cpp
   DEPS manifold::common manifold::geometry manifold::grid manifold::io manifold::sim_config)

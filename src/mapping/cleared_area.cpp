@@ -29,7 +29,11 @@ struct Cone {
   bool Holds(Point2 p) const {
     const Point2 v = p - origin;
     const double d2 = v.SquaredNorm();
-    return d2 <= range * range && v.Dot(axis) >= std::sqrt(d2) * cos_half_fov;
+    if (d2 > range * range) return false;
+    // v.axis >= |v| cos(fov/2), squared without a root (cos_half_fov >= 0 for fov <= pi).
+    const double along = v.Dot(axis);
+    if (cos_half_fov >= 0.0) return along >= 0.0 && along * along >= d2 * cos_half_fov * cos_half_fov;
+    return along >= -std::sqrt(d2) * -cos_half_fov;
   }
 };
 

@@ -2,9 +2,13 @@
 // <= 500 MB). A program, not a test: it reads a mission's output folder (map.yaml, trajectories,
 // landmarks.csv; io/mission_folder.h), writes the whole bundle (io/report_bundle.h) into OUT,
 // and prints the time of each step (the median of the repeats) and the process's peak memory.
+// With WORLD_YAML (the world the mission ran in) and MISSION_DIR/truth (the simulator's truth,
+// as `manifold demo` writes it), it also scores the victims and tags (evaluation/landmark_score.h)
+// and the cleared layer: the same computation on the true map from the true poses is taken as
+// what was truly in view (evaluation/cleared_score.h).
 // scripts/export_bench.sh makes the folder with `manifold demo` and runs this on it.
 //
-//   export_benchmark MISSION_DIR OUT_DIR [REPEATS=5]
+//   export_benchmark MISSION_DIR OUT_DIR [REPEATS=5] [WORLD_YAML]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -17,9 +21,13 @@
 #include <string>
 #include <vector>
 
+#include "evaluation/cleared_score.h"
+#include "evaluation/landmark_score.h"
 #include "io/geotiff.h"
+#include "io/map_server.h"
 #include "io/image_file.h"
 #include "io/mission_folder.h"
+#include "io/tum.h"
 #include "io/report_bundle.h"
 #include "mapping/annotated_map.h"
 #include "mapping/cleared_area.h"
@@ -30,21 +38,61 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace manifold;
 
-double MedianMs(int repeats, const std::function<void()>& fn) {
-  std::vector<double> ms;
+struct Timing {
+  double wall_ms = 0.0;  // median over the repeats
+  double cpu_ms = 0.0;   // process CPU time, median (less sensitive to a busy machine)
+};
+
+Timing Median(int repeats, const std::function<void()>& fn) {
+  std::vector<double> wall, cpu;
   for (int i = 0; i < repeats; ++i) {
     const auto t0 = Clock::now();
+    const std::clock_t c0 = std::clock();
     fn();
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    cpu.push_back(1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+    wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
 double PeakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// The score against the truth, when there is one.
+int ScoreAgainstTruth(const std::string& in_dir, const std::string& world_yaml,
+                      const io::MissionFolder& folder, const mapping::ClearedArea& cleared,
+                      const io::BundleOptions& options) {
+  auto landmarks = evaluation::ScoreLandmarkFiles(in_dir + "/landmarks.csv",
+                                                  in_dir + "/truth/landmarks.csv");
+  if (!landmarks) {
+    std::fprintf(stderr, "%s\n", landmarks.error().Message().c_str());
+    return 1;
+  }
+  std::printf("landmarks against the truth (victims paired by position within 2 m):\n%s",
+              evaluation::FormatLandmarkScore(*landmarks).c_str());
+  auto world = io::ReadMapServer(world_yaml);
+  if (!world) {
+    std::fprintf(stderr, "%s\n", world.error().Message().c_str());
+    return 1;
+  }
+  std::vector<geometry::SE2> true_poses;
+  for (const auto& path : folder.report.paths) {
+    auto tum = io::ReadTum(in_dir + "/truth/" + path.name + ".tum");
+    if (!tum) continue;
+    for (const auto& p : *tum) true_poses.push_back(p.pose);
+  }
+  const mapping::ClearedArea truth = mapping::ComputeClearedArea(
+      world->grid, options.victim_sensor, true_poses, options.cleared);
+  const auto s = evaluation::ScoreCleared(folder.grid, cleared.cells, world->grid, truth.cells);
+  std::printf("cleared layer: marked %.1f m^2, truly in view %.1f m^2 (%zu true poses); "
+              "precision %.4f, recall %.4f\n",
+              s.estimate_m2, s.truth_m2, true_poses.size(), s.precision, s.recall);
+  return 0;
 }
 
 }  // namespace
@@ -57,7 +105,7 @@ int main(int argc, char** argv) {
   const std::string in_dir = argv[1], out_dir = argv[2];
   const int repeats = argc > 3 ? std::max(1, std::atoi(argv[3])) : 5;
   const io::BundleOptions options;
-  std::vector<std::pair<std::string, double>> rows;
+  std::vector<std::pair<std::string, Timing>> rows;
   auto folder = io::ReadMissionFolder(in_dir);
   if (!folder) {
     std::fprintf(stderr, "%s\n", folder.error().Message().c_str());
@@ -69,32 +117,32 @@ int main(int argc, char** argv) {
     std::strftime(when, sizeof when, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
     folder->report.info.date_time = when;
   }
-  rows.push_back({"read folder", MedianMs(repeats, [&] { (void)io::ReadMissionFolder(in_dir); })});
+  rows.push_back({"read folder", Median(repeats, [&] { (void)io::ReadMissionFolder(in_dir); })});
   const auto& grid = folder->grid;
   mapping::ClearedArea cleared;
-  rows.push_back({"cleared area", MedianMs(repeats, [&] {
+  rows.push_back({"cleared area", Median(repeats, [&] {
                     cleared = mapping::ComputeClearedArea(grid, options.victim_sensor,
                                                           folder->victim_sensor_poses);
                   })});
   const mapping::RasterFrame frame = mapping::FrameOverGrid(grid, options.pixels_per_m);
   cv::Mat jury, annotated;
-  rows.push_back({"jury layer", MedianMs(repeats, [&] {
+  rows.push_back({"jury layer", Median(repeats, [&] {
                     jury = mapping::RenderJuryLayer(grid, cleared.cells, frame);
                   })});
-  rows.push_back({"trinary map", MedianMs(repeats, [&] {
+  rows.push_back({"trinary map", Median(repeats, [&] {
                     (void)mapping::RenderTrinaryMap(grid, frame);
                   })});
-  rows.push_back({"annotated map", MedianMs(repeats, [&] {
+  rows.push_back({"annotated map", Median(repeats, [&] {
                     mapping::RenderAnnotatedMap(grid, cleared.cells, folder->report, annotated);
                   })});
-  rows.push_back({"encode jury.tif", MedianMs(repeats, [&] {
+  rows.push_back({"encode jury.tif", Median(repeats, [&] {
                     (void)io::EncodeGeoTiff(jury, {frame.top_left_world, frame.pixel_size_m, 0});
                   })});
-  rows.push_back({"encode annotated.png", MedianMs(repeats, [&] {
+  rows.push_back({"encode annotated.png", Median(repeats, [&] {
                     (void)io::EncodePng(annotated);
                   })});
   Result<io::ReportSummary> summary = Error{"not run", ""};
-  rows.push_back({"whole bundle", MedianMs(repeats, [&] {
+  rows.push_back({"whole bundle", Median(repeats, [&] {
                     summary = io::WriteReportBundle(out_dir, grid, folder->report,
                                                     folder->victim_sensor_poses, options);
                   })});
@@ -108,11 +156,14 @@ int main(int argc, char** argv) {
               folder->report.paths.size(), folder->victim_sensor_poses.size(),
               folder->report.victims.size(), folder->report.tags.size(), frame.width_px,
               frame.height_px);
-  std::printf("%-24s %12s\n", "step", "median ms");
-  for (const auto& [name, ms] : rows) std::printf("%-24s %12.1f\n", name.c_str(), ms);
+  std::printf("%-24s %14s %14s\n", "step", "wall ms (med)", "cpu ms (med)");
+  for (const auto& [name, t] : rows) {
+    std::printf("%-24s %14.1f %14.1f\n", name.c_str(), t.wall_ms, t.cpu_ms);
+  }
   std::printf("explored %.1f m^2, cleared %.1f m^2, %zu victims after merging, %zu files\n",
               summary->explored_m2, summary->cleared_m2, summary->victims_found,
               summary->files.size());
   std::printf("peak memory (max RSS) %.1f MB\n", PeakRssMb());
+  if (argc > 4) return ScoreAgainstTruth(in_dir, argv[4], *folder, cleared, options);
   return 0;
 }

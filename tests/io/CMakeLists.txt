@@ -3,5 +3,3 @@ foreach(t atomic_file carmen_log g2o geotiff geojson image_file landmarks_csv ma
           mission_folder mission_report relations report_bundle session_log tum)
   manifold_test(io_${t}_test SOURCES ${t}_test.cpp DEPS manifold::io manifold::test_support)
 endforeach()
-manifold_benchmark(export_benchmark SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/export_benchmark.cpp
-                   DEPS manifold::io manifold::mapping)
