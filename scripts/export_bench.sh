@@ -7,6 +7,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="${1:-$root/out/export-bench}"
+mkdir -p "$out"
 repeats="${2:-5}"
 cmake --build "$root/build" -j "${MANIFOLD_JOBS:-2}" --target manifold export_benchmark >/dev/null
 "$root/build/app/manifold" demo --out "$out/mission" >"$out.demo.log" 2>&1 || {

@@ -1,6 +1,6 @@
-# slam: the per-robot pipeline of the paper and loop closing / merging. Single-threaded and
-# synchronous.
+# slam: the per-robot pipeline of the paper, loop closing / merging, and victims from the victim
+# sensor's parts. Single-threaded and synchronous.
 manifold_module(slam
-  SOURCES robot_slam.cpp loop_closure.cpp
+  SOURCES robot_slam.cpp loop_closure.cpp victim_parts.cpp
   DEPS manifold::common manifold::geometry manifold::scan manifold::matching manifold::graph
        manifold::optimization Eigen3::Eigen)

@@ -2,3 +2,5 @@ manifold_test(slam_robot_slam_test SOURCES robot_slam_test.cpp
               DEPS manifold::slam manifold::test_support)
 manifold_test(slam_loop_closure_test SOURCES loop_closure_test.cpp
               DEPS manifold::slam manifold::test_support)
+manifold_test(slam_victim_parts_test SOURCES victim_parts_test.cpp
+              DEPS manifold::slam manifold::sim manifold::sim_config)
