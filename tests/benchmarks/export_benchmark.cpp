@@ -24,6 +24,7 @@
 #include "evaluation/cleared_score.h"
 #include "evaluation/landmark_score.h"
 #include "io/geotiff.h"
+#include "io/landmarks_csv.h"
 #include "io/map_server.h"
 #include "io/image_file.h"
 #include "io/mission_folder.h"
@@ -92,6 +93,21 @@ int ScoreAgainstTruth(const std::string& in_dir, const std::string& world_yaml,
   std::printf("cleared layer: marked %.1f m^2, truly in view %.1f m^2 (%zu true poses); "
               "precision %.4f, recall %.4f\n",
               s.estimate_m2, s.truth_m2, true_poses.size(), s.precision, s.recall);
+  // A missed victim that stood in a truly viewed cell was in the sensor's range and view.
+  auto truth_rows = io::ReadLandmarksCsv(in_dir + "/truth/landmarks.csv");
+  if (!truth_rows) return 1;
+  int missed_in_view = 0;
+  for (const LandmarkId& id : landmarks->victims.missed_ids) {
+    for (const auto& r : *truth_rows) {
+      const grid::CellIndex c = world->grid.WorldToCell(r.world_p);
+      if (r.id != id || !world->grid.Contains(c)) continue;
+      const bool seen = truth.cells[world->grid.Linear(c)] != 0;
+      missed_in_view += seen;
+      std::printf("missed victim %lld at (%.2f, %.2f): %s\n", static_cast<long long>(id.id),
+                  r.world_p.x, r.world_p.y, seen ? "IN VIEW of a true pose" : "never in view");
+    }
+  }
+  std::printf("missed victims that were in view: %d\n", missed_in_view);
   return 0;
 }
 
