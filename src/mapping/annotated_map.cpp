@@ -91,7 +91,17 @@ void DrawPaths(cv::Mat& map, const RasterFrame& f, const std::vector<RobotPath>&
     const cv::Point end = ToCv(f.ToPixel(paths[i].poses.back().world_T_robot.translation()));
     DrawStartMarker(map, start);
     DrawEndMarker(map, end);
-    DrawLabel(map, paths[i].name, end + cv::Point(9, 4), PathColourOf(i), 0.45);
+  }
+}
+
+// Robot names centred above their end positions, over every marker but the victims'.
+void DrawPathLabels(cv::Mat& map, const RasterFrame& f, const std::vector<RobotPath>& paths) {
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (paths[i].poses.empty()) continue;
+    const cv::Point end = ToCv(f.ToPixel(paths[i].poses.back().world_T_robot.translation()));
+    int base = 0;
+    const cv::Size size = cv::getTextSize(paths[i].name, cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &base);
+    DrawLabel(map, paths[i].name, end + cv::Point(-size.width / 2, -12), PathColourOf(i), 0.5, 1);
   }
 }
 
@@ -194,7 +204,8 @@ RasterFrame RenderAnnotatedMap(const grid::OccupancyGrid& grid,
     DrawGrid(map, map_frame, options.grid_spacing_m);
     DrawPaths(map, map_frame, input.paths);
     DrawTags(map, map_frame, input.tags);
-    DrawVictims(map, map_frame, input.victims);
+    DrawPathLabels(map, map_frame, input.paths);
+    DrawVictims(map, map_frame, input.victims);  // last: nothing hides a victim
   }
   DrawAxes(out, map_frame, {kLeft, kTop});
   DrawLabel(out, TitleLine(input.info), {kLeft, 24}, {0, 0, 0}, 0.62, 2);
