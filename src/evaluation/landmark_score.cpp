@@ -108,8 +108,7 @@ LandmarkScore ScoreLandmarks(const std::vector<io::LandmarkRow>& estimates,
   LandmarkScore out;
   out.victims = Score(OfType(estimates, "victim"), OfType(truth, "victim"),
                       options.match_victims_by_id, options.match_radius_m);
-  out.tags = Score(OfType(estimates, "rfid"), OfType(truth, "rfid"),
-                   true, options.match_radius_m);
+  out.tags = Score(OfType(estimates, "rfid"), OfType(truth, "rfid"), true, options.match_radius_m);
   return out;
 }
 
@@ -126,7 +125,8 @@ Result<LandmarkScore> ScoreLandmarkFiles(const std::string& estimates_csv,
 std::string FormatLandmarkScore(const LandmarkScore& score) {
   std::string out = "kind      truth  reported  found  missed  false   rms_m   max_m\n";
   char buf[160];
-  for (const auto& [name, s] : {std::pair{"victims", &score.victims}, std::pair{"tags", &score.tags}}) {
+  for (const auto& [name, s] :
+       {std::pair{"victims", &score.victims}, std::pair{"tags", &score.tags}}) {
     std::snprintf(buf, sizeof buf, "%-8s %6zu %9zu %6zu %7zu %6zu %7.3f %7.3f\n", name, s->truth,
                   s->estimates, s->found, s->missed, s->false_reports, s->rms_m, s->max_m);
     out += buf;

@@ -76,12 +76,10 @@ std::string FormatPathsGeoJson(const std::vector<mapping::RobotPath>& paths) {
       line.append(",").append(Coord(p.poses.front().world_T_robot.translation()));
     }
     line.append("]}");
-    features.push_back(Feature(
-        line,
-        Prop("robot", JsonString(p.name)) + "," +
-            Prop("distance_m", Num(mapping::PathLength(p))) + "," +
-            Prop("start_time_s", Num(p.poses.front().time_s)) + "," +
-            Prop("end_time_s", Num(p.poses.back().time_s))));
+    features.push_back(Feature(line, Prop("robot", JsonString(p.name)) + "," +
+                                         Prop("distance_m", Num(mapping::PathLength(p))) + "," +
+                                         Prop("start_time_s", Num(p.poses.front().time_s)) + "," +
+                                         Prop("end_time_s", Num(p.poses.back().time_s))));
   }
   return Collection(features);
 }
@@ -91,14 +89,14 @@ std::string FormatVictimsGeoJson(const std::vector<mapping::VictimEstimate>& vic
   for (const auto& v : victims) {
     const auto first = mapping::FirstSighting(v);
     features.push_back(Feature(
-        Point(v.world_p),
-        Prop("id", std::to_string(v.id)) + "," + Prop("name", JsonString(v.name)) + "," +
-            Prop("status", JsonString(v.status.empty() ? "unknown" : v.status)) + "," +
-            Prop("method", JsonString(v.method)) + "," +
-            Prop("sightings", std::to_string(v.sightings.size())) + "," +
-            Prop("spread_m", Num(mapping::SightingSpread(v))) + "," +
-            Prop("first_seen_s", first ? Num(first->time_s) : "null") + "," +
-            Prop("robot", first ? JsonString(first->robot) : "null")));
+        Point(v.world_p), Prop("id", std::to_string(v.id)) + "," +
+                              Prop("name", JsonString(v.name)) + "," +
+                              Prop("status", JsonString(v.status.empty() ? "unknown" : v.status)) +
+                              "," + Prop("method", JsonString(v.method)) + "," +
+                              Prop("sightings", std::to_string(v.sightings.size())) + "," +
+                              Prop("spread_m", Num(mapping::SightingSpread(v))) + "," +
+                              Prop("first_seen_s", first ? Num(first->time_s) : "null") + "," +
+                              Prop("robot", first ? JsonString(first->robot) : "null")));
   }
   return Collection(features);
 }
@@ -109,9 +107,8 @@ std::string FormatTagsGeoJson(const std::vector<mapping::TagEstimate>& tags) {
     const bool dropped = !t.dropped_by.empty();
     features.push_back(Feature(
         Point(t.world_p),
-        Prop("id", std::to_string(t.id)) + "," +
-            Prop("sightings", std::to_string(t.sightings)) + "," +
-            Prop("source", JsonString(dropped ? "dropped" : "world")) + "," +
+        Prop("id", std::to_string(t.id)) + "," + Prop("sightings", std::to_string(t.sightings)) +
+            "," + Prop("source", JsonString(dropped ? "dropped" : "world")) + "," +
             Prop("dropped_by", dropped ? JsonString(t.dropped_by) : "null") + "," +
             Prop("drop_time_s", t.dropped_time_s ? Num(*t.dropped_time_s) : "null")));
   }

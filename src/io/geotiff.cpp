@@ -1,8 +1,8 @@
 #include "io/geotiff.h"
 
 #include <geotiffio.h>
-#include <xtiffio.h>
 #include <tiffio.h>
+#include <xtiffio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +27,8 @@ struct MemoryFile {
 
 tmsize_t MemRead(thandle_t h, void* buf, tmsize_t size) {
   auto* f = static_cast<MemoryFile*>(h);
-  const std::size_t n = std::min<std::size_t>(size, f->bytes.size() - std::min(f->pos, f->bytes.size()));
+  const std::size_t n =
+      std::min<std::size_t>(size, f->bytes.size() - std::min(f->pos, f->bytes.size()));
   std::memcpy(buf, f->bytes.data() + f->pos, n);
   f->pos += n;
   return static_cast<tmsize_t>(n);
@@ -158,7 +159,8 @@ Result<std::string> EncodeGeoTiff(const cv::Mat& image, const GeoReference& ref)
   }
   MemoryFile file;
   TIFF* tif = OpenMemoryTiff(file);
-  if (tif == nullptr) return Error{"libtiff could not open a memory TIFF: " + file.error, "EncodeGeoTiff"};
+  if (tif == nullptr)
+    return Error{"libtiff could not open a memory TIFF: " + file.error, "EncodeGeoTiff"};
   SetBaseTags(tif, image);
   const bool ok = SetGeoTags(tif, ref) && WritePixels(tif, image) && TIFFWriteDirectory(tif) != 0;
   XTIFFClose(tif);

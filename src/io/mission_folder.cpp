@@ -49,8 +49,8 @@ Result<MissionFolder> ReadMissionFolder(const std::string& dir, const std::strin
   auto map = ReadMapServer((d / "map.yaml").string());
   if (!map) return map.error();
   MissionFolder out{std::move(map->grid), {}, {}};
-  out.report.info.mission = d.filename().empty() ? d.parent_path().filename().string()
-                                                  : d.filename().string();
+  out.report.info.mission =
+      d.filename().empty() ? d.parent_path().filename().string() : d.filename().string();
   if (Status s = ReadPaths(d, out); !s) return s.error();
   if (fs::exists(d / "landmarks.csv")) {
     auto rows = ReadLandmarksCsv((d / "landmarks.csv").string());

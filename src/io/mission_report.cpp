@@ -56,9 +56,9 @@ std::string FormatTagsCsv(const std::vector<mapping::TagEstimate>& tags) {
     out += std::to_string(t.id) + "," + Fixed(t.world_p.x, 3) + "," + Fixed(t.world_p.y, 3) + "," +
            std::to_string(t.sightings) + "," + (dropped ? "dropped" : "world") + "," +
            CsvField(t.dropped_by) + "," +
-           (t.dropped_at_world ? Fixed(t.dropped_at_world->x, 3) + "," +
-                                     Fixed(t.dropped_at_world->y, 3)
-                               : std::string(",")) +
+           (t.dropped_at_world
+                ? Fixed(t.dropped_at_world->x, 3) + "," + Fixed(t.dropped_at_world->y, 3)
+                : std::string(",")) +
            "," + (t.dropped_time_s ? Fixed(*t.dropped_time_s, 2) : "") + "\n";
   }
   return out;

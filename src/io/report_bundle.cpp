@@ -50,8 +50,8 @@ Status WritePictures(Writer& w, const grid::OccupancyGrid& grid, const mapping::
   const cv::Mat jury = mapping::RenderJuryLayer(grid, cleared.cells, frame);
   if (Status s = w.Tiff("jury.tif", jury, map_ref); !s) return s;
   cv::Mat annotated;
-  const mapping::RasterFrame a = mapping::RenderAnnotatedMap(
-      grid, cleared.cells, in, annotated, {o.pixels_per_m, o.grid_spacing_m});
+  const mapping::RasterFrame a = mapping::RenderAnnotatedMap(grid, cleared.cells, in, annotated,
+                                                             {o.pixels_per_m, o.grid_spacing_m});
   if (Status s = w.Png("annotated.png", annotated); !s) return s;
   return w.Tiff("annotated.tif", annotated, GeoOf(a, o.projected_epsg));
 }

@@ -22,8 +22,9 @@ constexpr int kTop = 58;     // title, two lines
 constexpr int kBottom = 44;  // x-axis labels
 constexpr int kPanel = 250;  // legend, north arrow, scale bar
 
-cv::Scalar Bgr(Rgb c) { return {static_cast<double>(c.b), static_cast<double>(c.g),
-                                static_cast<double>(c.r)}; }
+cv::Scalar Bgr(Rgb c) {
+  return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)};
+}
 
 // Distinct from each other and from the blue, yellow, red and orange markers.
 constexpr std::array<Rgb, 8> kPaths = {{{123, 63, 160},   // purple
@@ -46,10 +47,10 @@ void Recolour(cv::Mat& img) {
     auto* row = img.ptr<cv::Vec3b>(r);
     for (int c = 0; c < img.cols; ++c) {
       cv::Vec3b& px = row[c];
-      if (px == cv::Vec3b(255, 0, 0)) px = cv::Vec3b(kAnnotatedUnknown.b, kAnnotatedUnknown.g,
-                                                      kAnnotatedUnknown.r);
-      if (px == cv::Vec3b(0, 255, 0)) px = cv::Vec3b(kAnnotatedCleared.b, kAnnotatedCleared.g,
-                                                      kAnnotatedCleared.r);
+      if (px == cv::Vec3b(255, 0, 0))
+        px = cv::Vec3b(kAnnotatedUnknown.b, kAnnotatedUnknown.g, kAnnotatedUnknown.r);
+      if (px == cv::Vec3b(0, 255, 0))
+        px = cv::Vec3b(kAnnotatedCleared.b, kAnnotatedCleared.g, kAnnotatedCleared.r);
     }
   }
 }
@@ -62,17 +63,21 @@ void DrawGrid(cv::Mat& map, const RasterFrame& f, double spacing_m) {
   const cv::Vec3b cleared(kAnnotatedCleared.b, kAnnotatedCleared.g, kAnnotatedCleared.r);
   const auto tint = [&](int r, int c) {
     cv::Vec3b& px = map.at<cv::Vec3b>(r, c);
-    if (px == white) px = line;
-    else if (px == cleared) px = cv::Vec3b(200, 215, 170);
+    if (px == white)
+      px = line;
+    else if (px == cleared)
+      px = cv::Vec3b(200, 215, 170);
   };
   const double x_max = f.top_left_world.x + f.width_px * f.pixel_size_m;
   const double y_min = f.top_left_world.y - f.height_px * f.pixel_size_m;
-  for (double x = std::ceil(f.top_left_world.x / spacing_m) * spacing_m; x < x_max; x += spacing_m) {
+  for (double x = std::ceil(f.top_left_world.x / spacing_m) * spacing_m; x < x_max;
+       x += spacing_m) {
     const int c = static_cast<int>(std::floor(f.ToPixel({x, 0.0}).x));
     if (c < 0 || c >= map.cols) continue;
     for (int r = 0; r < map.rows; ++r) tint(r, c);
   }
-  for (double y = std::ceil(y_min / spacing_m) * spacing_m; y < f.top_left_world.y; y += spacing_m) {
+  for (double y = std::ceil(y_min / spacing_m) * spacing_m; y < f.top_left_world.y;
+       y += spacing_m) {
     const int r = static_cast<int>(std::floor(f.ToPixel({0.0, y}).y));
     if (r < 0 || r >= map.rows) continue;
     for (int c = 0; c < map.cols; ++c) tint(r, c);
@@ -82,7 +87,8 @@ void DrawGrid(cv::Mat& map, const RasterFrame& f, double spacing_m) {
 void DrawPaths(cv::Mat& map, const RasterFrame& f, const std::vector<RobotPath>& paths) {
   for (std::size_t i = 0; i < paths.size(); ++i) {
     std::vector<cv::Point> pts;
-    for (const PathPose& p : paths[i].poses) pts.push_back(ToCv(f.ToPixel(p.world_T_robot.translation())));
+    for (const PathPose& p : paths[i].poses)
+      pts.push_back(ToCv(f.ToPixel(p.world_T_robot.translation())));
     if (pts.size() >= 2) cv::polylines(map, pts, false, Bgr(PathColourOf(i)), 2, cv::LINE_AA);
   }
   for (std::size_t i = 0; i < paths.size(); ++i) {  // markers over every path

@@ -32,7 +32,8 @@ struct Cone {
     if (d2 > range * range) return false;
     // v.axis >= |v| cos(fov/2), squared without a root (cos_half_fov >= 0 for fov <= pi).
     const double along = v.Dot(axis);
-    if (cos_half_fov >= 0.0) return along >= 0.0 && along * along >= d2 * cos_half_fov * cos_half_fov;
+    if (cos_half_fov >= 0.0)
+      return along >= 0.0 && along * along >= d2 * cos_half_fov * cos_half_fov;
     return along >= -std::sqrt(d2) * -cos_half_fov;
   }
 };
@@ -100,8 +101,10 @@ ClearedArea ComputeClearedArea(const grid::OccupancyGrid& grid, const VictimSens
   for (const geometry::SE2& pose : world_T_robot) {
     const geometry::SE2 world_T_sensor = pose * view.robot_T_sensor;
     const Point2 g0 = grid.WorldToGrid(world_T_sensor.translation());
-    caster.cone = {g0, {std::cos(world_T_sensor.theta()), std::sin(world_T_sensor.theta())},
-                   view.range_m / res, std::cos(0.5 * view.fov_rad)};
+    caster.cone = {g0,
+                   {std::cos(world_T_sensor.theta()), std::sin(world_T_sensor.theta())},
+                   view.range_m / res,
+                   std::cos(0.5 * view.fov_rad)};
     for (int k = 0; k < rays; ++k) {
       const double a = world_T_sensor.theta() - 0.5 * view.fov_rad + k * spacing;
       caster.Cast(g0, {std::cos(a), std::sin(a)}, view.range_m / res);

@@ -3,9 +3,10 @@
 // From every pose at which the sensor ran, rays fan over its field of view up to its range
 // through the occupancy grid (Amanatides & Woo traversal, as grid/ray_insertion.h); a ray marks
 // the free cells it crosses whose centre lies in the sensor's cone (within range and half the
-// field of view), and stops at the first occupied cell, so walls hide what is behind them. Unknown cells are not marked; a ray crosses at most max_unknown_run_cells of them in a
-// row (the holes between far laser beams) and stops at a longer run, since what lies there was
-// never seen to be free. Pure: values in, a mask out.
+// field of view), and stops at the first occupied cell, so walls hide what is behind them. Unknown
+// cells are not marked; a ray crosses at most max_unknown_run_cells of them in a row (the holes
+// between far laser beams) and stops at a longer run, since what lies there was never seen to be
+// free. Pure: values in, a mask out.
 #pragma once
 
 #include <cstdint>

@@ -12,10 +12,10 @@ namespace manifold::mapping {
 namespace {
 
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-constexpr int kRow = 22;           // legend row height
-constexpr int kNorthBlock = 96;    // north arrow
-constexpr int kScaleBlock = 64;    // scale bar
-constexpr int kNotesBlock = 48;    // two lines of notes
+constexpr int kRow = 22;         // legend row height
+constexpr int kNorthBlock = 96;  // north arrow
+constexpr int kScaleBlock = 64;  // scale bar
+constexpr int kNotesBlock = 48;  // two lines of notes
 const cv::Scalar kBlack(0, 0, 0);
 
 cv::Scalar Bgr(Rgb c) {
@@ -48,7 +48,8 @@ void ScaleBar(cv::Mat& img, cv::Point at, double pixels_per_m, int max_px) {
   const int y = at.y + 28;
   for (int k = 0; k < segments; ++k) {
     const int x0 = at.x + static_cast<int>(std::lround(k * length_m / segments * pixels_per_m));
-    const int x1 = at.x + static_cast<int>(std::lround((k + 1) * length_m / segments * pixels_per_m));
+    const int x1 =
+        at.x + static_cast<int>(std::lround((k + 1) * length_m / segments * pixels_per_m));
     const cv::Rect seg(x0, y, x1 - x0, 8);
     if (k % 2 == 0) cv::rectangle(img, seg, kBlack, cv::FILLED);
     cv::rectangle(img, seg, kBlack, 1);
@@ -93,8 +94,8 @@ void DrawEndMarker(cv::Mat& img, cv::Point at) {
 
 void DrawVictimMarker(cv::Mat& img, cv::Point at) {
   const cv::Point a(8, 8), b(8, -8);
-  for (const auto& [colour, thick] : {std::pair{cv::Scalar(255, 255, 255), 7},
-                                      std::pair{Bgr(kVictimRed), 3}}) {
+  for (const auto& [colour, thick] :
+       {std::pair{cv::Scalar(255, 255, 255), 7}, std::pair{Bgr(kVictimRed), 3}}) {
     cv::line(img, at - a, at + a, colour, thick, cv::LINE_AA);
     cv::line(img, at - b, at + b, colour, thick, cv::LINE_AA);
   }
@@ -112,8 +113,7 @@ void DrawTagMarker(cv::Mat& img, cv::Point at, bool dropped) {
 }
 
 int LegendHeight(std::size_t robots) {
-  return kRow * static_cast<int>(1 + 4 + robots + 5) + 12 + kNorthBlock + kScaleBlock +
-         kNotesBlock;
+  return kRow * static_cast<int>(1 + 4 + robots + 5) + 12 + kNorthBlock + kScaleBlock + kNotesBlock;
 }
 
 void DrawLegend(cv::Mat& img, cv::Point at, const std::vector<std::string>& robot_names,

@@ -5,9 +5,9 @@
 #pragma once
 
 #include <cstddef>
+#include <opencv2/core/types.hpp>
 #include <string>
 #include <vector>
-#include <opencv2/core/types.hpp>
 
 #include "mapping/raster_frame.h"
 
@@ -32,9 +32,9 @@ void DrawCentredText(cv::Mat& img, const std::string& text, cv::Point centre_bas
 void DrawRightAlignedText(cv::Mat& img, const std::string& text, cv::Point right_baseline,
                           double scale);
 
-void DrawStartMarker(cv::Mat& img, cv::Point at);  // blue disc, black rim
-void DrawEndMarker(cv::Mat& img, cv::Point at);    // yellow disc, black rim
-void DrawVictimMarker(cv::Mat& img, cv::Point at);  // red cross on a white halo
+void DrawStartMarker(cv::Mat& img, cv::Point at);              // blue disc, black rim
+void DrawEndMarker(cv::Mat& img, cv::Point at);                // yellow disc, black rim
+void DrawVictimMarker(cv::Mat& img, cv::Point at);             // red cross on a white halo
 void DrawTagMarker(cv::Mat& img, cv::Point at, bool dropped);  // orange diamond, hollow if dropped
 
 // Height in pixels of the panel for `robots` paths.

@@ -34,7 +34,9 @@ struct RasterFrame {
   // The same pixels with `left`, `top`, `right`, `bottom` pixels added around them.
   RasterFrame Padded(int left, int top, int right, int bottom) const {
     return {{top_left_world.x - left * pixel_size_m, top_left_world.y + top * pixel_size_m},
-            pixel_size_m, width_px + left + right, height_px + top + bottom};
+            pixel_size_m,
+            width_px + left + right,
+            height_px + top + bottom};
   }
 };
 

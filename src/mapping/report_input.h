@@ -31,11 +31,11 @@ struct VictimSighting {
 };
 
 struct VictimEstimate {
-  std::int64_t id = 0;      // the report's number (the sensor's id for VictRFID)
-  std::string name;         // "Victim3", or empty
-  std::string status;       // "alive", "dead", or empty when the sensor does not say
-  std::string method;       // how it was found, e.g. "VictRFID", "VictSensor"
-  geometry::Point2 world_p;  // the estimate
+  std::int64_t id = 0;                    // the report's number (the sensor's id for VictRFID)
+  std::string name;                       // "Victim3", or empty
+  std::string status;                     // "alive", "dead", or empty when the sensor does not say
+  std::string method;                     // how it was found, e.g. "VictRFID", "VictSensor"
+  geometry::Point2 world_p;               // the estimate
   std::vector<VictimSighting> sightings;  // may be empty
 };
 
@@ -51,8 +51,8 @@ struct TagEstimate {
 
 struct MissionInfo {
   std::string team = "manifold";
-  std::string mission;        // e.g. the world's name
-  std::string date_time;      // wall-clock time of the export, as the caller formats it
+  std::string mission;          // e.g. the world's name
+  std::string date_time;        // wall-clock time of the export, as the caller formats it
   double mission_time_s = 0.0;  // simulation time covered
 };
 

@@ -28,7 +28,8 @@ std::vector<std::size_t> Link(const std::vector<Point2>& p, double r) {
   std::iota(parent.begin(), parent.end(), std::size_t{0});
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> buckets;
   const auto bucket = [&](const Point2& q) {
-    return std::pair<long, long>{std::lround(std::floor(q.x / r)), std::lround(std::floor(q.y / r))};
+    return std::pair<long, long>{std::lround(std::floor(q.x / r)),
+                                 std::lround(std::floor(q.y / r))};
   };
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto [bx, by] = bucket(p[i]);

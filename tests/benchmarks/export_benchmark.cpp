@@ -24,12 +24,12 @@
 #include "evaluation/cleared_score.h"
 #include "evaluation/landmark_score.h"
 #include "io/geotiff.h"
+#include "io/image_file.h"
 #include "io/landmarks_csv.h"
 #include "io/map_server.h"
-#include "io/image_file.h"
 #include "io/mission_folder.h"
-#include "io/tum.h"
 #include "io/report_bundle.h"
+#include "io/tum.h"
 #include "mapping/annotated_map.h"
 #include "mapping/cleared_area.h"
 #include "mapping/jury_layer.h"
@@ -68,8 +68,8 @@ double PeakRssMb() {
 int ScoreAgainstTruth(const std::string& in_dir, const std::string& world_yaml,
                       const io::MissionFolder& folder, const mapping::ClearedArea& cleared,
                       const io::BundleOptions& options) {
-  auto landmarks = evaluation::ScoreLandmarkFiles(in_dir + "/landmarks.csv",
-                                                  in_dir + "/truth/landmarks.csv");
+  auto landmarks =
+      evaluation::ScoreLandmarkFiles(in_dir + "/landmarks.csv", in_dir + "/truth/landmarks.csv");
   if (!landmarks) {
     std::fprintf(stderr, "%s\n", landmarks.error().Message().c_str());
     return 1;
@@ -87,12 +87,13 @@ int ScoreAgainstTruth(const std::string& in_dir, const std::string& world_yaml,
     if (!tum) continue;
     for (const auto& p : *tum) true_poses.push_back(p.pose);
   }
-  const mapping::ClearedArea truth = mapping::ComputeClearedArea(
-      world->grid, options.victim_sensor, true_poses, options.cleared);
+  const mapping::ClearedArea truth =
+      mapping::ComputeClearedArea(world->grid, options.victim_sensor, true_poses, options.cleared);
   const auto s = evaluation::ScoreCleared(folder.grid, cleared.cells, world->grid, truth.cells);
-  std::printf("cleared layer: marked %.1f m^2, truly in view %.1f m^2 (%zu true poses); "
-              "precision %.4f, recall %.4f\n",
-              s.estimate_m2, s.truth_m2, true_poses.size(), s.precision, s.recall);
+  std::printf(
+      "cleared layer: marked %.1f m^2, truly in view %.1f m^2 (%zu true poses); "
+      "precision %.4f, recall %.4f\n",
+      s.estimate_m2, s.truth_m2, true_poses.size(), s.precision, s.recall);
   // A missed victim that stood in a truly viewed cell was in the sensor's range and view.
   auto truth_rows = io::ReadLandmarksCsv(in_dir + "/truth/landmarks.csv");
   if (!truth_rows) return 1;
@@ -100,7 +101,7 @@ int ScoreAgainstTruth(const std::string& in_dir, const std::string& world_yaml,
   for (const LandmarkId& id : landmarks->victims.missed_ids) {
     for (const auto& r : *truth_rows) {
       const grid::CellIndex c = world->grid.WorldToCell(r.world_p);
-      if (r.id != id || !world->grid.Contains(c)) continue;
+      if (r.type != "victim" || r.id != id.id || !world->grid.Contains(c)) continue;
       const bool seen = truth.cells[world->grid.Linear(c)] != 0;
       missed_in_view += seen;
       std::printf("missed victim %lld at (%.2f, %.2f): %s\n", static_cast<long long>(id.id),
@@ -145,18 +146,16 @@ int main(int argc, char** argv) {
   rows.push_back({"jury layer", Median(repeats, [&] {
                     jury = mapping::RenderJuryLayer(grid, cleared.cells, frame);
                   })});
-  rows.push_back({"trinary map", Median(repeats, [&] {
-                    (void)mapping::RenderTrinaryMap(grid, frame);
-                  })});
+  rows.push_back(
+      {"trinary map", Median(repeats, [&] { (void)mapping::RenderTrinaryMap(grid, frame); })});
   rows.push_back({"annotated map", Median(repeats, [&] {
                     mapping::RenderAnnotatedMap(grid, cleared.cells, folder->report, annotated);
                   })});
   rows.push_back({"encode jury.tif", Median(repeats, [&] {
                     (void)io::EncodeGeoTiff(jury, {frame.top_left_world, frame.pixel_size_m, 0});
                   })});
-  rows.push_back({"encode annotated.png", Median(repeats, [&] {
-                    (void)io::EncodePng(annotated);
-                  })});
+  rows.push_back(
+      {"encode annotated.png", Median(repeats, [&] { (void)io::EncodePng(annotated); })});
   Result<io::ReportSummary> summary = Error{"not run", ""};
   rows.push_back({"whole bundle", Median(repeats, [&] {
                     summary = io::WriteReportBundle(out_dir, grid, folder->report,
@@ -166,12 +165,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", summary.error().Message().c_str());
     return 1;
   }
-  std::printf("mission %s: grid %d x %d cells at %.3f m, %zu paths, %zu sensor poses, "
-              "%zu victims, %zu tags; raster %d x %d px\n",
-              in_dir.c_str(), grid.width(), grid.height(), grid.resolution_m(),
-              folder->report.paths.size(), folder->victim_sensor_poses.size(),
-              folder->report.victims.size(), folder->report.tags.size(), frame.width_px,
-              frame.height_px);
+  std::printf(
+      "mission %s: grid %d x %d cells at %.3f m, %zu paths, %zu sensor poses, "
+      "%zu victims, %zu tags; raster %d x %d px\n",
+      in_dir.c_str(), grid.width(), grid.height(), grid.resolution_m(), folder->report.paths.size(),
+      folder->victim_sensor_poses.size(), folder->report.victims.size(), folder->report.tags.size(),
+      frame.width_px, frame.height_px);
   std::printf("%-24s %14s %14s\n", "step", "wall ms (med)", "cpu ms (med)");
   for (const auto& [name, t] : rows) {
     std::printf("%-24s %14.1f %14.1f\n", name.c_str(), t.wall_ms, t.cpu_ms);

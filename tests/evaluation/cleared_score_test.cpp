@@ -22,7 +22,7 @@ TEST(ClearedScore, ComparesAreasInWorldCoordinates) {
   grid::GridOptions fine, coarse;
   fine.resolution_m = 0.05;
   coarse.resolution_m = 0.1;
-  const grid::OccupancyGrid est(fine, {-1.0, -1.0}, 200, 200);   // 10 m, 0.05 m cells
+  const grid::OccupancyGrid est(fine, {-1.0, -1.0}, 200, 200);  // 10 m, 0.05 m cells
   const grid::OccupancyGrid truth(coarse, {0.0, 0.0}, 50, 50);  // 5 m, 0.1 m cells
   // Estimate: 4 m x 2 m at [0, 4) x [0, 2); truth: 2 m x 2 m at [2, 4) x [0, 2) plus
   // 2 m x 1 m at [0, 2) x [3, 4).

@@ -58,9 +58,7 @@ TEST(GeoJson, VictimsAndTagsArePointsWithTheReportsFields) {
   EXPECT_EQ(t["features"][1]["properties"]["dropped_by"].as<std::string>(), "Robot3");
 }
 
-TEST(GeoJson, EscapesStrings) {
-  EXPECT_EQ(JsonString("a\"b\\c\n"), "\"a\\\"b\\\\c\\u000a\"");
-}
+TEST(GeoJson, EscapesStrings) { EXPECT_EQ(JsonString("a\"b\\c\n"), "\"a\\\"b\\\\c\\u000a\""); }
 
 TEST(GeoJson, GdalReadsEveryFile) {
   if (std::system("command -v ogrinfo >/dev/null 2>&1") != 0) {

@@ -6,7 +6,8 @@ namespace manifold::io {
 namespace {
 
 TEST(LandmarksCsv, ReadsTagsAndVictims) {
-  const auto rows = ParseLandmarksCsv("type,id,x,y\nrfid,3,11.695,5.276\nvictim,2,-10.5,26.8\n", "t");
+  const auto rows =
+      ParseLandmarksCsv("type,id,x,y\nrfid,3,11.695,5.276\nvictim,2,-10.5,26.8\n", "t");
   ASSERT_TRUE(rows.ok()) << rows.error().Message();
   ASSERT_EQ(rows->size(), 2u);
   EXPECT_EQ((*rows)[0].type, "rfid");

@@ -5,9 +5,9 @@
 #include <filesystem>
 
 #include "io/atomic_file.h"
-#include "support/files.h"
 #include "io/map_server.h"
 #include "io/tum.h"
+#include "support/files.h"
 
 namespace manifold::io {
 namespace {

@@ -14,7 +14,8 @@ TEST(VictimsTxt, IsTheLeaguesLayoutClosedByEnd) {
   auto a = Victim(3, 12.345, -0.004);
   auto b = Victim(11, 1.0, 2.5);
   b.method = "";
-  EXPECT_EQ(FormatVictimsTxt({a, b}), "3, 12.35, -0.00, 0, VictRFID\n11, 1.00, 2.50, 0, unknown\nEND\n");
+  EXPECT_EQ(FormatVictimsTxt({a, b}),
+            "3, 12.35, -0.00, 0, VictRFID\n11, 1.00, 2.50, 0, unknown\nEND\n");
   EXPECT_EQ(FormatVictimsTxt({}), "END\n");
 }
 
@@ -32,7 +33,8 @@ TEST(VictimsCsv, HasEveryColumnAndQuotesCommas) {
 
 TEST(TagsCsv, SaysWhoDroppedEachTagAndWhere) {
   const mapping::TagEstimate found{7, {1.0, 2.0}, 3, "", std::nullopt, std::nullopt};
-  const mapping::TagEstimate dropped{10001, {5.25, 6.5}, 2, "Robot3", geometry::Point2{5.2, 6.4}, 88.25};
+  const mapping::TagEstimate dropped{10001, {5.25, 6.5}, 2, "Robot3", geometry::Point2{5.2, 6.4},
+                                     88.25};
   EXPECT_EQ(FormatTagsCsv({found, dropped}),
             "id,x,y,sightings,source,dropped_by,drop_x,drop_y,drop_time_s\n"
             "7,1.000,2.000,3,world,,,,\n"

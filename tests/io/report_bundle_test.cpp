@@ -9,8 +9,8 @@
 #include <tuple>
 
 #include "io/atomic_file.h"
-#include "support/files.h"
 #include "io/geotiff.h"
+#include "support/files.h"
 
 namespace manifold::io {
 namespace {
@@ -38,7 +38,8 @@ mapping::ReportInput Input() {
   mapping::ReportInput in;
   in.info = {"manifold", "Room", "2024-01-01 12:00 UTC", 120.0};
   mapping::RobotPath p{"Robot1", {}};
-  for (int i = 0; i <= 10; ++i) p.poses.push_back({i * 10.0, geometry::SE2(-1.0 + 0.8 * i, 4.0, 0.0)});
+  for (int i = 0; i <= 10; ++i)
+    p.poses.push_back({i * 10.0, geometry::SE2(-1.0 + 0.8 * i, 4.0, 0.0)});
   in.paths = {p};
   in.victims = {{1, "Victim1", "alive", "VictRFID", {2.0, 2.0}, {{5.0, "Robot1", {2.0, 2.0}}}},
                 {2, "Victim2", "alive", "VictRFID", {3.0, 2.5}, {}},  // 1.1 m from Victim1
@@ -55,13 +56,13 @@ TEST(ReportBundle, WritesEveryFileItLists) {
   const auto summary = WriteReportBundle(dir.string(), Room(), in, poses);
   ASSERT_TRUE(summary.ok()) << summary.error().Message();
   const std::set<std::string> expected = {
-      "map.tif",     "map.tfw",     "jury.tif",      "jury.tfw",        "annotated.png",
-      "annotated.tif", "annotated.tfw", "victims.txt", "victims.csv",   "tags.csv",
+      "map.tif",       "map.tfw",         "jury.tif",     "jury.tfw",    "annotated.png",
+      "annotated.tif", "annotated.tfw",   "victims.txt",  "victims.csv", "tags.csv",
       "paths.geojson", "victims.geojson", "tags.geojson", "report.yaml"};
   EXPECT_EQ(std::set<std::string>(summary->files.begin(), summary->files.end()), expected);
   std::set<std::string> on_disk;
   for (const auto& e : fs::directory_iterator(dir)) on_disk.insert(e.path().filename().string());
-  EXPECT_EQ(on_disk, expected);  // and no temporary file left behind
+  EXPECT_EQ(on_disk, expected);           // and no temporary file left behind
   EXPECT_EQ(summary->victims_found, 2u);  // Victim1 and Victim2 are one
   EXPECT_NEAR(summary->distance_m[0].second, 8.0, 1e-9);
   EXPECT_NEAR(summary->explored_m2, 9.8 * 5.8, 0.5);

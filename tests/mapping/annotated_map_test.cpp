@@ -60,8 +60,8 @@ TEST(AnnotatedMap, TheFrameGeoReferencesTheMapInsideThePicture) {
   EXPECT_EQ(img.cols, f.width_px);
   EXPECT_EQ(img.rows, f.height_px);
   EXPECT_NEAR(f.pixel_size_m, 1.0 / 30.0, 1e-15);
-  EXPECT_GT(f.width_px, 8 * 30);  // the map and the margins
-  EXPECT_EQ(At(img, f, {14.0, -1.5}), cv::Vec3b(0, 0, 0));        // the wall
+  EXPECT_GT(f.width_px, 8 * 30);                                    // the map and the margins
+  EXPECT_EQ(At(img, f, {14.0, -1.5}), cv::Vec3b(0, 0, 0));          // the wall
   EXPECT_EQ(At(img, f, {13.55, -1.55}), cv::Vec3b(255, 255, 255));  // free, off the grid lines
 }
 
@@ -89,8 +89,8 @@ TEST(AnnotatedMap, ClearedSpaceIsTintedAndTheLegendShowsEveryColour) {
   // The panel right of the map holds the path colours and the cell colours in swatches.
   const int map_right = static_cast<int>(f.ToPixel({18.0, 0.0}).x);
   const cv::Mat panel = img.colRange(map_right + 2, img.cols);
-  for (Rgb c : {PathColourOf(0), PathColourOf(1), kAnnotatedUnknown, kAnnotatedCleared,
-                kStartBlue, kEndYellow, kVictimRed, kTagOrange}) {
+  for (Rgb c : {PathColourOf(0), PathColourOf(1), kAnnotatedUnknown, kAnnotatedCleared, kStartBlue,
+                kEndYellow, kVictimRed, kTagOrange}) {
     EXPECT_TRUE(HasColour(panel, Bgr(c))) << int(c.r) << "," << int(c.g) << "," << int(c.b);
   }
 }

@@ -82,11 +82,11 @@ TEST(JuryLayer, PutsEachCellWhereItIsWithNorthUp) {
   const cv::Mat img = RenderJuryLayer(g, cleared.cells, f);
   EXPECT_EQ(At(img, f, {2.0, 5.45}), Bgr(kJuryOccupied));  // the top wall, near row 15
   EXPECT_LT(f.ToPixel({2.0, 5.45}).y, 20.0);
-  EXPECT_EQ(At(img, f, {2.0, 4.0}), Bgr(kJuryOccupied));   // pillar
-  EXPECT_EQ(At(img, f, {-0.5, 4.0}), Bgr(kJuryUnknown));   // west of the room
-  EXPECT_EQ(At(img, f, {3.0, 2.2}), Bgr(kJuryUnknown));    // south of it
-  EXPECT_EQ(At(img, f, {2.0, 3.0}), Bgr(kJuryCleared));    // in front of the sensor
-  EXPECT_EQ(At(img, f, {3.8, 5.0}), Bgr(kJuryFree));       // out of its view
+  EXPECT_EQ(At(img, f, {2.0, 4.0}), Bgr(kJuryOccupied));  // pillar
+  EXPECT_EQ(At(img, f, {-0.5, 4.0}), Bgr(kJuryUnknown));  // west of the room
+  EXPECT_EQ(At(img, f, {3.0, 2.2}), Bgr(kJuryUnknown));   // south of it
+  EXPECT_EQ(At(img, f, {2.0, 3.0}), Bgr(kJuryCleared));   // in front of the sensor
+  EXPECT_EQ(At(img, f, {3.8, 5.0}), Bgr(kJuryFree));      // out of its view
   // Without a cleared layer, free is white.
   EXPECT_EQ(At(RenderJuryLayer(g, {}, f), f, {2.0, 3.0}), Bgr(kJuryFree));
 }

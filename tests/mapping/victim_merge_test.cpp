@@ -8,7 +8,8 @@ namespace {
 VictimEstimate Victim(std::int64_t id, geometry::Point2 p, int sightings, double t0 = 10.0) {
   VictimEstimate v{id, "Victim" + std::to_string(id), "alive", "VictRFID", p, {}};
   for (int i = 0; i < sightings; ++i) {
-    v.sightings.push_back({t0 + i, "Robot" + std::to_string(id), p + geometry::Point2{0.1 * (i % 2 ? 1 : -1), 0.0}});
+    v.sightings.push_back(
+        {t0 + i, "Robot" + std::to_string(id), p + geometry::Point2{0.1 * (i % 2 ? 1 : -1), 0.0}});
   }
   return v;
 }
@@ -26,9 +27,8 @@ TEST(MergeNearbyVictims, VictimsWithinTwoMetresAreOne) {
 TEST(MergeNearbyVictims, VictimsFartherApartStayAndChainsJoin) {
   const auto apart = MergeNearbyVictims({Victim(1, {0.0, 0.0}, 1), Victim(2, {0.0, 2.5}, 1)});
   EXPECT_EQ(apart.size(), 2u);
-  const auto chain = MergeNearbyVictims(
-      {Victim(1, {0.0, 0.0}, 1), Victim(2, {1.8, 0.0}, 1), Victim(3, {3.6, 0.0}, 1),
-       Victim(4, {10.0, 0.0}, 1)});
+  const auto chain = MergeNearbyVictims({Victim(1, {0.0, 0.0}, 1), Victim(2, {1.8, 0.0}, 1),
+                                         Victim(3, {3.6, 0.0}, 1), Victim(4, {10.0, 0.0}, 1)});
   ASSERT_EQ(chain.size(), 2u);
   EXPECT_EQ(chain[0].id, 1);
   EXPECT_NEAR(chain[0].world_p.x, 1.8, 1e-12);
@@ -36,7 +36,8 @@ TEST(MergeNearbyVictims, VictimsFartherApartStayAndChainsJoin) {
 }
 
 TEST(MergeNearbyVictims, SightingsAreInTimeOrder) {
-  const auto out = MergeNearbyVictims({Victim(1, {0.0, 0.0}, 2, 50.0), Victim(2, {0.5, 0.0}, 2, 5.0)});
+  const auto out =
+      MergeNearbyVictims({Victim(1, {0.0, 0.0}, 2, 50.0), Victim(2, {0.5, 0.0}, 2, 5.0)});
   ASSERT_EQ(out.size(), 1u);
   for (std::size_t i = 1; i < out[0].sightings.size(); ++i) {
     EXPECT_LE(out[0].sightings[i - 1].time_s, out[0].sightings[i].time_s);

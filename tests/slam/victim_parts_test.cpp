@@ -78,10 +78,11 @@ VictimPartSighting At(const char* part, double x, double y, double t) {
 }
 
 TEST(VictimParts, AStrayPartOrALoneRepeatedPartIsNoVictim) {
-  const std::vector<VictimPartSighting> s = {
-      At("Head", 5.0, 5.0, 1.0),                                                   // alone
-      At("Hand", 9.0, 1.0, 2.0), At("Hand", 9.05, 1.0, 3.0), At("Hand", 9.0, 1.05, 4.0),  // one name
-      At("Head", 2.0, 0.0, 5.0), At("Chest", 2.3, 0.0, 6.0), At("Pelvis", 2.6, 0.0, 7.0)};
+  const std::vector<VictimPartSighting> s = {At("Head", 5.0, 5.0, 1.0),  // alone
+                                             At("Hand", 9.0, 1.0, 2.0),  At("Hand", 9.05, 1.0, 3.0),
+                                             At("Hand", 9.0, 1.05, 4.0),  // one name
+                                             At("Head", 2.0, 0.0, 5.0),  At("Chest", 2.3, 0.0, 6.0),
+                                             At("Pelvis", 2.6, 0.0, 7.0)};
   const auto v = ClusterVictimParts(s);
   ASSERT_EQ(v.size(), 1u);
   EXPECT_NEAR(v[0].world_p.x, 2.3, 1e-9);
@@ -102,7 +103,10 @@ TEST(VictimParts, TheGateKeepsTwoBodiesApartAndPlacesPartsByThePose) {
   std::vector<VictimPartSighting> s;
   for (int i = 0; i < 4; ++i) {
     // Robot at (10, 0) facing +y: a part 1 m ahead lies at world (10, 1).
-    s.push_back({i % 2 ? "Head" : "Chest", {1.0, 0.1 * i}, 1.0 + i, "Robot1",
+    s.push_back({i % 2 ? "Head" : "Chest",
+                 {1.0, 0.1 * i},
+                 1.0 + i,
+                 "Robot1",
                  geometry::SE2(10.0, 0.0, std::numbers::pi / 2.0)});
     s.push_back(At(i % 2 ? "Leg" : "Foot", 10.0 + 0.1 * i, 2.0, 10.0 + i));  // 1 m further
   }
