@@ -2,7 +2,8 @@
 
 #include <csignal>
 #include <cstdio>
-#include <ctime>
+
+#include "common/text.h"
 
 namespace manifold::app {
 
@@ -43,13 +44,6 @@ void PrintMissionSummary(const station::MissionSummary& s, const std::string& ou
   std::fflush(stdout);
 }
 
-std::string DefaultMissionOutDir() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&t, &tm);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "out/mission-%Y%m%d-%H%M%S", &tm);
-  return buf;
-}
+std::string DefaultMissionOutDir() { return FormatWallClockNow("out/mission-%Y%m%d-%H%M%S", false); }
 
 }  // namespace manifold::app

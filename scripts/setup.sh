@@ -20,7 +20,7 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-packages=(build-essential cmake pkg-config zlib1g-dev
+packages=(build-essential cmake pkg-config zlib1g-dev python3
   libboost-dev libeigen3-dev libopencv-dev libyaml-cpp-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev
   libtiff-dev libgeotiff-dev gdal-bin)

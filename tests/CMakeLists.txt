@@ -35,6 +35,14 @@ function(manifold_benchmark name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
 endfunction()
 
+# The layering: every #include against the declared DEPS, no cycle (README.md, Layout).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Layers.IncludesFollowTheDeclaredDependencies
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+                   ${PROJECT_SOURCE_DIR})
+endif()
+
 add_subdirectory(support)
 foreach(dir common geometry scan grid matching graph optimization slam mapping exploration usarsim
             usarsim_client sim sim_server io config evaluation station app fuzz)

@@ -1,6 +1,7 @@
 #include "common/text.h"
 
 #include <cstdio>
+#include <ctime>
 
 namespace manifold {
 
@@ -8,6 +9,18 @@ std::string FixedDecimals(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
+}
+
+std::string FormatWallClockNow(const char* strftime_format, bool utc) {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  if (utc) {
+    gmtime_r(&t, &tm);
+  } else {
+    localtime_r(&t, &tm);
+  }
+  char buf[128];
+  return std::strftime(buf, sizeof buf, strftime_format, &tm) > 0 ? buf : "";
 }
 
 std::string_view TrimBlanks(std::string_view s) {

@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <ctime>
 #include <filesystem>
 #include <memory>
 
@@ -25,15 +24,6 @@ namespace manifold::station {
 namespace {
 
 using usarsim::client::ConnectionState;
-
-std::string UtcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 // The control loop of one mission: the units (startup, reconnection, exploration control, tag
 // drops, status and summary, autosaver) in the order the loop runs them.
@@ -216,7 +206,7 @@ Result<std::vector<config::MissionRobot>> MissionRun::OpenRecorder() {
   }
   std::string names;
   for (const auto& r : *provisional) names += (names.empty() ? "" : ",") + r.name;
-  io::SessionMetadata metadata = {{"start_utc", UtcNow()}, {"server", Server()}, {"robots", names}};
+  io::SessionMetadata metadata = {{"start_utc", FormatWallClockNow("%Y-%m-%dT%H:%M:%SZ", true)}, {"server", Server()}, {"robots", names}};
   for (const auto& m : options_.metadata) metadata.push_back(m);
   auto recorder = SessionRecorder::Create(options_.out_dir + "/session.log", metadata,
                                           options_.overwrite);
