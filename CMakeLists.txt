@@ -45,7 +45,7 @@ endfunction()
 
 # Modules, bottom to top. A folder without CMakeLists.txt is not built yet.
 foreach(module common geometry scan grid matching graph optimization slam mapping exploration
-               usarsim sim io station)
+               usarsim sim io web station)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()
