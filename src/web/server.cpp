@@ -13,6 +13,7 @@
 #include "web/asio.h"
 #include "web/auth.h"
 #include "web/http_session.h"
+#include "web/json_reader.h"
 #include "web/png.h"
 #include "web/viewer.h"
 
@@ -302,7 +303,16 @@ void Server::Impl::OnMessage(ViewerId id, const std::string& text) {
   auto message = ParseClientMessage(text);
   if (!message) {
     spdlog::warn("web: viewer {} sent a bad message: {}", viewer.peer(), message.error().Message());
-    return viewer.SendReply(EncodeReply(0, message.error()));
+    Count([](ServerStats& s) { ++s.bad_messages; });
+    // Echo the id when there is one, so the page can tell which request failed.
+    std::uint64_t id = 0;
+    if (auto json = ParseJson(text); json.ok()) {
+      const JsonValue* n = json->Find("id");
+      if (n != nullptr && n->number() != nullptr && *n->number() >= 0 && *n->number() < 9e15) {
+        id = static_cast<std::uint64_t>(*n->number());
+      }
+    }
+    return viewer.SendReply(EncodeReply(id, message.error()));
   }
   if (const auto* action = std::get_if<ActionRequest>(&*message))
     return HandleAction(viewer, *action);

@@ -63,6 +63,7 @@ struct ServerStats {
   std::uint64_t views_published = 0, views_encoded = 0, maps_encoded = 0;
   std::uint64_t messages_sent = 0, bytes_sent = 0;
   std::uint64_t actions_accepted = 0, actions_refused = 0;
+  std::uint64_t bad_messages = 0;  // not JSON, unknown type, missing fields
   std::uint64_t page_errors = 0;
   double encode_s = 0.0, max_encode_s = 0.0;  // views, total and worst (encoder thread)
   double map_encode_s = 0.0;                  // PNG, total

@@ -6,3 +6,8 @@ manifold_test(web_test
   SOURCES json_test.cpp view_json_test.cpp action_test.cpp auth_test.cpp endpoint_test.cpp
           map_image_test.cpp assets_test.cpp
   DEPS manifold::web ${OpenCV_LIBS})
+# The server over loopback sockets, fed by a fake station, watched by the tests' own WebSocket
+# client (threads: also run under ThreadSanitizer).
+add_library(web_test_support STATIC ws_client.cpp fake_station.cpp)
+target_link_libraries(web_test_support PUBLIC manifold::web)
+manifold_test(web_server_test SOURCES server_test.cpp DEPS web_test_support)
