@@ -20,9 +20,10 @@ while [ $# -gt 0 ]; do
   shift
 done
 
+# chromium: a test dependency only (tests/web/browser_test.cpp loads the operator's page in it).
 packages=(build-essential cmake pkg-config zlib1g-dev
   libboost-dev libeigen3-dev libopencv-dev libyaml-cpp-dev libceres-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev)
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,7 +1,7 @@
 # web: the operator's live view (issue 16): an HTTP + WebSocket server (Boost.Beast, Asio in
 # this folder's sources only) and the page it serves, embedded at build time from page/.
 set(web_pages ${CMAKE_CURRENT_SOURCE_DIR}/page/index.html ${CMAKE_CURRENT_SOURCE_DIR}/page/app.js
-              ${CMAKE_CURRENT_SOURCE_DIR}/page/app.css)
+              ${CMAKE_CURRENT_SOURCE_DIR}/page/app.css ${CMAKE_CURRENT_SOURCE_DIR}/page/favicon.svg)
 set(web_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/assets_data.cpp)
 string(REPLACE ";" "|" web_pages_arg "${web_pages}")
 add_custom_command(

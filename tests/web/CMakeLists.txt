@@ -11,3 +11,8 @@ manifold_test(web_test
 add_library(web_test_support STATIC ws_client.cpp fake_station.cpp)
 target_link_libraries(web_test_support PUBLIC manifold::web)
 manifold_test(web_server_test SOURCES server_test.cpp DEPS web_test_support)
+add_executable(web_fake_station fake_station_main.cpp)
+target_link_libraries(web_fake_station PRIVATE web_test_support)
+# The page in headless Chromium (skipped, saying why, where Chromium is absent).
+manifold_test(web_browser_test SOURCES browser_test.cpp chromium.cpp
+              DEPS web_test_support ${OpenCV_LIBS})

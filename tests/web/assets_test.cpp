@@ -16,7 +16,7 @@ std::string ReadSource(const std::string& name) {
 }
 
 TEST(Assets, ThePageIsEmbeddedByteForByte) {
-  for (const char* name : {"index.html", "app.js", "app.css"}) {
+  for (const char* name : {"index.html", "app.js", "app.css", "favicon.svg"}) {
     const Asset* asset = FindAsset(std::string("/") + name);
     ASSERT_NE(asset, nullptr) << name;
     EXPECT_EQ(asset->body, ReadSource(name)) << name;

@@ -15,7 +15,7 @@
     view: null,          // latest view message
     map: null,           // {header, bitmap}
     scan: null,          // latest scan message of the selected robot
-    selected: '',        // robot name
+    selected: new URLSearchParams(location.search).get('select') || '',  // robot name
     token: new URLSearchParams(location.search).get('token') || '',
     authorized: false,
     socket: null,
@@ -23,11 +23,14 @@
     retryMs: 500,
     nextId: 1,
     pending: new Map(),  // action id -> description
-    camera: { x: 0, y: 0, scale: 20, fitted: false },  // world centre, px per metre
+    // World point at the canvas centre, pixels per metre; `auto` until the operator pans or
+    // zooms: the camera then keeps fitting the map as it grows and the window changes.
+    camera: { x: 0, y: 0, scale: 20, auto: true },
     errors: [],          // the page's own error log
     framesDrawn: 0,
     robotsDrawn: 0,
     mapDrawn: false,
+    scanDrawn: false,
     viewsReceived: 0,
   };
   window.manifold = state;
@@ -134,7 +137,6 @@
       if (state.map && state.map.header.revision > header.revision) return;  // late
       if (state.map) state.map.bitmap.close();
       state.map = { header, bitmap };
-      if (!state.camera.fitted) fit();
       requestDraw();
     }).catch((err) => pageError('map image: ' + err));
   }
@@ -165,7 +167,8 @@
       act('end_mission');
     }
   };
-  $('token-set').onclick = () => {
+  $('token-row').onsubmit = (e) => {
+    e.preventDefault();
     state.token = $('token').value.trim();
     if (state.socket) state.socket.close();  // reconnects with the token
   };
@@ -248,10 +251,18 @@
     list.textContent = '';
     for (const l of v.landmarks) {
       const li = document.createElement('li');
-      li.textContent = (l.type === 'victim' ? '● victim ' : '■ tag ') + l.id +
+      const mark = document.createElement('i');
+      mark.className = 'sym ' + (l.type === 'victim' ? 'victim' : 'tag');
+      li.appendChild(mark);
+      li.append((l.type === 'victim' ? ' victim ' : ' tag ') + l.id +
         (l.label && l.label !== String(l.id) ? ' “' + l.label + '”' : '') +
-        ' at (' + l.p[0].toFixed(2) + ', ' + l.p[1].toFixed(2) + ')';
-      li.onclick = () => { state.camera.x = l.p[0]; state.camera.y = l.p[1]; requestDraw(); };
+        ' at (' + l.p[0].toFixed(2) + ', ' + l.p[1].toFixed(2) + ')');
+      li.onclick = () => {
+        state.camera.auto = false;
+        state.camera.x = l.p[0];
+        state.camera.y = l.p[1];
+        requestDraw();
+      };
       list.appendChild(li);
     }
     updateButtons();
@@ -275,18 +286,25 @@
     return [Math.min(...xs) - 5, Math.min(...ys) - 5, Math.max(...xs) + 5, Math.max(...ys) + 5];
   }
 
+  // Fits the map into the canvas, clear of the zoom buttons (left) and the legend (right).
   function fit() {
     const b = bounds();
     if (!b || !canvas.width) return;
-    state.camera.x = (b[0] + b[2]) / 2;
-    state.camera.y = (b[1] + b[3]) / 2;
-    state.camera.scale = 0.92 * Math.min(canvas.width / Math.max(1, b[2] - b[0]),
-      canvas.height / Math.max(1, b[3] - b[1]));
-    state.camera.fitted = true;
-    requestDraw();
+    const dpr = devicePixelRatio;
+    const left = 56 * dpr;
+    const right = canvas.width - ($('legend').offsetWidth + 20) * dpr;
+    const top = 10 * dpr, bottom = canvas.height - 10 * dpr;
+    if (right - left < 100 || bottom - top < 100) return;
+    state.camera.scale = Math.min((right - left) / Math.max(1, b[2] - b[0]),
+      (bottom - top) / Math.max(1, b[3] - b[1]));
+    // The world centre of the box, placed at the box's centre.
+    const cx = (b[0] + b[2]) / 2, cy = (b[1] + b[3]) / 2;
+    state.camera.x = cx - ((left + right) / 2 - canvas.width / 2) / state.camera.scale;
+    state.camera.y = cy + ((top + bottom) / 2 - canvas.height / 2) / state.camera.scale;
   }
 
   function zoom(factor, px, py) {
+    state.camera.auto = false;
     const [wx, wy] = toWorld(px, py);
     state.camera.scale = Math.min(400, Math.max(0.5, state.camera.scale * factor));
     const [nx, ny] = toWorld(px, py);
@@ -297,7 +315,7 @@
 
   $('zoom-in').onclick = () => zoom(1.4, canvas.width / 2, canvas.height / 2);
   $('zoom-out').onclick = () => zoom(1 / 1.4, canvas.width / 2, canvas.height / 2);
-  $('zoom-fit').onclick = fit;
+  $('zoom-fit').onclick = () => { state.camera.auto = true; requestDraw(); };
   canvas.addEventListener('wheel', (e) => {
     e.preventDefault();
     const r = canvas.getBoundingClientRect();
@@ -315,6 +333,7 @@
     const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
     if (Math.abs(dx) + Math.abs(dy) > 4) drag.moved = true;
     if (!drag.moved) return;
+    state.camera.auto = false;
     state.camera.x = drag.cx - dx * devicePixelRatio / state.camera.scale;
     state.camera.y = drag.cy + dy * devicePixelRatio / state.camera.scale;
     requestDraw();
@@ -376,7 +395,7 @@
 
   function draw() {
     resize();
-    if (!state.camera.fitted) fit();
+    if (state.camera.auto) fit();
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.fillStyle = '#c8ccd2';
     ctx.fillRect(0, 0, canvas.width, canvas.height);
@@ -395,6 +414,12 @@
     drawScaleBar();
     state.robotsDrawn = robots;
     state.framesDrawn++;
+    // The page's own account of itself, readable from the DOM (e.g. chromium --dump-dom).
+    const data = document.documentElement.dataset;
+    data.frames = state.framesDrawn;
+    data.robotsDrawn = robots;
+    data.mapDrawn = state.mapDrawn ? 1 : 0;
+    data.errors = state.errors.length;
   }
 
   function drawMap() {
@@ -455,6 +480,7 @@
       const [x, y] = toScreen(s.points[k], s.points[k + 1]);
       ctx.fillRect(x - d / 2, y - d / 2, d, d);
     }
+    state.scanDrawn = s.points.length > 0;
   }
 
   function drawGoal(r, colour) {
