@@ -103,11 +103,12 @@ class Server::Impl {
   std::map<std::string, std::shared_ptr<const std::string>> scans_;  // of frame_, by robot
   std::map<ViewerId, std::size_t> page_errors_by_viewer_;
 
-  // The encoder thread and its handoff (mu_ guards pending_ and stopping_).
+  // The encoder thread and its handoff (mu_ guards pending_, discarded_ and stopping_).
   std::thread encoder_thread_;
   std::mutex mu_;
   std::condition_variable cv_;
   std::optional<View> pending_;
+  std::vector<View> discarded_;  // replaced before the encoder took them; it frees them
   bool stopping_ = false;
   std::uint64_t sequence_ = 0;                      // encoder thread
   std::uint64_t map_revision_ = 0;                  // encoder thread
@@ -369,9 +370,12 @@ void Server::Impl::SendScan(Viewer& viewer) {
   viewer.SendScan(it->second);
 }
 
+// Moves only: a view the encoder never took goes to discarded_, which the encoder frees, so the
+// caller pays neither for encoding nor for freeing.
 void Server::Impl::Publish(View view) {
   {
     std::lock_guard<std::mutex> lock(mu_);
+    if (pending_) discarded_.push_back(std::move(*pending_));
     pending_ = std::move(view);
   }
   cv_.notify_one();
@@ -381,12 +385,15 @@ void Server::Impl::Publish(View view) {
 void Server::Impl::EncoderLoop() {
   while (true) {
     std::optional<View> view;
+    std::vector<View> discarded;
     {
       std::unique_lock<std::mutex> lock(mu_);
       cv_.wait(lock, [this] { return stopping_ || pending_.has_value(); });
       if (stopping_) return;
       view.swap(pending_);
+      discarded.swap(discarded_);
     }
+    discarded.clear();
     auto frame = Encode(std::move(*view));
     asio::post(io_, [this, frame = std::move(frame)]() mutable { OnFrame(std::move(frame)); });
   }

@@ -16,3 +16,6 @@ target_link_libraries(web_fake_station PRIVATE web_test_support)
 # The page in headless Chromium (skipped, saying why, where Chromium is absent).
 manifold_test(web_browser_test SOURCES browser_test.cpp chromium.cpp
               DEPS web_test_support ${OpenCV_LIBS})
+# What the web view costs: 32 robots, two viewers (a program, not a test).
+manifold_benchmark(web_benchmark SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/web_benchmark.cpp
+                   DEPS web_test_support ${OpenCV_LIBS})

@@ -53,6 +53,35 @@ TEST(MapImage, FromGridKeepsEveryCellsState) {
   EXPECT_EQ(Cell(image, 0, 0), kMapUnknown);
 }
 
+TEST(MapImage, FromGridAgreesWithTheGridsStatesEverywhere) {
+  // Random log-odds over the whole clamp range, and cells exactly at the two thresholds.
+  grid::GridOptions options;
+  grid::OccupancyGrid grid(options, {0.0, 0.0}, 37, 23);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> l(options.clamp_min, options.clamp_max);
+  for (int y = 0; y < 23; ++y) {
+    for (int x = 0; x < 37; ++x) grid.SetLogOdds({x, y}, l(rng));
+  }
+  grid.SetLogOdds({0, 0}, grid::ProbabilityToLogOdds(options.occupied_probability));
+  grid.SetLogOdds({1, 0}, grid::ProbabilityToLogOdds(options.free_probability));
+  const MapImage image = MapImageFromGrid(grid, 1);
+  int counts[3] = {0, 0, 0}, wrong = 0;
+  for (int y = 0; y < 23; ++y) {
+    for (int x = 0; x < 37; ++x) {
+      const auto state = grid.State({x, y});
+      const std::uint8_t expected = state == grid::CellState::kOccupied ? kMapOccupied
+                                    : state == grid::CellState::kFree   ? kMapFree
+                                                                        : kMapUnknown;
+      wrong += Cell(image, x, y) != expected;
+      ++counts[expected];
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  for (int c : counts) EXPECT_GT(c, 50);  // all three states occur
+  EXPECT_EQ(Cell(image, 0, 0), kMapOccupied);
+  EXPECT_EQ(Cell(image, 1, 0), kMapFree);
+}
+
 TEST(MapImage, DownscaleKeepsThinWalls) {
   MapImage image;
   image.width = 10;
