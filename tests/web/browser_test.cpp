@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <thread>
@@ -125,6 +126,9 @@ std::optional<RoomInPicture> FindRoom(const cv::Mat& pane) {
 class BrowserTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    // OpenCV's own worker threads (TBB) are not instrumented: ThreadSanitizer would report
+    // their allocations; the pictures are small enough for one thread.
+    cv::setNumThreads(0);
     binary_ = testing::FindChromium();
     if (!binary_) return;
     profile_ = std::filesystem::temp_directory_path() /
