@@ -158,6 +158,10 @@ Status Server::Impl::Start() {
     spdlog::warn("web: port {} is taken; serving on port {} instead", options_.port, port_);
   }
   if (token_.empty()) token_ = GenerateToken();
+  spdlog::info("web: operator view at {} ({})", Url(true),
+               AnonymousViewingAllowed(options_.bind_address)
+                   ? "without the token: view only, " + Url(false)
+                   : "not a loopback address: every viewer needs the token");
   started_ = true;
   DoAccept();
   encoder_thread_ = std::thread([this] { EncoderLoop(); });

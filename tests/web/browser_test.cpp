@@ -270,8 +270,8 @@ TEST_F(BrowserTest, ClicksOnTheMapAndTheButtonsBecomeActions) {
   // A click on free floor, away from every robot, sends the selected robot there.
   const cv::Point2d target = room->ToPixel(8.0, 2.5);
   ASSERT_TRUE(chromium_->Click(target.x, target.y + 40).ok());
-  // The pause and export buttons.
-  for (const char* button : {"pause", "export"}) {
+  // Every button; "end mission" asks first (the dialog is accepted).
+  for (const char* button : {"pause", "resume", "drop-tag", "export", "end"}) {
     auto rect =
         chromium_->Evaluate(std::string("(() => { const r = document.getElementById('") + button +
                             "').getBoundingClientRect(); return [r.x + r.width / 2, "
@@ -281,22 +281,27 @@ TEST_F(BrowserTest, ClicksOnTheMapAndTheButtonsBecomeActions) {
         chromium_->Click(*(*rect->array())[0].number(), *(*rect->array())[1].number()).ok());
   }
   const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (station_->sink().actions().size() < 3 && std::chrono::steady_clock::now() < deadline) {
+  while (station_->sink().actions().size() < 6 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(20ms);
   }
   const auto actions = station_->sink().actions();
-  ASSERT_EQ(actions.size(), 3u);
+  ASSERT_EQ(actions.size(), 6u);
   EXPECT_EQ(actions[0].kind, ActionKind::kGoTo);
   EXPECT_EQ(actions[0].robot, "Robot2");
   EXPECT_NEAR(actions[0].target_world.x, 8.0, 0.1);
   EXPECT_NEAR(actions[0].target_world.y, 2.5, 0.1);
-  EXPECT_EQ(actions[1].kind, ActionKind::kPause);
-  EXPECT_EQ(actions[1].robot, "Robot2");
-  EXPECT_EQ(actions[2].kind, ActionKind::kExport);
+  const ActionKind kinds[] = {ActionKind::kPause, ActionKind::kResume, ActionKind::kDropTag,
+                              ActionKind::kExport, ActionKind::kEndMission};
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(actions[k + 1].kind, kinds[k]) << k;
+    EXPECT_EQ(actions[k + 1].robot, k < 3 ? "Robot2" : "") << k;
+  }
+  ASSERT_EQ(chromium_->dialogs().size(), 1u);
+  EXPECT_NE(chromium_->dialogs()[0].find("End the mission"), std::string::npos);
   // The page tells the operator they were done.
   EXPECT_TRUE(chromium_->WaitFor(
       "[...document.querySelectorAll('#log li')].filter(li => li.textContent.endsWith(': done'))"
-      ".length === 3",
+      ".length === 6",
       5s));
   Screenshot("after-clicks");
   ExpectNoPageErrors();
@@ -312,7 +317,7 @@ TEST_F(BrowserTest, ClicksOnTheMapAndTheButtonsBecomeActions) {
   EXPECT_TRUE(chromium_->WaitFor(
       "[...document.querySelectorAll('#log li')].some(li => li.textContent.includes('token'))",
       5s));
-  EXPECT_EQ(station_->sink().actions().size(), 3u);
+  EXPECT_EQ(station_->sink().actions().size(), 6u);
   Screenshot("view-only");
 }
 

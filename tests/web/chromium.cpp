@@ -187,7 +187,14 @@ void Chromium::OnEvent(const JsonValue& message) {
   if (method == nullptr) return;
   const JsonValue* params = message.Find("params");
   if (params == nullptr) return;
-  if (*method == "Runtime.exceptionThrown") {
+  if (*method == "Page.javascriptDialogOpening") {
+    // A confirm() blocks the page (and the click that opened it) until it is answered. The
+    // answer's own reply is skipped by Call() like any reply to another id.
+    const std::string* text = StringAt(*params, {"message"});
+    dialogs_.push_back(text ? *text : std::string());
+    socket_->SendText("{\"id\":" + std::to_string(next_id_++) +
+                      ",\"method\":\"Page.handleJavaScriptDialog\",\"params\":{\"accept\":true}}");
+  } else if (*method == "Runtime.exceptionThrown") {
     const std::string* text = StringAt(*params, {"exceptionDetails", "exception", "description"});
     if (text == nullptr) text = StringAt(*params, {"exceptionDetails", "text"});
     page_errors_.push_back("exception: " + (text ? *text : std::string("?")));

@@ -47,6 +47,8 @@ class Chromium {
 
   // Console errors and uncaught exceptions seen so far, as text.
   const std::vector<std::string>& page_errors() const { return page_errors_; }
+  // alert/confirm/prompt dialogs the page opened; each is accepted (OK) at once.
+  const std::vector<std::string>& dialogs() const { return dialogs_; }
   // Chromium's own stderr (for failure messages).
   std::string Log() const;
 
@@ -58,6 +60,7 @@ class Chromium {
   std::unique_ptr<WsClient> socket_;
   int next_id_ = 1;
   std::vector<std::string> page_errors_;
+  std::vector<std::string> dialogs_;
 };
 
 // Standard base64 (RFC 4648) to bytes; nullopt when malformed.

@@ -54,13 +54,19 @@
   window.addEventListener('unhandledrejection', (e) => pageError('unhandled rejection: ' +
     (e.reason && e.reason.message ? e.reason.message : e.reason)));
 
+  // Adds a line to the log (newest first) and returns it, so a request's line can later say
+  // how it ended.
   function log(text, isError) {
     const li = document.createElement('li');
-    li.textContent = new Date().toLocaleTimeString() + '  ' + text;
-    if (isError) li.className = 'err';
+    setLine(li, text, isError);
     const list = $('log');
     list.insertBefore(li, list.firstChild);
     while (list.children.length > 60) list.removeChild(list.lastChild);
+    return li;
+  }
+  function setLine(li, text, isError) {
+    li.textContent = new Date().toLocaleTimeString() + '  ' + text;
+    li.className = isError ? 'err' : '';
   }
 
   // ---- socket ----
@@ -123,9 +129,11 @@
       if (m.robot === state.selected) state.scan = m;
       requestDraw();
     } else if (m.type === 'reply') {
-      const what = state.pending.get(m.id) || 'request';
+      const request = state.pending.get(m.id);
       state.pending.delete(m.id);
-      log(what + (m.ok ? ': done' : ': refused — ' + m.error), !m.ok);
+      const text = (request ? request.what : 'request') +
+        (m.ok ? ': done' : ': refused — ' + m.error);
+      if (request) setLine(request.line, text, !m.ok); else log(text, !m.ok);
     }
   }
 
@@ -152,8 +160,7 @@
     const what = action.replace('_', ' ') + (message.robot ? ' ' + message.robot : '') +
       (action === 'goto' ? ' (' + message.x.toFixed(2) + ', ' + message.y.toFixed(2) + ')' : '');
     if (send(message)) {
-      state.pending.set(id, what);
-      log(what + ': sent');
+      state.pending.set(id, { what, line: log(what + ': sent') });
     } else {
       log(what + ': not connected', true);
     }
