@@ -12,7 +12,8 @@ add_custom_command(
   COMMENT "Embedding the web page" VERBATIM)
 manifold_module(web
   SOURCES action.cpp assets.cpp auth.cpp endpoint.cpp http_session.cpp json_reader.cpp
-          json_writer.cpp map_image.cpp png.cpp server.cpp view.cpp view_json.cpp viewer.cpp
+          json_writer.cpp frame.cpp map_image.cpp png.cpp server.cpp server_messages.cpp view.cpp
+          view_json.cpp viewer.cpp
           ${web_assets_cpp}
   DEPS manifold::common manifold::geometry manifold::scan manifold::grid Boost::headers
        ZLIB::ZLIB Threads::Threads spdlog::spdlog)

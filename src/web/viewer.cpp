@@ -58,7 +58,8 @@ void Viewer::SendView(std::shared_ptr<const std::string> view) {
 }
 
 void Viewer::SendMap(std::uint64_t revision, std::shared_ptr<const std::string> map) {
-  if (revision == map_revision_ || !map) return;
+  if (!map || (has_map_ && revision == map_revision_)) return;
+  has_map_ = true;
   map_revision_ = revision;
   pending_map_ = std::move(map);
   Pump();

@@ -48,7 +48,6 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
 
   ViewerId id() const { return id_; }
   const std::string& peer() const { return peer_; }
-  std::uint64_t map_revision() const { return map_revision_; }  // latest sent or queued
   std::string selected_robot;  // whose scans it asked for; set by the server
   bool authorized = false;     // its handshake carried the operator token
 
@@ -77,6 +76,7 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
   std::shared_ptr<const std::string> in_flight_;
   std::deque<std::string> replies_;
   std::shared_ptr<const std::string> pending_hello_, pending_map_, pending_view_, pending_scan_;
+  bool has_map_ = false;  // a map was sent or queued; map_revision_ is its revision
   std::uint64_t map_revision_ = 0;
 };
 

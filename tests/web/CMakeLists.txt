@@ -4,7 +4,7 @@ endif()
 # The pure parts of the web view: JSON, actions, security checks, map images, the page.
 manifold_test(web_test
   SOURCES json_test.cpp view_json_test.cpp action_test.cpp auth_test.cpp endpoint_test.cpp
-          map_image_test.cpp assets_test.cpp
+          map_image_test.cpp assets_test.cpp frame_test.cpp
   DEPS manifold::web ${OpenCV_LIBS})
 # The server over loopback sockets, fed by a fake station, watched by the tests' own WebSocket
 # client (threads: also run under ThreadSanitizer).
