@@ -60,7 +60,9 @@ std::vector<std::string> Server::Impl::page_errors() const {
 Status Server::Impl::BindPort(std::uint16_t port) {
   const std::string where = "web: listen on " + options_.bind_address + ":" + std::to_string(port);
   ErrorCode ec;
-  const auto address = asio::ip::make_address(options_.bind_address, ec);
+  // "localhost" is the one name taken (as 127.0.0.1); anything else must be an address.
+  const auto address = asio::ip::make_address(
+      options_.bind_address == "localhost" ? "127.0.0.1" : options_.bind_address, ec);
   if (ec) return Error{"bad bind address: " + ec.message(), where};
   const tcp::endpoint endpoint(address, port);
   if (acceptor_.is_open()) acceptor_.close(ec);

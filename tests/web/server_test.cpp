@@ -476,6 +476,20 @@ TEST_F(WebServerTest, ATakenPortFallsBackToAFreeOne) {
   ::close(holder);
 }
 
+TEST_F(WebServerTest, BindsLocalhostAndRefusesANameItCannotBind) {
+  ServerOptions local = TestOptions();
+  local.bind_address = "localhost";
+  Start(local);
+  EXPECT_EQ(WsClient::Get(port_, "/").status, 200);
+  EXPECT_EQ(server_->url(), "http://localhost:" + std::to_string(port_) + "/");
+  ServerOptions bad = TestOptions();
+  bad.bind_address = "no.such.host";
+  Server server(bad, {});
+  const Status failed = server.Start();
+  ASSERT_FALSE(failed.ok());
+  EXPECT_NE(failed.error().Message().find("no.such.host"), std::string::npos);
+}
+
 TEST_F(WebServerTest, StopClosesTheViewersAndPublishingAfterwardsIsHarmless) {
   Start();
   WsClient viewer;
