@@ -32,6 +32,7 @@
     mapDrawn: false,
     scanDrawn: false,
     viewsReceived: 0,
+    lastViewAt: 0,       // performance.now() of the latest view
   };
   window.manifold = state;
 
@@ -122,6 +123,8 @@
     } else if (m.type === 'view') {
       state.view = m;
       state.viewsReceived++;
+      state.lastViewAt = performance.now();
+      if (state.connected) setLink(true, 'live');
       if (!state.view.robots.some((r) => r.name === state.selected)) state.scan = null;
       updatePanels();
       requestDraw();
@@ -602,8 +605,15 @@
       9 * devicePixelRatio);
     ctx.font = (12 * devicePixelRatio) + 'px system-ui, sans-serif';
     ctx.textBaseline = 'bottom';
-    ctx.fillText((metres >= 1 ? metres : metres.toFixed(1)) + ' m', x, y - 6 * devicePixelRatio);
+    ctx.fillText(String(Number(metres.toPrecision(2))) + ' m', x, y - 6 * devicePixelRatio);
   }
+
+  // A live socket without views for a while: the station is busy or stuck; say so.
+  setInterval(() => {
+    if (!state.connected || !state.lastViewAt || (state.view && state.view.ended)) return;
+    const age = (performance.now() - state.lastViewAt) / 1000;
+    if (age > 3) setLink(false, 'no view for ' + age.toFixed(0) + ' s');
+  }, 1000);
 
   resize();
   connect();
