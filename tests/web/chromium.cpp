@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -101,6 +102,9 @@ Status Chromium::Launch(const std::string& binary, const std::string& profile_di
   if (pid_ < 0) return Error{"fork failed", binary};
   if (pid_ == 0) {
     ::setpgid(0, 0);
+    // If the test process dies without its destructors (an abort, a sanitizer's halt), the
+    // browser dies with it instead of living on; its helpers follow the browser.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       ::dup2(fd, 1);
