@@ -89,7 +89,9 @@ struct View {
   std::vector<FrontierView> frontiers;
   std::vector<ClosureView> closures;  // the encoder keeps the newest when there are many
   std::vector<ComponentView> components;
-  // The map; keep the same pointer (or at least the same revision) while it is unchanged.
+  // The map. The server encodes and sends it again only when map->revision differs from the
+  // last one it encoded: keep the revision while the cells are unchanged, change it when they
+  // change (any values; sharing one MapImage between views costs nothing).
   std::shared_ptr<const MapImage> map;
 };
 
