@@ -55,7 +55,7 @@ endfunction()
 # scripts/check_layers.py checks the #include lines against the DEPS and refuses cycles. The
 # order below is only the order CMake reads them in.
 foreach(module common geometry scan grid matching graph optimization slam mapping exploration
-               usarsim sim io config evaluation station)
+               usarsim sim io config evaluation web station)
   add_subdirectory(src/${module})
 endforeach()
 

@@ -45,6 +45,6 @@ endif()
 
 add_subdirectory(support)
 foreach(dir common geometry scan grid matching graph optimization slam mapping exploration usarsim
-            usarsim_client sim sim_server io config evaluation station app fuzz)
+            usarsim_client sim sim_server io config evaluation web station app fuzz)
   add_subdirectory(${dir})
 endforeach()
