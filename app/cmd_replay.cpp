@@ -81,6 +81,12 @@ int Run(const Args& args) {
       s.links, s.components, s.slam.relocalizations, s.slam.failures, s.slam.lost,
       s.slam.fallbacks, s.slam.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
       args.out.c_str());
+  if (s.map_coarsened_to_m) {
+    std::printf("note: the map is written at %.2f m per pixel, not %.2f: finer it would be over "
+                "%.0f Mpx (map.max_megapixels)\n",
+                *s.map_coarsened_to_m, options.config.map.resolution_m,
+                options.config.map_max_megapixels);
+  }
   if (s.online_closings > 0) {
     std::printf("online loop closing: %zu passes added %zu links\n", s.online_closings,
                 s.online_closure_links);

@@ -75,4 +75,5 @@ map:
   resolution_m: 0.05
   max_range_m: 30.0
   margin_m: 1.0
+  max_megapixels: 50.0     # a larger map is written coarser (resolution doubled until it fits)
   clear_no_echo_beams: false

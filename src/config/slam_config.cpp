@@ -77,6 +77,7 @@ Section MapSection(SlamConfig& c) {
   return Section{{{"resolution_m", &c.map.resolution_m, 0.001, 10.0},
                   {"max_range_m", &c.map.max_range_m, 0.0, 1000.0, true},
                   {"margin_m", &c.map_margin_m, 0.0, 100.0},
+                  {"max_megapixels", &c.map_max_megapixels, 0.01, 10000.0},
                   {"clear_no_echo_beams", &c.map.clear_no_echo_beams},
                   {"occupied_probability", &c.map.occupied_probability, 0.5, 1.0},
                   {"free_probability", &c.map.free_probability, 0.0, 0.5}},

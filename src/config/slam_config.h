@@ -38,6 +38,8 @@ struct SlamConfig {
   slam::SlamOptions slam;
   grid::GridOptions map;
   double map_margin_m = 1.0;
+  // The exported map is rendered coarser (its resolution doubled until it fits) beyond this.
+  double map_max_megapixels = 50.0;
   // Before outputs are written, loop closing through landmarks refits a copy of the graph
   // (slam/loop_closure.h); its matcher is slam.matcher.
   bool close_loops = true;

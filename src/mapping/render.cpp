@@ -26,6 +26,15 @@ grid::Bounds ScansBounds(std::span<const PosedScan> scans, const grid::GridOptio
   return {{b.min.x - margin_m, b.min.y - margin_m}, {b.max.x + margin_m, b.max.y + margin_m}};
 }
 
+double ResolutionWithin(const grid::Bounds& bounds, double resolution_m, double max_cells) {
+  if (!(max_cells > 0.0)) return resolution_m;
+  const double area_m2 = std::max(0.0, bounds.max.x - bounds.min.x) *
+                         std::max(0.0, bounds.max.y - bounds.min.y);
+  double r = resolution_m;
+  while (area_m2 / (r * r) > max_cells) r *= 2.0;
+  return r;
+}
+
 grid::OccupancyGrid RenderGrid(std::span<const PosedScan> scans, const grid::GridOptions& options,
                                double margin_m) {
   grid::OccupancyGrid grid =

@@ -24,6 +24,10 @@ struct PosedScan {
 grid::Bounds ScansBounds(std::span<const PosedScan> scans, const grid::GridOptions& options,
                          double margin_m = 1.0);
 
+// The resolution at which `bounds` takes at most max_cells cells: resolution_m itself, or the
+// smallest doubling of it (2x, 4x, ...) that fits. max_cells <= 0 means no limit.
+double ResolutionWithin(const grid::Bounds& bounds, double resolution_m, double max_cells);
+
 // A fixed-size grid covering ScansBounds(), with every scan inserted in order. Null scans
 // are skipped.
 grid::OccupancyGrid RenderGrid(std::span<const PosedScan> scans,

@@ -14,8 +14,9 @@ Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, cons
   auto output_graph = MakeOutputGraph(job.graph, job.tracks, slam, true);
   if (!output_graph) return output_graph.error();
   const slam::LoopClosureReport& loops = output_graph->loops;
-  MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
-  if (Status st = WriteMapAndGraph(dir, *output_graph->graph, output_graph->tracks, map); !st) {
+  const MapOptions map{slam.map, slam.map_margin_m, "manifold mission",
+                       slam.map_max_megapixels * 1e6};
+  if (auto st = WriteMapAndGraph(dir, *output_graph->graph, output_graph->tracks, map); !st) {
     return st.error();
   }
   if (Status st = WriteTrajectories(dir, output_graph->tracks, false); !st) return st.error();

@@ -63,7 +63,10 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
     scans.push_back({n.world_T_node, s.get()});
     if (s != n.scan) keep.push_back(std::move(s));
   });
-  return mapping::RenderGrid(scans, options.grid, options.margin_m);
+  grid::GridOptions g = options.grid;
+  g.resolution_m = mapping::ResolutionWithin(mapping::ScansBounds(scans, g, options.margin_m),
+                                             g.resolution_m, options.max_cells);
+  return mapping::RenderGrid(scans, g, options.margin_m);
 }
 
 slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool shares_world_frame) {
@@ -94,10 +97,11 @@ Result<OutputGraph> MakeOutputGraph(const std::shared_ptr<const graph::GraphData
   return out;
 }
 
-Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
-                        const std::vector<RobotTrajectory>& tracks, const MapOptions& options) {
+Result<double> WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
+                                const std::vector<RobotTrajectory>& tracks,
+                                const MapOptions& options) {
   const grid::OccupancyGrid grid = RenderMap(data, options, tracks);
-  if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s;
+  if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s.error();
   mapping::Annotations annotations;
   annotations.title = options.title;
   for (const auto& t : tracks) {
@@ -116,11 +120,12 @@ Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
          l.world_p});
   }
   const cv::Mat image = mapping::RenderAnnotated(grid, annotations);
-  if (Status s = io::WritePng(image, dir + "/map.png"); !s) return s;
+  if (Status s = io::WritePng(image, dir + "/map.png"); !s) return s.error();
   if (Status s = io::WriteFileAtomically(dir + "/landmarks.csv", LandmarksCsv(landmarks)); !s) {
-    return s;
+    return s.error();
   }
-  return io::WriteGraphG2o(dir + "/graph.g2o", data);
+  if (Status s = io::WriteGraphG2o(dir + "/graph.g2o", data); !s) return s.error();
+  return grid.resolution_m();
 }
 
 Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrajectory>& tracks,

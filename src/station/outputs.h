@@ -70,6 +70,9 @@ struct MapOptions {
   grid::GridOptions grid;
   double margin_m = 1.0;
   std::string title;  // footer of map.png
+  // A map larger than this is rendered at a coarser resolution (grid.resolution_m doubled until
+  // it fits), so a long log's map stays bounded in pixels and memory.
+  double max_cells = 50e6;
 };
 
 // Renders every node's raw scan at the node's pose in `data`, with the teammates in `tracks`
@@ -78,8 +81,8 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
                               const std::vector<RobotTrajectory>& tracks = {});
 
 // DIR/map.pgm, map.yaml, map.png (with the tracks and landmarks drawn), graph.g2o and
-// landmarks.csv.
-Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
+// landmarks.csv. Returns the map's resolution (coarser than options.grid's when it had to be).
+Result<double> WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
                         const std::vector<RobotTrajectory>& tracks, const MapOptions& options);
 
 // The tracks as DIR/trajectories/<name>.tum, or DIR/trajectory.tum for a single unnamed log.

@@ -29,7 +29,9 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 std::string Num(double v, int decimals = 3) { return FixedDecimals(v, decimals); }
 
 std::string SummaryText(const ReplaySummary& s, const std::string& input) {
-  return io::FormatFlatYaml({{"input", "\"" + input + "\""},
+  io::YamlFields coarse;
+  if (s.map_coarsened_to_m) coarse.push_back({"map_resolution_m", Num(*s.map_coarsened_to_m)});
+  return io::FormatFlatYaml(coarse) + io::FormatFlatYaml({{"input", "\"" + input + "\""},
                             {"robots", std::to_string(s.robots)},
                             {"scans", std::to_string(s.scans)},
                             {"nodes", std::to_string(s.nodes)},
@@ -159,8 +161,11 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   s.data_duration_s = in.last_scan_time_s - in.first_scan_time_s;
   s.slam_time_s = Seconds(t_slam, t_slam_end);
 
-  MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay"};
-  if (Status st = WriteMapAndGraph(out_dir, *snapshot, tracks, map); !st) return st.error();
+  const MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay",
+                       options.config.map_max_megapixels * 1e6};
+  auto written = WriteMapAndGraph(out_dir, *snapshot, tracks, map);
+  if (!written) return written.error();
+  if (*written > map.grid.resolution_m) s.map_coarsened_to_m = *written;
   // A CARMEN log's one robot gets trajectory.tum; a session log's robots keep their names.
   const bool single_file = (*source)->RobotOrder().empty() && tracks.size() == 1 &&
                            tracks.front().name == "robot";

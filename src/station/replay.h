@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "common/result.h"
@@ -33,6 +34,9 @@ struct ReplaySummary {
   double wall_time_s = 0.0;      // wall time including reading and writing the outputs
   double real_time_factor = 0.0;  // data_duration_s / wall_time_s
   std::vector<std::string> warnings;
+  // Set when the map was too large for map.max_megapixels at its resolution: the coarser
+  // resolution it was written at.
+  std::optional<double> map_coarsened_to_m;
 };
 
 // Runs the SLAM on `log_path` and writes out_dir/{trajectory.tum (a CARMEN log) |

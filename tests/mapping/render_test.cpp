@@ -79,5 +79,16 @@ TEST(RenderGrid, BoundsHoldEveryBeamEndAndSkipNullScans) {
   EXPECT_TRUE(RenderGrid({}).WorldBounds().max.x > RenderGrid({}).WorldBounds().min.x);
 }
 
+TEST(RenderGrid, ALargeMapDoublesItsResolutionUntilItFits) {
+  const grid::Bounds big{{0.0, 0.0}, {1000.0, 500.0}};  // 200 Mpx at 5 cm
+  EXPECT_NEAR(ResolutionWithin(big, 0.05, 0.0), 0.05, 1e-12);     // no limit
+  EXPECT_NEAR(ResolutionWithin(big, 0.05, 200e6), 0.05, 1e-12);   // fits exactly
+  EXPECT_NEAR(ResolutionWithin(big, 0.05, 50e6), 0.10, 1e-12);    // 50 Mpx at 10 cm
+  EXPECT_NEAR(ResolutionWithin(big, 0.05, 49e6), 0.20, 1e-12);    // 12.5 Mpx at 20 cm
+  const double r = ResolutionWithin(big, 0.05, 1e6);
+  EXPECT_LE(500000.0 / (r * r), 1e6);
+  EXPECT_GT(500000.0 / (r * r / 4.0), 1e6);  // the next finer one would not fit
+}
+
 }  // namespace
 }  // namespace manifold::mapping
