@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cassert>
+#include <map>
 #include <tuple>
 
 namespace manifold::graph {
@@ -36,16 +37,57 @@ Eigen::Vector3d EdgeResidual(const geometry::SE2& world_T_i, const geometry::SE2
   return {e.x(), e.y(), e.theta()};
 }
 
-Result<double> Chi2(const PoseGraph& graph, const std::vector<geometry::SE2>& poses) {
+Result<std::vector<SightingEnds>> ResolveSightings(const PoseGraph& graph) {
+  std::unordered_map<std::int64_t, std::size_t> vertex, landmark;
+  for (std::size_t k = 0; k < graph.vertices.size(); ++k) vertex.emplace(graph.vertices[k].id, k);
+  for (std::size_t k = 0; k < graph.landmarks.size(); ++k) {
+    if (!landmark.emplace(graph.landmarks[k].id, k).second) {
+      return Error{"duplicate landmark id " + std::to_string(graph.landmarks[k].id), "pose graph"};
+    }
+  }
+  std::vector<SightingEnds> out;
+  out.reserve(graph.sightings.size());
+  for (std::size_t s = 0; s < graph.sightings.size(); ++s) {
+    const auto v = vertex.find(graph.sightings[s].vertex);
+    const auto l = landmark.find(graph.sightings[s].landmark);
+    if (v == vertex.end() || l == landmark.end()) {
+      return Error{"sighting names an unknown vertex or landmark", "sighting " + std::to_string(s)};
+    }
+    out.push_back({v->second, l->second});
+  }
+  return out;
+}
+
+Eigen::Vector2d SightingResidual(const geometry::SE2& world_T_vertex, geometry::Point2 world_p,
+                                 geometry::Point2 measured) {
+  const geometry::Point2 local = world_T_vertex.Inverse() * world_p;
+  return {local.x - measured.x, local.y - measured.y};
+}
+
+Result<double> Chi2(const PoseGraph& graph, const std::vector<geometry::SE2>& poses,
+                    const std::vector<geometry::Point2>* landmark_positions) {
   if (poses.size() != graph.vertices.size()) return Error{"pose count differs", "Chi2"};
+  if (landmark_positions && landmark_positions->size() != graph.landmarks.size()) {
+    return Error{"landmark count differs", "Chi2"};
+  }
   auto ends = ResolveEdges(graph);
   if (!ends.ok()) return ends.error();
+  auto seen = ResolveSightings(graph);
+  if (!seen.ok()) return seen.error();
   double chi2 = 0.0;
   for (std::size_t e = 0; e < graph.edges.size(); ++e) {
     const auto& edge = graph.edges[e];
     const Eigen::Vector3d r =
         EdgeResidual(poses[(*ends)[e].from], poses[(*ends)[e].to], edge.delta);
     chi2 += r.dot(edge.information * r);
+  }
+  for (std::size_t s = 0; s < graph.sightings.size(); ++s) {
+    const auto& sighting = graph.sightings[s];
+    const std::size_t l = (*seen)[s].landmark;
+    const geometry::Point2 p =
+        landmark_positions ? (*landmark_positions)[l] : graph.landmarks[l].position;
+    const Eigen::Vector2d r = SightingResidual(poses[(*seen)[s].vertex], p, sighting.measured);
+    chi2 += r.dot(sighting.information * r);
   }
   return chi2;
 }
@@ -57,8 +99,40 @@ Result<double> Chi2(const PoseGraph& graph) {
   return Chi2(graph, poses);
 }
 
+namespace {
+
+// The component's landmarks (point vertices at the mean of their sightings) and sightings.
+void AddLandmarks(const GraphData& data, const std::unordered_map<NodeId, std::int64_t>& index,
+                  const ToPoseGraphOptions& options, ComponentPoseGraph& out) {
+  std::map<LandmarkId, std::vector<const LandmarkObservation*>> by_landmark;
+  data.observations().ForEach([&](const LandmarkObservation& o) {
+    if (index.count(o.node)) by_landmark[o.landmark].push_back(&o);
+  });
+  const Eigen::Matrix2d isotropic =
+      Eigen::Matrix2d::Identity() / (options.sighting_sigma_m * options.sighting_sigma_m);
+  for (const auto& [id, observations] : by_landmark) {
+    const auto k = static_cast<std::int64_t>(out.landmark_ids.size());
+    geometry::Point2 sum;
+    for (const LandmarkObservation* o : observations) {
+      const Node* node = data.FindNode(o->node);
+      sum = sum + node->world_T_node * o->node_p_landmark;
+      Eigen::Matrix2d info = isotropic;
+      if (o->covariance) {
+        Eigen::LLT<Eigen::Matrix2d> llt(*o->covariance);
+        if (llt.info() == Eigen::Success) info = llt.solve(Eigen::Matrix2d::Identity());
+      }
+      out.graph.sightings.push_back({index.at(o->node), k, o->node_p_landmark, info});
+    }
+    out.graph.landmarks.push_back({k, sum * (1.0 / static_cast<double>(observations.size()))});
+    out.landmark_ids.push_back(id);
+  }
+}
+
+}  // namespace
+
 Result<ComponentPoseGraph> ToPoseGraph(const GraphData& data,
-                                       std::optional<ComponentId> component) {
+                                       std::optional<ComponentId> component,
+                                       const ToPoseGraphOptions& options) {
   ComponentPoseGraph out;
   std::unordered_map<NodeId, std::int64_t> index;
   data.ForEachNode([&](const Node& n) {
@@ -85,6 +159,7 @@ Result<ComponentPoseGraph> ToPoseGraph(const GraphData& data,
                    [](const PoseGraph::Edge& a, const PoseGraph::Edge& b) {
                      return std::tie(a.from, a.to) < std::tie(b.from, b.to);
                    });
+  AddLandmarks(data, index, options, out);
   return out;
 }
 

@@ -38,13 +38,19 @@ std::string ParseRow(const std::vector<std::string>& f, LandmarkRow* row) {
 
 }  // namespace
 
-std::string FormatLandmarksCsv(const std::vector<LandmarkRow>& rows, int decimals) {
-  std::string out = "type,id,x,y\n";
-  char buf[160];
+std::string FormatLandmarksCsv(const std::vector<LandmarkRow>& rows, int decimals,
+                               bool with_sightings) {
+  std::string out = with_sightings ? "type,id,x,y,sightings,spread_m\n" : "type,id,x,y\n";
+  char buf[192];
   for (const auto& r : rows) {
-    std::snprintf(buf, sizeof buf, "%s,%lld,%.*f,%.*f\n", r.type.c_str(),
+    std::snprintf(buf, sizeof buf, "%s,%lld,%.*f,%.*f", r.type.c_str(),
                   static_cast<long long>(r.id), decimals, r.world_p.x, decimals, r.world_p.y);
     out += buf;
+    if (with_sightings) {
+      std::snprintf(buf, sizeof buf, ",%zu,%.*f", r.sightings, decimals, r.spread_m);
+      out += buf;
+    }
+    out += "\n";
   }
   return out;
 }

@@ -16,10 +16,16 @@ struct LandmarkRow {
   std::string type;  // "rfid" or "victim"
   std::int64_t id = 0;
   geometry::Point2 world_p;
+  // An estimate's support (written when with_sightings): how many sightings it comes from and
+  // their RMS distance from it.
+  std::size_t sightings = 0;
+  double spread_m = 0.0;
 };
 
-// The file's text, rows in the given order, coordinates with `decimals` decimals.
-std::string FormatLandmarksCsv(const std::vector<LandmarkRow>& rows, int decimals);
+// The file's text, rows in the given order, coordinates with `decimals` decimals; with
+// with_sightings, two more columns: `sightings,spread_m`.
+std::string FormatLandmarksCsv(const std::vector<LandmarkRow>& rows, int decimals,
+                               bool with_sightings = false);
 
 // The rows of a landmarks.csv text; `where` names the source in errors ("path:line"). A type
 // other than rfid or victim, a malformed number or a missing header is an error.

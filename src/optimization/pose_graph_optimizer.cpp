@@ -53,6 +53,34 @@ class BetweenFactor {
   Eigen::Matrix3d sqrt_information_;
 };
 
+// r = sqrt_info * (R(theta_i)^T (p - t_i) - z), the same residual as graph::SightingResidual.
+class SightingFactor {
+ public:
+  SightingFactor(geometry::Point2 measured, const Eigen::Matrix2d& sqrt_information)
+      : measured_(measured), sqrt_information_(sqrt_information) {}
+
+  template <typename T>
+  bool operator()(const T* xi, const T* p, T* residual) const {
+    const T ci = ceres::cos(xi[2]), si = ceres::sin(xi[2]);
+    const T dx = p[0] - xi[0], dy = p[1] - xi[1];
+    Eigen::Matrix<T, 2, 1> r(ci * dx + si * dy - T(measured_.x), -si * dx + ci * dy - T(measured_.y));
+    Eigen::Map<Eigen::Matrix<T, 2, 1>> out(residual);
+    out = sqrt_information_.cast<T>() * r;
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const graph::PoseGraph::Sighting& s) {
+    const Eigen::Matrix2d sym = 0.5 * (s.information + s.information.transpose());
+    const Eigen::Matrix2d upper = sym.llt().matrixU();
+    return new ceres::AutoDiffCostFunction<SightingFactor, 2, 3, 2>(
+        new SightingFactor(s.measured, upper));
+  }
+
+ private:
+  geometry::Point2 measured_;
+  Eigen::Matrix2d sqrt_information_;
+};
+
 ceres::LossFunction* MakeLoss(const OptimizerOptions& o) {
   // Ceres' losses act on s = |r|^2 with the scale a on |r|.
   switch (o.loss) {
@@ -77,6 +105,12 @@ Status Validate(const PoseGraph& graph, const OptimizerOptions& o) {
       return Error{"information not positive definite", "edge " + std::to_string(e)};
     }
   }
+  for (std::size_t s = 0; s < graph.sightings.size(); ++s) {
+    const Eigen::Matrix2d& info = graph.sightings[s].information;
+    if (!info.allFinite() || Eigen::LLT<Eigen::Matrix2d>(info).info() != Eigen::Success) {
+      return Error{"information not positive definite", "sighting " + std::to_string(s)};
+    }
+  }
   return OkStatus();
 }
 
@@ -88,18 +122,53 @@ Result<std::size_t> FixedIndex(const PoseGraph& graph, const OptimizerOptions& o
   return Error{"unknown fixed vertex " + std::to_string(*o.fixed_vertex_id), "OptimizePoseGraph"};
 }
 
-// Runs Ceres from `poses` (updated in place).
+// The landmarks' positions given the poses: the information-weighted mean of each one's
+// sightings placed at their vertices' poses (the optimum of its point factors alone).
+std::vector<geometry::Point2> PlaceLandmarks(const PoseGraph& graph,
+                                             const std::vector<graph::SightingEnds>& seen,
+                                             const std::vector<geometry::SE2>& poses) {
+  std::vector<Eigen::Matrix2d> info(graph.landmarks.size(), Eigen::Matrix2d::Zero());
+  std::vector<Eigen::Vector2d> weighted(graph.landmarks.size(), Eigen::Vector2d::Zero());
+  for (std::size_t s = 0; s < seen.size(); ++s) {
+    const auto& sighting = graph.sightings[s];
+    const geometry::SE2& pose = poses[seen[s].vertex];
+    const geometry::Point2 world = pose * sighting.measured;
+    const Eigen::Matrix2d r = Eigen::Rotation2Dd(pose.theta()).toRotationMatrix();
+    const Eigen::Matrix2d world_info = r * sighting.information * r.transpose();
+    info[seen[s].landmark] += world_info;
+    weighted[seen[s].landmark] += world_info * Eigen::Vector2d(world.x, world.y);
+  }
+  std::vector<geometry::Point2> out;
+  for (std::size_t l = 0; l < graph.landmarks.size(); ++l) {
+    if (info[l].determinant() <= 0.0) {
+      out.push_back(graph.landmarks[l].position);  // never seen: as given
+      continue;
+    }
+    const Eigen::Vector2d p = info[l].ldlt().solve(weighted[l]);
+    out.push_back({p.x(), p.y()});
+  }
+  return out;
+}
+
+// Runs Ceres from `poses` and `landmarks` (updated in place).
 ceres::Solver::Summary Refine(const PoseGraph& graph, const std::vector<graph::EdgeEnds>& ends,
-                              std::size_t fixed, const OptimizerOptions& o,
-                              std::vector<geometry::SE2>* poses) {
+                              const std::vector<graph::SightingEnds>& seen, std::size_t fixed,
+                              const OptimizerOptions& o, std::vector<geometry::SE2>* poses,
+                              std::vector<geometry::Point2>* landmarks) {
   std::vector<std::array<double, 3>> x(poses->size());
   for (std::size_t k = 0; k < x.size(); ++k) {
     x[k] = {(*poses)[k].x(), (*poses)[k].y(), (*poses)[k].theta()};
   }
+  std::vector<std::array<double, 2>> p(landmarks->size());
+  for (std::size_t l = 0; l < p.size(); ++l) p[l] = {(*landmarks)[l].x, (*landmarks)[l].y};
   ceres::Problem problem;
   for (std::size_t e = 0; e < ends.size(); ++e) {
     problem.AddResidualBlock(BetweenFactor::Create(graph.edges[e]), MakeLoss(o),
                              x[ends[e].from].data(), x[ends[e].to].data());
+  }
+  for (std::size_t s = 0; s < seen.size(); ++s) {
+    problem.AddResidualBlock(SightingFactor::Create(graph.sightings[s]), MakeLoss(o),
+                             x[seen[s].vertex].data(), p[seen[s].landmark].data());
   }
   for (auto& block : x) {
     if (!problem.HasParameterBlock(block.data())) problem.AddParameterBlock(block.data(), 3);
@@ -119,6 +188,7 @@ ceres::Solver::Summary Refine(const PoseGraph& graph, const std::vector<graph::E
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   for (std::size_t k = 0; k < x.size(); ++k) (*poses)[k] = {x[k][0], x[k][1], x[k][2]};
+  for (std::size_t l = 0; l < p.size(); ++l) (*landmarks)[l] = {p[l][0], p[l][1]};
   return summary;
 }
 
@@ -129,26 +199,31 @@ Result<OptimizerResult> OptimizePoseGraph(const PoseGraph& graph, const Optimize
   if (Status s = Validate(graph, options); !s.ok()) return s.error();
   auto ends = graph::ResolveEdges(graph);
   if (!ends.ok()) return ends.error();
+  auto seen = graph::ResolveSightings(graph);
+  if (!seen.ok()) return seen.error();
   auto fixed = FixedIndex(graph, options);
   if (!fixed.ok()) return fixed.error();
 
   OptimizerResult result;
   for (const auto& v : graph.vertices) result.poses.push_back(v.pose);
-  result.summary.chi2_initial = *graph::Chi2(graph, result.poses);
+  for (const auto& l : graph.landmarks) result.landmarks.push_back(l.position);
+  result.summary.chi2_initial = *graph::Chi2(graph, result.poses, &result.landmarks);
   if (options.initialization == Initialization::kLinear) {
     auto init = InitializeLinear(graph, *fixed);
     if (!init.ok()) return init.error();
     result.poses = std::move(*init);
+    result.landmarks = PlaceLandmarks(graph, *seen, result.poses);
   }
-  result.summary.chi2_initialized = *graph::Chi2(graph, result.poses);
+  result.summary.chi2_initialized = *graph::Chi2(graph, result.poses, &result.landmarks);
 
-  if (graph.edges.empty()) {  // nothing to refine; Ceres would reject an empty problem
+  if (graph.edges.empty() && graph.sightings.empty()) {  // Ceres would reject an empty problem
     result.summary.chi2_final = 0.0;
     result.summary.usable = true;
     return result;
   }
-  const ceres::Solver::Summary summary = Refine(graph, *ends, *fixed, options, &result.poses);
-  result.summary.chi2_final = *graph::Chi2(graph, result.poses);
+  const ceres::Solver::Summary summary =
+      Refine(graph, *ends, *seen, *fixed, options, &result.poses, &result.landmarks);
+  result.summary.chi2_final = *graph::Chi2(graph, result.poses, &result.landmarks);
   result.summary.ceres_final_cost = summary.final_cost;
   result.summary.iterations = static_cast<int>(summary.iterations.size());
   result.summary.usable = summary.IsSolutionUsable();

@@ -1,6 +1,8 @@
 // Pose-graph optimisation of one component of the manifold (Pfingsthorn, Slamet, Visser 2007:
 // "a global optimisation of the node poses then refits the graph"). SE(2) between-factors
 // r = meas^-1 * (x_i^-1 * x_j) (graph/pose_graph.h) whitened by the square-root information,
+// point factors r = R(theta_i)^T (p - t_i) - z from every sighting of a unique landmark (RFID
+// tags, victims: point vertices moved by every optimisation, under the same robust loss),
 // one vertex fixed for the gauge, an optional robust loss, solved with Ceres (Levenberg-
 // Marquardt, sparse Cholesky) after an optional linear initialisation (initialization.h); see
 // Ceres' examples/slam/pose_graph_2d. The graph goes in as a value and new poses plus a summary
@@ -62,6 +64,8 @@ struct OptimizerSummary {
 
 struct OptimizerResult {
   std::vector<geometry::SE2> poses;  // one per vertex, in PoseGraph::vertices order
+  // One per landmark, in PoseGraph::landmarks order: moved with the poses by the sightings.
+  std::vector<geometry::Point2> landmarks;
   OptimizerSummary summary;
 };
 

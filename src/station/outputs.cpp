@@ -2,6 +2,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -18,7 +19,7 @@ namespace manifold::station {
 
 std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
   std::map<LandmarkId, LandmarkEstimate> by_id;
-  std::map<LandmarkId, geometry::Point2> sums;
+  std::map<LandmarkId, std::vector<geometry::Point2>> sightings;
   data.observations().ForEach([&](const graph::LandmarkObservation& o) {
     const graph::Node* node = data.FindNode(o.node);
     if (node == nullptr) return;
@@ -26,12 +27,18 @@ std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
     e.id = o.landmark;
     ++e.observations;
     if (!o.info.empty()) e.info = o.info;
-    sums[o.landmark] = sums[o.landmark] + node->world_T_node * o.node_p_landmark;
+    sightings[o.landmark].push_back(node->world_T_node * o.node_p_landmark);
   });
   std::vector<LandmarkEstimate> out;
   out.reserve(by_id.size());
   for (auto& [id, e] : by_id) {
-    e.world_p = sums[id] * (1.0 / static_cast<double>(e.observations));
+    const auto& seen = sightings[id];
+    geometry::Point2 sum;
+    for (const auto& p : seen) sum = sum + p;
+    e.world_p = sum * (1.0 / static_cast<double>(seen.size()));
+    double sq = 0.0;
+    for (const auto& p : seen) sq += (p - e.world_p).SquaredNorm();
+    e.spread_m = std::sqrt(sq / static_cast<double>(seen.size()));
     out.push_back(e);
   }
   return out;
@@ -40,8 +47,10 @@ std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
 std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks) {
   std::vector<io::LandmarkRow> rows;
   rows.reserve(landmarks.size());
-  for (const auto& l : landmarks) rows.push_back({ToString(l.id.type), l.id.id, l.world_p});
-  return io::FormatLandmarksCsv(rows, 3);
+  for (const auto& l : landmarks) {
+    rows.push_back({ToString(l.id.type), l.id.id, l.world_p, l.observations, l.spread_m});
+  }
+  return io::FormatLandmarksCsv(rows, 3, true);
 }
 
 grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& options,

@@ -27,17 +27,21 @@ struct RobotTrajectory {
   std::optional<RobotId> robot = std::nullopt;
 };
 
-// A landmark's current estimate: the mean of its observations, each placed at its node's
-// current pose (so a refitted graph moves it too).
+// A landmark's current estimate: the mean of its sightings, each placed at its node's current
+// pose. Every refit moves it (the sightings are point constraints of the optimisation, so the
+// landmark is a vertex of the graph: optimization/pose_graph_optimizer.h); given the poses, the
+// mean is that vertex's optimum.
 struct LandmarkEstimate {
   LandmarkId id;
   geometry::Point2 world_p;
   std::size_t observations = 0;
-  std::string info;  // of the latest observation (victim name and status)
+  double spread_m = 0.0;  // RMS distance of the sightings from world_p
+  std::string info;       // of the latest observation (victim name and status)
 };
 // Every landmark of `data`, ordered by (type, id).
 std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data);
-// landmarks.csv text: header `type,id,x,y` (type rfid|victim, metres, world frame).
+// landmarks.csv text: header `type,id,x,y,sightings,spread_m` (type rfid|victim, metres, world
+// frame).
 std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks);
 
 // One robot's scan poses relative to nodes (slam::RobotSlam's trajectory), so that a refit

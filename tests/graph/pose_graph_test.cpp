@@ -11,6 +11,7 @@ namespace {
 
 using geometry::SE2;
 constexpr double kPi = std::numbers::pi;
+constexpr double kHalfPi = kPi / 2;
 
 TEST(EdgeResidual, ZeroWhenPosesAgreeAndAngleWraps) {
   const SE2 a(1.0, 2.0, 3.0), b(-2.0, 0.5, -3.0);
@@ -87,6 +88,40 @@ TEST(ToPoseGraph, ConvertsOneComponentWithInverseCovariances) {
   Link bad{a0, a1, SE2(), -Eigen::Matrix3d::Identity(), LinkKind::kLoopClosure};
   ASSERT_TRUE(graph.AddLink(bad).ok());
   EXPECT_FALSE(ToPoseGraph(*graph.Snapshot()).ok());
+}
+
+TEST(ToPoseGraph, EveryLandmarkSeenFromTheComponentIsAPointVertexWithItsSightings) {
+  Graph g;
+  const auto a = g.AddNode({RobotId{0}, 0.0, geometry::SE2(0, 0, 0), nullptr, std::nullopt});
+  ASSERT_TRUE(a.ok());
+  const auto b = g.AddLinkedNode({RobotId{0}, 1.0, geometry::SE2(1, 0, kHalfPi), nullptr,
+                                  std::nullopt},
+                                 *a, geometry::SE2(1, 0, kHalfPi), Eigen::Matrix3d::Identity());
+  ASSERT_TRUE(b.ok());
+  const auto other = g.AddNode({RobotId{1}, 0.0, geometry::SE2(9, 9, 0), nullptr, std::nullopt});
+  ASSERT_TRUE(other.ok());
+  const LandmarkId tag{LandmarkType::kRfid, 7};
+  // The tag at world (2, 1): from a (0,0,0) at (2, 1); from b (1,0,90 deg) at (1, -1).
+  ASSERT_TRUE(g.AddObservation({tag, *a, {2.0, 1.0}, std::nullopt, 0.0, ""}).ok());
+  ASSERT_TRUE(g.AddObservation({tag, *b, {1.1, -1.0}, Eigen::Matrix2d::Identity() * 0.04, 1.0, ""})
+                  .ok());
+  ASSERT_TRUE(g.AddObservation({LandmarkId{LandmarkType::kVictim, 1}, *other, {1, 0},
+                                std::nullopt, 0.0, ""})
+                  .ok());
+  const auto pg = ToPoseGraph(*g.Snapshot(), g.Snapshot()->FindNode(*a)->component,
+                              {.sighting_sigma_m = 0.5});
+  ASSERT_TRUE(pg.ok());
+  ASSERT_EQ(pg->landmark_ids.size(), 1u);  // the victim is seen from the other component only
+  EXPECT_EQ(pg->landmark_ids[0], tag);
+  ASSERT_EQ(pg->graph.sightings.size(), 2u);
+  EXPECT_NEAR(pg->graph.landmarks[0].position.x, 2.0, 1e-9);   // mean of (2, 1) and (2, 1.1)
+  EXPECT_NEAR(pg->graph.landmarks[0].position.y, 1.05, 1e-9);
+  EXPECT_NEAR(pg->graph.sightings[0].information(0, 0), 4.0, 1e-9);   // 1 / 0.5^2
+  EXPECT_NEAR(pg->graph.sightings[1].information(0, 0), 25.0, 1e-9);  // its own 0.04 m^2
+  EXPECT_TRUE(ResolveSightings(pg->graph).ok());
+  const auto chi2 = Chi2(pg->graph);  // the two sightings disagree by 0.1 m
+  ASSERT_TRUE(chi2.ok());
+  EXPECT_GT(*chi2, 0.0);
 }
 
 }  // namespace

@@ -83,6 +83,47 @@ TEST(OptimizePoseGraph, RecoversANoisyLoopWithOneClosure) {
   }
 }
 
+// The loop without its closing edge, and two landmarks (the circle's centre, a post beside the
+// start) seen exactly from the first three poses and the last three: the sightings alone close
+// the loop (one point would leave the end free to swing about it), and the landmarks come out
+// where they are.
+TEST(OptimizePoseGraph, SightingsOfLandmarksCloseALoopAndPlaceThem) {
+  Loop loop = MakeLoop(60, 0.005, 0.004, 7);
+  loop.graph.edges.pop_back();  // no closure edge
+  const std::vector<geometry::Point2> truth = {{0.0, 0.0}, {11.0, 2.0}};
+  loop.graph.landmarks = {{0, {3.0, -2.0}}, {1, {8.0, 4.0}}};  // poor initial guesses
+  const Eigen::Matrix2d info = Eigen::Matrix2d::Identity() / (0.02 * 0.02);
+  for (int k : {0, 1, 2, 57, 58, 59}) {
+    for (std::int64_t l : {0, 1}) {
+      loop.graph.sightings.push_back({k, l, loop.truth[k].Inverse() * truth[l], info});
+    }
+  }
+  PoseGraph chain = loop.graph;
+  chain.landmarks.clear();
+  chain.sightings.clear();
+  const auto without = OptimizePoseGraph(chain, {});
+  ASSERT_TRUE(without.ok());
+  const auto result = OptimizePoseGraph(loop.graph, {});
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  EXPECT_TRUE(result->summary.usable);
+  ASSERT_EQ(result->landmarks.size(), 2u);
+  EXPECT_LT((result->landmarks[0] - truth[0]).Norm(), 0.1);
+  EXPECT_LT((result->landmarks[1] - truth[1]).Norm(), 0.1);
+  const double drift = MaxPositionError(without->poses, loop.truth);
+  const double error = MaxPositionError(result->poses, loop.truth);
+  EXPECT_GT(drift, 0.5) << "the drift is real";
+  // As with an exact closure edge (RecoversANoisyLoopWithOneClosure): the heading noise of the
+  // far side stays, ~0.15 m.
+  EXPECT_LT(error, 0.25);
+  EXPECT_LT(result->summary.chi2_final, result->summary.chi2_initial);
+}
+
+TEST(OptimizePoseGraph, RejectsASightingOfAnUnknownLandmark) {
+  Loop loop = MakeLoop(10, 0.01, 0.01, 1);
+  loop.graph.sightings.push_back({0, 5, {1.0, 0.0}, Eigen::Matrix2d::Identity()});
+  EXPECT_FALSE(OptimizePoseGraph(loop.graph, {}).ok());
+}
+
 TEST(OptimizePoseGraph, KeepsTheChosenVertexFixed) {
   const Loop loop = MakeLoop(30, 0.05, 0.02, 3);
   OptimizerOptions options;
