@@ -81,6 +81,8 @@ int Run(const Args& args) {
       s.links, s.components, s.slam.relocalizations, s.slam.failures, s.slam.lost,
       s.slam.fallbacks, s.slam.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
       args.out.c_str());
+  std::printf("%s\n", manifold::station::HealthLine(s.health).c_str());
+  for (const auto& w : s.health.warnings) std::printf("%s\n", w.c_str());
   if (s.map_coarsened_to_m) {
     std::printf("note: the map is written at %.2f m per pixel, not %.2f: finer it would be over "
                 "%.0f Mpx (map.max_megapixels)\n",

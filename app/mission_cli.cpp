@@ -32,6 +32,8 @@ void PrintMissionSummary(const station::MissionSummary& s, const std::string& ou
   std::printf("loop closing (landmarks and nearby nodes): %zu links, %zu component(s) after "
               "refitting\n",
               s.loop_links, s.components_after_loop_closing);
+  std::printf("%s\n", manifold::station::HealthLine(s.health).c_str());
+  for (const auto& w : s.health.warnings) std::printf("%s\n", w.c_str());
   for (const auto& r : s.robots) {
     std::printf("  %-10s %7.1f m, %5zu scans (%zu dropped), %4zu nodes, %zu track(s), "
                 "%zu tags dropped, %zu sightings, max lag %.3f s; %s\n",

@@ -1,7 +1,7 @@
 # station: replay and missions: sessions, SLAM threads, exploration, autosave, status. The only
 # module with threads (besides the servers' I/O contexts). It never sees the truth (evaluation).
 manifold_module(station
-  SOURCES autosaver.cpp exploration_control.cpp exploration_debug.cpp live_map.cpp mission.cpp
+  SOURCES autosaver.cpp exploration_control.cpp exploration_debug.cpp health.cpp live_map.cpp mission.cpp
           mission_clock.cpp mission_report.cpp outputs.cpp reconnection.cpp replay.cpp
           robot_tracks.cpp robot_session.cpp scan_source.cpp session_recorder.cpp startup.cpp
           stream_decoder.cpp tag_drop.cpp team_mask.cpp

@@ -9,8 +9,8 @@
 
 namespace manifold::station {
 
-Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam) {
+Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
+                                           const config::SlamConfig& slam) {
   auto output_graph = MakeOutputGraph(job.graph, job.tracks, slam, true);
   if (!output_graph) return output_graph.error();
   const slam::LoopClosureReport& loops = output_graph->loops;
@@ -20,10 +20,15 @@ Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, cons
     return st.error();
   }
   if (Status st = WriteTrajectories(dir, output_graph->tracks, false); !st) return st.error();
-  const std::string summary =
-      job.summary + LoopClosureYaml(loops, output_graph->graph->components().size());
+  HealthInputs health = job.health;
+  health.components = output_graph->graph->components().size();
+  health.closure_candidates = loops.candidates + loops.proximity_candidates;
+  health.closures_accepted = loops.links + loops.proximity_links;
+  WrittenOutputs written{loops, AssessHealth(health)};
+  const std::string summary = job.summary + LoopClosureYaml(loops, health.components) +
+                              HealthYaml(written.health);
   if (Status st = io::WriteFileAtomically(dir + "/summary.yaml", summary); !st) return st.error();
-  return loops;
+  return written;
 }
 
 Autosaver::Autosaver(std::string dir, config::SlamConfig slam)

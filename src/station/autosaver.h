@@ -14,6 +14,7 @@
 #include "config/slam_config.h"
 #include "graph/graph_data.h"
 #include "slam/loop_closure.h"
+#include "station/health.h"
 #include "station/outputs.h"
 
 namespace manifold::station {
@@ -23,11 +24,16 @@ struct OutputJob {
   std::shared_ptr<const graph::GraphData> graph;
   std::vector<AnchoredTrajectory> tracks;
   std::string summary;  // summary.yaml without the loop-closing lines
+  HealthInputs health;  // the robots' figures; the components and closures come with the outputs
 };
 
 // Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file in dir.
-Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam);
+struct WrittenOutputs {
+  slam::LoopClosureReport loops;
+  Health health;
+};
+Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
+                                           const config::SlamConfig& slam);
 
 class Autosaver {
  public:

@@ -192,6 +192,12 @@ OutputJob MissionRun::MakeJob(const std::string& stop_reason) {
     job.tracks.push_back({r->spawn().name, r->id(), r->TrajectoryPoses()});
   }
   job.summary = SummaryYaml(stop_reason, Progress(), *job.graph, Reports());
+  for (const auto& s : statuses_) {
+    job.health.scans += s.scans_processed;
+    job.health.failed_matches += s.mapping.slam.failures;
+    job.health.tracks += s.mapping.tracks;
+    job.health.distance_m += s.mapping.distance_m;
+  }
   return job;
 }
 
@@ -322,15 +328,17 @@ Result<MissionSummary> MissionRun::Run() {
   control_->UpdateMap(*graph_.Snapshot());
   OutputJob job = MakeJob(stop_reason);
   const Status closed = recorder_->Close();
-  slam::LoopClosureReport loops;
+  WrittenOutputs written;
   if (job.graph->num_nodes() > 0) {
-    auto written = WriteMissionOutputs(options_.out_dir, job, config_.slam);
-    if (!written) return written.error();
-    loops = *written;
+    auto outputs = WriteMissionOutputs(options_.out_dir, job, config_.slam);
+    if (!outputs) return outputs.error();
+    written = *outputs;
   }
   if (!closed) return closed.error();
-  return MakeMissionSummary(stop_reason, Progress(), *job.graph, loops, autosaver_.started(),
-                            Reports());
+  MissionSummary summary = MakeMissionSummary(stop_reason, Progress(), *job.graph, written.loops,
+                                              autosaver_.started(), Reports());
+  summary.health = written.health;
+  return summary;
 }
 
 }  // namespace

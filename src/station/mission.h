@@ -20,6 +20,7 @@
 #include "common/result.h"
 #include "grid/occupancy_grid.h"
 #include "config/mission_config.h"
+#include "station/health.h"
 #include "station/mission_clock.h"
 
 namespace manifold::station {
@@ -71,6 +72,7 @@ struct MissionSummary {
   double explored_area_m2 = 0.0;  // free cells of the final map
   double max_lag_s = 0.0;
   std::vector<RobotSummary> robots;
+  Health health;  // what the result's own figures say of it (health.h)
 };
 
 // Runs a mission to its end. Errors: the output folder or session log cannot be made, a

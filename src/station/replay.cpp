@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "io/flat_yaml.h"
+#include "station/health.h"
 #include "common/text.h"
 #include "graph/graph.h"
 #include "io/atomic_file.h"
@@ -58,7 +59,8 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"data_duration_s", Num(s.data_duration_s)},
                             {"slam_time_s", Num(s.slam_time_s)},
                             {"wall_time_s", Num(s.wall_time_s)},
-                            {"real_time_factor", Num(s.real_time_factor, 1)}});
+                            {"real_time_factor", Num(s.real_time_factor, 1)}}) +
+         HealthYaml(s.health);
 }
 
 // Closes loops on the graph so far and applies the result to it: the closures become links, the
@@ -132,11 +134,15 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
 
   std::vector<AnchoredTrajectory> entries;
   ReplaySummary s;
+  std::size_t tracks_started = 0;
+  double distance_m = 0.0;
   for (const auto& [name, robot] : robots) {
     if (!robot->started()) continue;
     entries.push_back({name, robot->robot(), robot->TrajectoryEntries()});
     s.slam += robot->stats().slam;
     s.landmark_sightings += robot->stats().sightings;
+    tracks_started += robot->stats().tracks;
+    distance_m += robot->stats().distance_m;
   }
   auto output_graph = MakeOutputGraph(graph.Snapshot(), entries, options.config, (*source)->SharesWorldFrame());
   if (!output_graph) return output_graph.error();
@@ -158,6 +164,9 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   s.components = snapshot->components().size();
   s.lines_skipped = in.lines_skipped;
   s.warnings = in.warnings;
+  s.health = AssessHealth({s.scans, s.slam.failures, tracks_started, s.components, distance_m,
+                           s.loop_candidates + s.proximity_candidates,
+                           s.loop_links + s.proximity_links});
   s.data_duration_s = in.last_scan_time_s - in.first_scan_time_s;
   s.slam_time_s = Seconds(t_slam, t_slam_end);
 

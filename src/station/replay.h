@@ -10,6 +10,7 @@
 #include "common/result.h"
 #include "config/slam_config.h"
 #include "slam/robot_slam.h"
+#include "station/health.h"
 
 namespace manifold::station {
 
@@ -34,6 +35,7 @@ struct ReplaySummary {
   double wall_time_s = 0.0;      // wall time including reading and writing the outputs
   double real_time_factor = 0.0;  // data_duration_s / wall_time_s
   std::vector<std::string> warnings;
+  Health health;  // what the result's own figures say of it (health.h)
   // Set when the map was too large for map.max_megapixels at its resolution: the coarser
   // resolution it was written at.
   std::optional<double> map_coarsened_to_m;
