@@ -1,8 +1,15 @@
 #include "graph/graph_data.h"
 
+#include <tuple>
+
 #include <algorithm>
 
 namespace manifold::graph {
+
+bool ObservedBefore(const LandmarkObservation* a, const LandmarkObservation* b) {
+  return std::tie(a->node, a->timestamp_s, a->node_p_landmark.x, a->node_p_landmark.y) <
+         std::tie(b->node, b->timestamp_s, b->node_p_landmark.x, b->node_p_landmark.y);
+}
 
 const char* ToString(LinkKind kind) {
   switch (kind) {

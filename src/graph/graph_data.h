@@ -56,6 +56,11 @@ struct LandmarkObservation {
   std::string info;  // free payload (victim name, status...)
 };
 
+// A canonical order of observations (node, time, position): they arrive in the order the robots'
+// threads added them, which differs between a live mission and its replay, so whatever sums
+// over them (a landmark's mean, a refit) sorts them first to give the same result.
+bool ObservedBefore(const LandmarkObservation* a, const LandmarkObservation* b);
+
 struct Component {
   ComponentId id;
   RobotId robot;  // the robot that started it

@@ -110,7 +110,8 @@ void AddLandmarks(const GraphData& data, const std::unordered_map<NodeId, std::i
   });
   const Eigen::Matrix2d isotropic =
       Eigen::Matrix2d::Identity() / (options.sighting_sigma_m * options.sighting_sigma_m);
-  for (const auto& [id, observations] : by_landmark) {
+  for (auto& [id, observations] : by_landmark) {
+    std::sort(observations.begin(), observations.end(), ObservedBefore);
     const auto k = static_cast<std::int64_t>(out.landmark_ids.size());
     geometry::Point2 sum;
     for (const LandmarkObservation* o : observations) {

@@ -2,6 +2,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -18,21 +19,26 @@
 namespace manifold::station {
 
 std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
-  std::map<LandmarkId, LandmarkEstimate> by_id;
-  std::map<LandmarkId, std::vector<geometry::Point2>> sightings;
+  std::map<LandmarkId, std::vector<const graph::LandmarkObservation*>> by_id;
   data.observations().ForEach([&](const graph::LandmarkObservation& o) {
-    const graph::Node* node = data.FindNode(o.node);
-    if (node == nullptr) return;
-    LandmarkEstimate& e = by_id[o.landmark];
-    e.id = o.landmark;
-    ++e.observations;
-    if (!o.info.empty()) e.info = o.info;
-    sightings[o.landmark].push_back(node->world_T_node * o.node_p_landmark);
+    if (data.FindNode(o.node) != nullptr) by_id[o.landmark].push_back(&o);
   });
   std::vector<LandmarkEstimate> out;
   out.reserve(by_id.size());
-  for (auto& [id, e] : by_id) {
-    const auto& seen = sightings[id];
+  for (auto& [id, observations] : by_id) {
+    LandmarkEstimate e;
+    e.id = id;
+    e.observations = observations.size();
+    // A canonical order (live and replay add them in different orders): the sums, and the
+    // info (victim name and status) of the last one with any.
+    std::sort(observations.begin(), observations.end(), graph::ObservedBefore);
+    for (const auto* o : observations) {
+      if (!o->info.empty()) e.info = o->info;
+    }
+    std::vector<geometry::Point2> seen;
+    for (const auto* o : observations) {
+      seen.push_back(data.FindNode(o->node)->world_T_node * o->node_p_landmark);
+    }
     geometry::Point2 sum;
     for (const auto& p : seen) sum = sum + p;
     e.world_p = sum * (1.0 / static_cast<double>(seen.size()));
