@@ -56,6 +56,7 @@ Error NoEntry(const Segment& s, const char* opener) {
 Result<Message> Rfid(const Head& h) {
   RfidReading m;
   m.time_s = h.time_s;
+  m.type = h.type;
   std::vector<bool> located;
   for (const Segment& s : h.rest) {
     if (Is(s, "ID")) {
@@ -182,7 +183,7 @@ Result<Message> DecodeSen(const Head& h) {
   if (is("Odometry")) return Odometry(h);
   if (is("INS")) return PoseReading<InsReading>(h);
   if (is("GroundTruth")) return PoseReading<GroundTruthReading>(h);
-  if (is("RFID")) return Rfid(h);
+  if (is("RFID") || is("RFIDTag")) return Rfid(h);  // RFIDTag: the UT2004 spelling (maldo)
   if (is("VictRFID")) return VictRfid(h);
   if (is("VictSensor")) return VictSensor(h);
   if (is("Touch")) return Items<TouchReading, TouchItem>(h, "Touch", Bool);

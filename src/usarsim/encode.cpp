@@ -1,62 +1,34 @@
-// Encode(): UDK layouts (PROTOCOL.md Part 1), CR LF line ends, locale-free numbers.
+// Encode() of what a server sends: NFO, STA, SEN readings and RES, in the layout of
+// EncodeOptions::dialect (messages.h lists the differences), CR LF line ends, locale-free
+// numbers. CONF/GEO and the client commands are in encode_conf.cpp.
 #include <type_traits>
 
+#include "usarsim/encode_line.h"
+#include "usarsim/laser.h"
 #include "usarsim/messages.h"
 #include "usarsim/numbers.h"
 
 namespace manifold::usarsim {
 namespace {
 
-class Line {
- public:
-  explicit Line(std::string_view command) : out_(command) {}
-  Line& Str(std::string_view key, std::string_view value) {
-    // Names and types never hold spaces on the wire: a space would make {Name a b} read as
-    // a UT2004 grouped segment.
-    if (key == "Name" || key == "Type" || key == "ClassName") {
-      std::string v(value);
-      for (char& c : v) c = (c == ' ' || c == '\t') ? '_' : c;
-      AppendSegment(out_, key, v);
-    } else {
-      AppendSegment(out_, key, value);
-    }
-    return *this;
-  }
-  Line& Real(std::string_view key, double v, int decimals) {
-    return Str(key, FormatReal(v, decimals));
-  }
-  Line& Trunc(std::string_view key, double v, int decimals) {
-    return Str(key, FormatRealTruncated(v, decimals));
-  }
-  Line& Int(std::string_view key, std::int64_t v) {
-    std::string text;
-    AppendInt(text, v);
-    return Str(key, text);
-  }
-  Line& Bool(std::string_view key, bool v) { return Str(key, v ? "True" : "False"); }
-  Line& Vec(std::string_view key, const Vec3& v, int decimals) {
-    return Str(key, FormatVec3(v, decimals));
-  }
-  Line& Time(const std::optional<double>& t, int decimals) {
-    return t ? Real("Time", *t, decimals) : *this;
-  }
-  Line& Segments(const std::vector<Segment>& segments) {
-    for (const Segment& s : segments) Str(s.key, s.value);
-    return *this;
-  }
-  std::string Done() { return std::move(out_) + "\r\n"; }
+using detail::Line;
+using detail::Num;
 
- private:
-  std::string out_;
-};
+bool Udk(const EncodeOptions& o) { return o.dialect == Dialect::kUdk; }
 
 // SEN [{Time t}] {Type type} [{Name name}]
 Line Sen(const std::optional<double>& time_s, std::string_view type, std::string_view name,
          const EncodeOptions& o) {
   Line l("SEN");
-  l.Time(time_s, o.decimals).Str("Type", type);
+  l.Time(time_s, o).Str("Type", type);
   if (!name.empty()) l.Str("Name", name);
   return l;
+}
+
+// A location a rescue sensor reports; the UDK dialect adds a zero Orientation (messages.h).
+void Located(Line& l, const Vec3& location, const EncodeOptions& o) {
+  l.Vector("Location", location, o);
+  if (Udk(o)) l.Vector("Orientation", Vec3{}, o);
 }
 
 // A start-pose tag travels inside a space-separated segment: no spaces, never empty.
@@ -64,6 +36,24 @@ std::string Tag(std::string_view tag) {
   std::string t(tag.empty() ? std::string_view("_") : tag);
   for (char& c : t) c = (c == ' ') ? '_' : c;
   return t;
+}
+
+// UDK's SkidSteeredVehicle writes its zero steer angles as the literal "0".
+std::string Steer(double v, const EncodeOptions& o) {
+  return Udk(o) && v == 0.0 ? std::string("0") : Num(v, o);
+}
+
+std::string EncodeUt2004(const Sta& m, const EncodeOptions& o) {
+  Line l("STA");
+  l.Str("Type", m.type).Time(m.time_s, o);
+  if (m.front_steer_rad) l.Str("FrontSteer", Steer(*m.front_steer_rad, o));
+  if (m.rear_steer_rad) l.Str("RearSteer", Steer(*m.rear_steer_rad, o));
+  l.Segments(m.extra);  // flippers sit between the steer angles and the lights (MOAST)
+  if (m.light_toggle) l.Bool("LightToggle", *m.light_toggle);
+  if (m.light_intensity) l.Str("LightIntensity", FormatReal(*m.light_intensity, 0));
+  if (m.battery_s) l.Int("Battery", *m.battery_s);
+  if (m.view) l.Int("View", *m.view);
+  return l.Done();
 }
 
 }  // namespace
@@ -80,66 +70,74 @@ std::string Encode(const NfoStartPoses& m, const EncodeOptions& o) {
   Line l("NFO");
   l.Int("StartPoses", static_cast<std::int64_t>(m.poses.size()));
   if (m.poses.empty()) return l.Done();
+  if (!Udk(o)) {  // MOAST: {Name UnitLoader1 Location 10.24,3.54,10.05 Orientation 0.00,...}
+    for (const StartPose& p : m.poses) {
+      l.Group(Tag(p.tag), {{"Location", detail::Vec(p.location, o)},
+                           {"Orientation", detail::Vec(p.rotation, o)}});
+    }
+    return l.Done();
+  }
   std::string value;
   for (std::size_t i = 0; i < m.poses.size(); ++i) {
     const StartPose& p = m.poses[i];
     if (i > 0) value += ' ' + Tag(p.tag) + ' ';
-    AppendVec3(value, p.location, o.decimals);
-    value += ' ';
-    AppendVec3(value, p.rotation, o.decimals);
+    value += detail::Vec(p.location, o) + ' ' + detail::Vec(p.rotation, o);
   }
   return l.Str(Tag(m.poses.front().tag), value).Done();
 }
 
 std::string Encode(const Sta& m, const EncodeOptions& o) {
+  if (!Udk(o)) return EncodeUt2004(m, o);
   Line l("STA");
-  l.Time(m.time_s, o.decimals);
+  l.Time(m.time_s, o);
   if (m.battery_s) l.Int("Battery", *m.battery_s);
   l.Str("Type", m.type);
   if (m.light_toggle) l.Bool("LightToggle", *m.light_toggle);
-  if (m.light_intensity) l.Real("LightIntensity", *m.light_intensity, 0);
-  if (m.front_steer_rad) l.Real("FrontSteer", *m.front_steer_rad, o.decimals);
-  if (m.rear_steer_rad) l.Real("RearSteer", *m.rear_steer_rad, o.decimals);
+  if (m.light_intensity) l.Str("LightIntensity", FormatReal(*m.light_intensity, 0));
+  if (m.front_steer_rad) l.Str("FrontSteer", Steer(*m.front_steer_rad, o));
+  if (m.rear_steer_rad) l.Str("RearSteer", Steer(*m.rear_steer_rad, o));
   if (m.view) l.Int("View", *m.view);
   return l.Segments(m.extra).Done();
 }
 
 std::string Encode(const RangeScannerReading& m, const EncodeOptions& o) {
   Line l = Sen(m.time_s, "RangeScanner", m.name, o);
-  l.Trunc("Resolution", m.resolution_rad, o.decimals).Trunc("FOV", m.fov_rad, o.decimals);
+  const int beams = static_cast<int>(m.ranges_m.size());
+  const int d = AngleDecimals(m.fov_rad, m.resolution_rad, beams, o.decimals);
+  l.Str("Resolution", FormatRealTruncated(m.resolution_rad, d))
+      .Str("FOV", FormatRealTruncated(m.fov_rad, d));
   std::string ranges;
   ranges.reserve(m.ranges_m.size() * 8);
   for (std::size_t i = 0; i < m.ranges_m.size(); ++i) {
     if (i > 0) ranges += ',';
-    AppendReal(ranges, m.ranges_m[i], o.range_decimals);
+    ranges += Num(m.ranges_m[i], o.range_decimals, o.truncate);
   }
   return l.Str("Range", ranges).Done();
 }
 
 std::string Encode(const OdometryReading& m, const EncodeOptions& o) {
-  return Sen(m.time_s, "Odometry", m.name, o)
-      .Vec("Pose", {m.x_m, m.y_m, m.theta_rad}, o.decimals)
-      .Done();
+  return Sen(m.time_s, "Odometry", m.name, o).Vector("Pose", {m.x_m, m.y_m, m.theta_rad}, o).Done();
 }
 
 std::string Encode(const InsReading& m, const EncodeOptions& o) {
   return Sen(m.time_s, "INS", m.name, o)
-      .Vec("Location", m.pose.location, o.decimals)
-      .Vec("Orientation", m.pose.orientation, o.decimals)
+      .Vector("Location", m.pose.location, o)
+      .Vector("Orientation", m.pose.orientation, o)
       .Done();
 }
 
 std::string Encode(const GroundTruthReading& m, const EncodeOptions& o) {
   return Sen(m.time_s, "GroundTruth", m.name, o)
-      .Vec("Location", m.pose.location, o.decimals)
-      .Vec("Orientation", m.pose.orientation, o.decimals)
+      .Vector("Location", m.pose.location, o)
+      .Vector("Orientation", m.pose.orientation, o)
       .Done();
 }
 
 std::string Encode(const RfidReading& m, const EncodeOptions& o) {
-  Line l = Sen(m.time_s, "RFID", m.name, o);
+  Line l = Sen(m.time_s, m.type.empty() ? std::string_view("RFID") : m.type, m.name, o);
   for (const RfidTag& t : m.tags) {
-    l.Int("ID", t.id).Vec("Location", t.location, o.decimals);
+    l.Int("ID", t.id);
+    Located(l, t.location, o);
     if (t.mem) l.Str("Mem", *t.mem);
   }
   return l.Done();
@@ -151,16 +149,20 @@ std::string Encode(const VictRfidReading& m, const EncodeOptions& o) {
     l.Int("ID", v.id);
     if (!v.name.empty()) l.Str("Name", v.name);
     if (!v.status.empty()) l.Str("Status", v.status);
-    l.Vec("Location", v.location, o.decimals);
+    Located(l, v.location, o);
   }
   return l.Done();
 }
 
 std::string Encode(const VictSensorReading& m, const EncodeOptions& o) {
+  if (m.no_victims || m.parts.empty()) {
+    // UT2004 VictSensor.GetData returns "{Status NoVictims}" alone (MOAST, MRL quote it so).
+    return Sen(m.time_s, "VictSensor", Udk(o) ? m.name : "", o).Str("Status", "NoVictims").Done();
+  }
   Line l = Sen(m.time_s, "VictSensor", m.name, o);
-  if (m.no_victims || m.parts.empty()) return l.Str("Status", "NoVictims").Done();
   for (const VictimPart& p : m.parts) {
-    l.Str("PartName", p.part_name).Vec("Location", p.location, o.decimals);
+    l.Str("PartName", p.part_name);
+    Located(l, p.location, o);
   }
   return l.Done();
 }
@@ -179,7 +181,7 @@ std::string Encode(const EncoderReading& m, const EncodeOptions& o) {
 
 std::string Encode(const SonarReading& m, const EncodeOptions& o) {
   Line l = Sen(m.time_s, "Sonar", "", o);
-  for (const SonarItem& i : m.items) l.Str("Name", i.name).Real("Range", i.range_m, o.decimals);
+  for (const SonarItem& i : m.items) l.Str("Name", i.name).Real("Range", i.range_m, o);
   return l.Done();
 }
 
@@ -187,118 +189,16 @@ std::string Encode(const GenericReading& m, const EncodeOptions& o) {
   return Sen(m.time_s, m.type, m.name, o).Segments(m.segments).Done();
 }
 
-std::string Encode(const RobotConf& m, const EncodeOptions& o) {
-  return Line("CONF")
-      .Str("Type", m.type)
-      .Str("Name", m.name)
-      .Str("SteeringType", m.steering_type)
-      .Real("Mass", m.mass_kg, o.decimals)
-      .Real("MaxSpeed", m.max_speed, o.decimals)
-      .Real("MaxTorque", m.max_torque, o.decimals)
-      .Real("MaxFrontSteer", m.max_front_steer_rad, o.decimals)
-      .Real("MaxRearSteer", m.max_rear_steer_rad, o.decimals)
-      .Done();
-}
-
-std::string Encode(const RobotGeo& m, const EncodeOptions& o) {
-  return Line("GEO")
-      .Str("Type", m.type)
-      .Str("Name", m.name)
-      .Vec("Dimensions", m.dimensions_m, o.decimals)
-      .Vec("COG", m.cog_m, o.decimals)
-      .Real("WheelRadius", m.wheel_radius_m, o.decimals)
-      .Real("WheelSeparation", m.wheel_separation_m, o.decimals)
-      .Real("WheelBase", m.wheel_base_m, o.decimals)
-      .Done();
-}
-
-std::string Encode(const RangeScannerConf& m, const EncodeOptions& o) {
-  Line l("CONF");
-  l.Str("Type", "RangeScanner");
-  for (const RangeScannerConfItem& i : m.items) {
-    l.Str("Name", i.name)
-        .Real("MaxRange", i.max_range_m, o.decimals)
-        .Real("MinRange", i.min_range_m, o.decimals)
-        .Trunc("Resolution", i.resolution_rad, o.decimals)
-        .Trunc("Fov", i.fov_rad, o.decimals);
-    if (i.panning) l.Bool("Panning", *i.panning);
-    if (i.tilting) l.Bool("Tilting", *i.tilting);
-  }
-  return l.Done();
-}
-
-std::string Encode(const SensorGeo& m, const EncodeOptions& o) {
-  Line l("GEO");
-  l.Str("Type", m.type);
-  for (const GeoItem& i : m.items) {
-    l.Str("Name", i.name)
-        .Vec("Location", i.pose.location, o.decimals)
-        .Vec("Orientation", i.pose.orientation, o.decimals);
-    if (!i.mount.empty()) l.Str("Mount", i.mount);
-    if (i.mount_link) l.Int("MountLink", *i.mount_link);
-  }
-  return l.Done();
-}
-
-std::string Encode(const GenericConf& m, const EncodeOptions&) {
-  Line l(m.command == "GEO" ? "GEO" : "CONF");
-  l.Str("Type", m.type);
-  for (const ConfItem& i : m.items) l.Str("Name", i.name).Segments(i.fields);
-  return l.Done();
-}
-
 std::string Encode(const Res& m, const EncodeOptions& o) {
   Line l("RES");
-  l.Time(m.time_s, o.decimals).Str("Type", m.type).Str("Name", m.name).Str("Status", m.status);
+  l.Time(m.time_s, o).Str("Type", m.type).Str("Name", m.name).Str("Status", m.status);
   return l.Segments(m.extra).Done();
-}
-
-std::string Encode(const Init& m, const EncodeOptions& o) {
-  Line l("INIT");
-  l.Str("ClassName", m.class_name);
-  if (!m.name.empty()) l.Str("Name", m.name);
-  if (m.start) l.Str("Start", *m.start);
-  if (m.location) l.Vec("Location", *m.location, o.decimals);
-  if (m.rotation) l.Vec("Rotation", *m.rotation, o.decimals);
-  return l.Done();
-}
-
-std::string Encode(const Drive& m, const EncodeOptions& o) {
-  Line l("DRIVE");
-  l.Real("Left", m.left, o.decimals).Real("Right", m.right, o.decimals);
-  if (m.normalized) l.Str("Normalized", *m.normalized ? "true" : "false");
-  if (m.light) l.Bool("Light", *m.light);
-  if (m.flip) l.Bool("Flip", *m.flip);
-  return l.Done();
-}
-
-std::string Encode(const GetStartPoses&, const EncodeOptions&) { return "GETSTARTPOSES\r\n"; }
-
-template <typename T>
-std::string EncodeGet(const char* command, const T& m) {
-  Line l(command);
-  l.Str("Type", m.type);
-  if (m.name) l.Str("Name", *m.name);
-  return l.Done();
-}
-
-std::string Encode(const GetConf& m, const EncodeOptions&) { return EncodeGet("GETCONF", m); }
-std::string Encode(const GetGeo& m, const EncodeOptions&) { return EncodeGet("GETGEO", m); }
-
-std::string Encode(const Set& m, const EncodeOptions&) {
-  Line l("SET");
-  l.Str("Type", m.type).Str("Name", m.name).Str("Opcode", m.opcode);
-  if (m.params) l.Str("Params", *m.params);
-  return l.Done();
 }
 
 std::string Encode(const Message& m, const EncodeOptions& o) {
   return std::visit([&o](const auto& x) { return Encode(x, o); }, m);
 }
 
-}  // namespace manifold::usarsim
-
-namespace manifold::usarsim {
 namespace {
 
 template <typename T>
@@ -310,7 +210,7 @@ std::string NameOf(const T& m) {
   if constexpr (std::is_same_v<T, OdometryReading>) return "SEN Odometry";
   if constexpr (std::is_same_v<T, InsReading>) return "SEN INS";
   if constexpr (std::is_same_v<T, GroundTruthReading>) return "SEN GroundTruth";
-  if constexpr (std::is_same_v<T, RfidReading>) return "SEN RFID";
+  if constexpr (std::is_same_v<T, RfidReading>) return "SEN " + (m.type.empty() ? "RFID" : m.type);
   if constexpr (std::is_same_v<T, VictRfidReading>) return "SEN VictRFID";
   if constexpr (std::is_same_v<T, VictSensorReading>) return "SEN VictSensor";
   if constexpr (std::is_same_v<T, TouchReading>) return "SEN Touch";

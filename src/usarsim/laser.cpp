@@ -1,5 +1,6 @@
 #include "usarsim/laser.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -9,6 +10,31 @@
 namespace manifold::usarsim {
 
 geometry::SE2 MountFromGeo(const GeoItem& geo) { return WireToWorldSE2(geo.pose); }
+
+int BeamCount(double fov_rad, double resolution_rad) {
+  if (!(fov_rad > 0.0) || !(resolution_rad > 0.0)) return 0;
+  const double n = std::floor(fov_rad / resolution_rad + 1e-6) + 1.0;
+  return n < 1e9 ? static_cast<int>(n) : 1000000000;
+}
+
+int AngleDecimals(double fov_rad, double resolution_rad, int beams, int min_decimals) {
+  const int first = std::clamp(min_decimals, 0, 9);
+  auto count_at = [&](int d) {
+    auto read_back = [d](double v) {
+      auto r = ParseReal(FormatRealTruncated(v, d));
+      return r ? *r : 0.0;
+    };
+    return BeamCount(read_back(fov_rad), read_back(resolution_rad));
+  };
+  // The reading's own count first; a reading whose count disagrees with its angles anyway
+  // keeps the count of its angles.
+  for (int wanted : {beams, BeamCount(fov_rad, resolution_rad)}) {
+    for (int d = first; d <= 9; ++d) {
+      if (count_at(d) == wanted) return d;
+    }
+  }
+  return first;
+}
 
 LaserScanOptions LaserOptionsFrom(const RangeScannerConfItem& conf, const GeoItem* geo) {
   LaserScanOptions o;
@@ -26,8 +52,7 @@ Result<scan::LaserScan> ToLaserScan(const RangeScannerReading& r, const LaserSca
     return Error{"FOV " + FormatReal(r.fov_rad) + " is not in (0, 2 pi]", where};
   }
   if (!(r.resolution_rad > 0.0)) return Error{"Resolution is not positive", where};
-  // UDK: N = floor(FOV/Res)+1. The small epsilon keeps 3.1415/0.0174533 from flooring low.
-  const double expected = std::floor(r.fov_rad / r.resolution_rad + 1e-6) + 1.0;
+  const double expected = BeamCount(r.fov_rad, r.resolution_rad);
   if (std::fabs(expected - static_cast<double>(n)) > o.max_count_mismatch) {
     return Error{std::to_string(n) + " ranges but FOV/Resolution gives " +
                      std::to_string(static_cast<long long>(expected)),

@@ -23,6 +23,17 @@ struct LaserScanOptions {
   int max_count_mismatch = 2;
 };
 
+// The beam count a receiver derives from a reading's FOV and Resolution, UDK's rule
+// N = floor(FOV / Resolution) + 1 (a 1e-6 slack keeps 3.1415 / 0.0174533 from flooring low);
+// 0 when either is not positive.
+int BeamCount(double fov_rad, double resolution_rad);
+// The fewest decimals d >= min_decimals (at most 9) such that FOV and Resolution truncated to
+// d digits give `beams` back through BeamCount: 4 for the usual 1 and 0.5 degree lasers
+// ("0.0174", "3.1415"), 5 for 0.25 degrees over pi (0.0043 would give 731 beams for 721).
+// When no d gives `beams` (a reading whose count disagrees with its angles), the fewest that
+// give BeamCount(fov, resolution) back; min_decimals when none does.
+int AngleDecimals(double fov_rad, double resolution_rad, int beams, int min_decimals = 4);
+
 // Options from the scanner's CONF item (ranges) and GEO item (mount).
 LaserScanOptions LaserOptionsFrom(const RangeScannerConfItem& conf, const GeoItem* geo = nullptr);
 // The mount of a GEO item as an SE2 in the REP-103 robot frame (x, -y, -yaw).

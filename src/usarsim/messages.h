@@ -5,11 +5,13 @@
 //
 // Decode never throws and never reads out of bounds; bad input gives an Error with where =
 // "<COMMAND> [<Type>]" and what = "segment <Key>: ...". Numbers must be finite, |v| <= 1e9,
-// written without exponent (numbers.h). Encode writes UDK layouts, locale-independent, '.'
-// decimals, no exponent, 4 decimals rounded (laser ranges: configurable), and ends with "\r\n".
-// Exceptions: laser Resolution/FOV (SEN and CONF) are truncated like USARSim's FloatString so
-// that floor(FOV/Resolution)+1 still gives the beam count; STA LightIntensity is an integer;
-// Normalized is written lower case.
+// written without exponent (numbers.h). Decode reads both dialects (dialect.h) and every input
+// variant of Part 2. Encode writes the layout of EncodeOptions::dialect (UDK by default),
+// locale-independent, '.' decimals, no exponent, EncodeOptions::decimals digits (rounded, or
+// truncated like USARSim's UnitsConverter.FloatString), and ends with "\r\n". Exceptions:
+// laser Resolution/FOV (SEN and CONF) are truncated to the fewest digits (at least `decimals`)
+// from which floor(FOV/Resolution)+1 gives the beam count back (laser.h AngleDecimals); STA
+// LightIntensity is an integer; Normalized is written lower case.
 #pragma once
 
 #include <cstdint>
@@ -178,9 +180,28 @@ Result<Message> Decode(std::string_view line);
 // The same from an already parsed line.
 Result<Message> Decode(const ParsedLine& line);
 
+// The layout Encode writes (dialect.h): UDK (USARSim for UDK-2013) or UT2004 (USARSim 3.x).
+enum class Dialect { kUdk, kUt2004 };
+
+// Layout differences by dialect (sources: PROTOCOL.md Part 2 §6-7, PROTOCOL-NOTES.md):
+//   STA          UDK {Time} {Battery} {Type} {LightToggle} {LightIntensity} {FrontSteer 0} ..
+//                UT2004 {Type} {Time} {FrontSteer} {RearSteer} .. {Battery} {View}
+//   CONF Robot   UDK {Name} {Type} .. {MaxFrontSteer 0}; UT2004 {Type} {Name} .. 0.0000
+//   CONF laser   UDK {Panning b}; UT2004 {Paning b} (the historic spelling)
+//   sensor GEO   UDK flat {Name n} {Location l} {Orientation o}{Mount m}; UT2004 grouped
+//                {Name n Location l Orientation o Mount m}
+//   StartPoses   UDK one segment {tag x,y,z r,p,y tag ...}; UT2004 one {Name tag Location l
+//                Orientation o} per pose
+//   RFID, VictRFID, VictSensor (no such sensors in UDK): in the UDK dialect every {Location}
+//                is followed by {Orientation 0,0,0}, as UDK's ObjectSensor reports objects
+//                (UDK clients such as NIST's Iridium expect an Orientation with a Location);
+//                UT2004 VictSensor {Status NoVictims} carries no {Name}.
 struct EncodeOptions {
   int range_decimals = 4;  // laser ranges
   int decimals = 4;        // every other real
+  int time_decimals = 4;   // {Time t}: UDK writes 4, UT2004 2 in STA and laser lines (MOAST)
+  Dialect dialect = Dialect::kUdk;
+  bool truncate = false;  // truncate toward zero (UnitsConverter.FloatString) instead of round
 };
 
 // Every Encode returns one line ending in "\r\n". Strings are sanitised (AppendSegment).

@@ -54,10 +54,14 @@ struct RfidTag {
   Vec3 location;
   std::optional<std::string> mem;
 };
-struct RfidReading {  // SEN [{Time t}] {Type RFID} {Name n} {ID ..} {Location ..} ...
+// SEN [{Time t}] {Type RFID} {Name n} {ID ..} {Location ..} ...; `type` is "RFID" (UDK-era
+// RFIDSensor, UvA and SPQR clients) or "RFIDTag" (the UT2004 spelling maldo's client parses):
+// Decode takes both, Encode writes this one.
+struct RfidReading {
   std::optional<double> time_s;
   std::string name;
   std::vector<RfidTag> tags;
+  std::string type = "RFID";
 };
 
 // 2006 victim RFID: {ID k} {Name Victim3} {Status alive} {Location x,y,z}, repeated.

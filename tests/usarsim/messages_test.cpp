@@ -208,7 +208,7 @@ TEST(Encode, UdkLayouts) {
   sta.rear_steer_rad = 0;
   EXPECT_EQ(Encode(sta),
             "STA {Time 1.5000} {Battery 1200} {Type GroundVehicle} {LightToggle False} "
-            "{LightIntensity 0} {FrontSteer 0.0000} {RearSteer 0.0000}\r\n");
+            "{LightIntensity 0} {FrontSteer 0} {RearSteer 0}\r\n");  // UDK's literal zeros
   EXPECT_EQ(
       Encode(RangeScannerReading{2.0, "Scanner1", 3.14159265 / 180, 3.14159265, {1.23456, 20}}),
       "SEN {Time 2.0000} {Type RangeScanner} {Name Scanner1} {Resolution 0.0174} {FOV 3.1415} "
