@@ -3,7 +3,7 @@
 manifold_module(sim
   SOURCES world.cpp sim_options.cpp sensor_events.cpp rng.cpp physics.cpp sensors.cpp
           simulation.cpp
-  DEPS manifold::common manifold::geometry manifold::scan)
+  DEPS manifold::common manifold::geometry manifold::scan manifold::usarsim)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/server/CMakeLists.txt)
   add_subdirectory(server)

@@ -1,10 +1,18 @@
 // Options of the simulator core: robot model, physics step, sensor rates, ranges and noise.
 // Defaults follow docs PROTOCOL.md Part 1 (USARSim 3.x P2AT, UT2004-era sensors); config/sim.yaml
-// and a world's optional `sim:` section override them (io/sim_config.h). A rate of 0 disables
-// a sensor.
+// and a world's optional `sim:` section override them (io/sim_config.h).
+//
+// Sensors as configured (USARBot.ini's AddParts): each sensor section says whether the robots
+// carry it (`enabled`) and under which item name (`name`); a robot without a sensor sends none
+// of its lines and gets no CONF/GEO for it. A rate of 0 also silences a sensor. The wire
+// dialect and the server's connection limits are read from the same file (`dialect`,
+// `server`), for sim/server.
 #pragma once
 
 #include <cstdint>
+#include <string>
+
+#include "usarsim/messages.h"
 
 namespace manifold::sim {
 
@@ -20,7 +28,9 @@ struct StatusOptions {
   double rate_hz = 10.0;
 };
 
-struct LaserOptions {
+struct LaserOptions {  // SEN RangeScanner
+  bool enabled = true;
+  std::string name = "Scanner1";
   double rate_hz = 5.0;
   double fov_rad = 3.1415;
   double resolution_rad = 0.0174;  // beams: floor(fov / resolution) + 1
@@ -33,12 +43,16 @@ struct LaserOptions {
 };
 
 struct OdometryOptions {
+  bool enabled = true;
+  std::string name = "Odometry";
   double rate_hz = 10.0;
   // Wheel slip: each wheel's travel d gets Gaussian noise of variance slip_sigma^2 * |d|.
   double slip_sigma_sqrt_m = 0.01;
 };
 
 struct InsOptions {
+  bool enabled = true;
+  std::string name = "INS";
   double rate_hz = 10.0;
   double translation_sigma_sqrt_m = 0.01;  // per sqrt(metre travelled)
   double yaw_sigma_sqrt_s = 0.002;         // yaw random walk per sqrt(second)
@@ -46,16 +60,22 @@ struct InsOptions {
 };
 
 struct GroundTruthOptions {
+  bool enabled = true;
+  std::string name = "GroundTruth";
   double rate_hz = 10.0;
 };
 
-struct RfidOptions {
+struct RfidOptions {  // SEN RFID (RFIDTag in the UT2004 dialect)
+  bool enabled = true;
+  std::string name = "RFID";
   double rate_hz = 2.0;
   double range_m = 3.0;           // tags within this distance and in line of sight
   double location_sigma_m = 0.0;  // Gaussian noise on the relative location
 };
 
 struct VictimOptions {  // VictRFID, 2006 rules
+  bool enabled = true;
+  std::string name = "VictRFID";
   double rate_hz = 2.0;
   double range_m = 6.0;
   double fov_rad = 0.6981;  // 40 degree cone ahead
@@ -64,6 +84,7 @@ struct VictimOptions {  // VictRFID, 2006 rules
 
 struct VictimPartsOptions {  // VictSensor, 2007+ rules
   bool enabled = false;
+  std::string name = "VictSensor";
   double rate_hz = 2.0;
   double range_m = 6.0;
   double fov_rad = 0.6981;
@@ -74,10 +95,22 @@ struct ReleaserOptions {
   int tags_per_robot = 20;
   // Released tags get ids from max(first_id, largest world tag id + 1) upwards.
   std::int64_t first_id = 10000;
+  // The server adds a per-run base (sim/server/host_impl.h) so that a restarted world's
+  // released tags cannot take the ids of an earlier run's.
+  bool per_run_ids = true;
+};
+
+// For sim/server (the core ignores them): connection limits and the wire's habits.
+struct ServerLimits {
+  int max_connections = 64;       // UDK's BotServer MaxConnections; more are refused
+  double idle_timeout_s = 120.0;  // wall seconds a connection may stay without a robot; 0 = ever
+  bool write_per_line = false;    // one socket write per line, as USARSim's SendLine does
 };
 
 struct SimOptions {
   double physics_step_s = 0.01;  // sim-time step; Step() sub-steps long steps into these
+  usarsim::Dialect dialect = usarsim::Dialect::kUdk;  // what the server writes (usarsim/dialect.h)
+  ServerLimits server;
   RobotOptions robot;
   StatusOptions status;
   LaserOptions laser;

@@ -130,22 +130,34 @@ Status Simulation::ResetOdometry(RobotHandle robot) {
   return OkStatus();
 }
 
+Status Simulation::SetInsPose(RobotHandle robot, const SE2& world_T_robot) {
+  RobotState* r = impl_->Get(robot);
+  if (r == nullptr) return Error{"unknown robot", "set INS pose"};
+  if (!std::isfinite(world_T_robot.x()) || !std::isfinite(world_T_robot.y()) ||
+      !std::isfinite(world_T_robot.theta())) {
+    return Error{"pose is not finite", "set INS pose " + r->name};
+  }
+  r->ins = world_T_robot;
+  return OkStatus();
+}
+
 double Simulation::Impl::Rate(int kind) const {
+  auto on = [](bool enabled, double rate_hz) { return enabled ? rate_hz : 0.0; };
   switch (kind) {
     case kStatusSensor:
       return options.status.rate_hz;
     case kLaserSensor:
-      return options.laser.rate_hz;
+      return on(options.laser.enabled, options.laser.rate_hz);
     case kOdometrySensor:
-      return options.odometry.rate_hz;
+      return on(options.odometry.enabled, options.odometry.rate_hz);
     case kInsSensor:
-      return options.ins.rate_hz;
+      return on(options.ins.enabled, options.ins.rate_hz);
     case kGroundTruthSensor:
-      return options.ground_truth.rate_hz;
+      return on(options.ground_truth.enabled, options.ground_truth.rate_hz);
     case kRfidSensor:
-      return options.rfid.rate_hz;
+      return on(options.rfid.enabled, options.rfid.rate_hz);
     case kVictimSensor:
-      return options.victim.rate_hz;
+      return on(options.victim.enabled, options.victim.rate_hz);
     case kVictimPartsSensor:
       return options.victim_parts.enabled ? options.victim_parts.rate_hz : 0.0;
     default:

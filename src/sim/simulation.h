@@ -66,6 +66,9 @@ class Simulation {
   Result<ReleasedTag> ReleaseTag(RobotHandle robot);
   // SET {Type Odometry} {Opcode RESET}: odometry restarts from zero at the current pose.
   Status ResetOdometry(RobotHandle robot);
+  // SET {Type INS} {Opcode POSE}: the INS estimate becomes this world pose and drifts on from
+  // there.
+  Status SetInsPose(RobotHandle robot, const geometry::SE2& world_T_robot);
 
   // Advances simulation time by dt_s in physics steps of at most options().physics_step_s and
   // appends every reading that fell due, in time order. dt_s <= 0 or non-finite does nothing.

@@ -64,6 +64,7 @@ class OccupancyMap {
 struct StartPose {
   std::string tag;  // e.g. "Start1"
   geometry::SE2 pose;
+  double z_m = 0.0;  // height of the PlayerStart above the floor (NFO StartPoses z = -z_m)
 };
 
 struct RfidTag {
