@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/yaml_fields.h"
+#include "usarsim/dialect.h"
 
 namespace manifold::io {
 
@@ -48,6 +49,10 @@ namespace {
 Status ApplySections(const YAML::Node& node, const std::string& where, sim::SimOptions& o) {
   const double kPi = 3.14159265358979;
   const std::vector<std::pair<const char*, std::vector<Field>>> sections = {
+      {"server",
+       {{"max_connections", &o.server.max_connections, 0.0, 100000.0},
+        {"idle_timeout_s", &o.server.idle_timeout_s, 0.0, 1e6},
+        {"write_per_line", &o.server.write_per_line}}},
       {"robot",
        {{"wheel_radius_m", &o.robot.wheel_radius_m, 0.0, 2.0, true},
         {"wheel_separation_m", &o.robot.wheel_separation_m, 0.0, 5.0, true},
@@ -56,7 +61,9 @@ Status ApplySections(const YAML::Node& node, const std::string& where, sim::SimO
         {"battery_life_s", &o.robot.battery_life_s, 0.0, 1e7}}},
       {"status", {{"rate_hz", &o.status.rate_hz, 0.0, 100.0}}},
       {"laser",
-       {{"rate_hz", &o.laser.rate_hz, 0.0, 100.0},
+       {{"enabled", &o.laser.enabled},
+        {"name", &o.laser.name},
+        {"rate_hz", &o.laser.rate_hz, 0.0, 100.0},
         {"fov_rad", &o.laser.fov_rad, 0.0, 2.0 * kPi, true},
         {"resolution_rad", &o.laser.resolution_rad, 0.0005, 1.0},
         {"min_range_m", &o.laser.min_range_m, 0.0, 100.0},
@@ -66,37 +73,59 @@ Status ApplySections(const YAML::Node& node, const std::string& where, sim::SimO
         {"mount_y_m", &o.laser.mount_y_m, -3.0, 3.0},
         {"mount_yaw_rad", &o.laser.mount_yaw_rad, -kPi, kPi}}},
       {"odometry",
-       {{"rate_hz", &o.odometry.rate_hz, 0.0, 100.0},
+       {{"enabled", &o.odometry.enabled},
+        {"name", &o.odometry.name},
+        {"rate_hz", &o.odometry.rate_hz, 0.0, 100.0},
         {"slip_sigma_sqrt_m", &o.odometry.slip_sigma_sqrt_m, 0.0, 1.0}}},
       {"ins",
-       {{"rate_hz", &o.ins.rate_hz, 0.0, 100.0},
+       {{"enabled", &o.ins.enabled},
+        {"name", &o.ins.name},
+        {"rate_hz", &o.ins.rate_hz, 0.0, 100.0},
         {"translation_sigma_sqrt_m", &o.ins.translation_sigma_sqrt_m, 0.0, 1.0},
         {"yaw_sigma_sqrt_s", &o.ins.yaw_sigma_sqrt_s, 0.0, 1.0},
         {"yaw_bias_sigma_rad_s", &o.ins.yaw_bias_sigma_rad_s, 0.0, 1.0}}},
-      {"ground_truth", {{"rate_hz", &o.ground_truth.rate_hz, 0.0, 100.0}}},
+      {"ground_truth",
+       {{"enabled", &o.ground_truth.enabled},
+        {"name", &o.ground_truth.name},
+        {"rate_hz", &o.ground_truth.rate_hz, 0.0, 100.0}}},
       {"rfid",
-       {{"rate_hz", &o.rfid.rate_hz, 0.0, 100.0},
+       {{"enabled", &o.rfid.enabled},
+        {"name", &o.rfid.name},
+        {"rate_hz", &o.rfid.rate_hz, 0.0, 100.0},
         {"range_m", &o.rfid.range_m, 0.0, 100.0},
         {"location_sigma_m", &o.rfid.location_sigma_m, 0.0, 10.0}}},
       {"victim",
-       {{"rate_hz", &o.victim.rate_hz, 0.0, 100.0},
+       {{"enabled", &o.victim.enabled},
+        {"name", &o.victim.name},
+        {"rate_hz", &o.victim.rate_hz, 0.0, 100.0},
         {"range_m", &o.victim.range_m, 0.0, 100.0},
         {"fov_rad", &o.victim.fov_rad, 0.0, 2.0 * kPi},
         {"location_sigma_m", &o.victim.location_sigma_m, 0.0, 10.0}}},
       {"victim_parts",
        {{"enabled", &o.victim_parts.enabled},
+        {"name", &o.victim_parts.name},
         {"rate_hz", &o.victim_parts.rate_hz, 0.0, 100.0},
         {"range_m", &o.victim_parts.range_m, 0.0, 100.0},
         {"fov_rad", &o.victim_parts.fov_rad, 0.0, 2.0 * kPi},
         {"noise_sigma_per_m", &o.victim_parts.noise_sigma_per_m, 0.0, 1.0}}},
       {"releaser",
        {{"tags_per_robot", &o.releaser.tags_per_robot, 0.0, 100000.0},
-        {"first_id", &o.releaser.first_id, 0.0, 1e15}}},
+        {"first_id", &o.releaser.first_id, 0.0, 1e15},
+        {"per_run_ids", &o.releaser.per_run_ids}}},
   };
   Section root;
   root.fields.push_back({"physics_step_s", &o.physics_step_s, 0.0, 0.1, true});
+  std::string dialect(usarsim::DialectName(o.dialect));
+  root.fields.push_back({"dialect", &dialect, 0, 0, false, {"udk", "ut2004"}});
   for (const auto& [name, fields] : sections) root.children.push_back({name, Section{fields, {}}});
   if (Status s = ReadSection(node, where, root); !s) return s;
+  o.dialect = usarsim::ParseDialect(dialect).value_or(o.dialect);
+  for (const std::string* name :
+       {&o.laser.name, &o.odometry.name, &o.ins.name, &o.ground_truth.name, &o.rfid.name,
+        &o.victim.name, &o.victim_parts.name}) {
+    const bool token = !name->empty() && name->find_first_of(" \t{},\r\n") == std::string::npos;
+    if (!token) return Error{"sensor name '" + *name + "' must be a word", where};
+  }
   if (o.laser.min_range_m >= o.laser.max_range_m) {
     return Error{"laser min_range_m must be below max_range_m", where + ".laser"};
   }

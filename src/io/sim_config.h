@@ -5,17 +5,20 @@
 //
 //   sim:
 //     physics_step_s: 0.01
+//     dialect: udk | ut2004
+//     server: {max_connections, idle_timeout_s, write_per_line}
 //     robot: {wheel_radius_m, wheel_separation_m, max_wheel_spin_rad_s, radius_m, battery_life_s}
 //     status: {rate_hz}
-//     laser: {rate_hz, fov_rad, resolution_rad, min_range_m, max_range_m, noise_sigma_m,
-//             mount_x_m, mount_y_m, mount_yaw_rad}
-//     odometry: {rate_hz, slip_sigma_sqrt_m}
-//     ins: {rate_hz, translation_sigma_sqrt_m, yaw_sigma_sqrt_s, yaw_bias_sigma_rad_s}
-//     ground_truth: {rate_hz}
-//     rfid: {rate_hz, range_m, location_sigma_m}
-//     victim: {rate_hz, range_m, fov_rad, location_sigma_m}
-//     victim_parts: {enabled, rate_hz, range_m, fov_rad, noise_sigma_per_m}
-//     releaser: {tags_per_robot, first_id}
+//     laser: {enabled, name, rate_hz, fov_rad, resolution_rad, min_range_m, max_range_m,
+//             noise_sigma_m, mount_x_m, mount_y_m, mount_yaw_rad}
+//     odometry: {enabled, name, rate_hz, slip_sigma_sqrt_m}
+//     ins: {enabled, name, rate_hz, translation_sigma_sqrt_m, yaw_sigma_sqrt_s,
+//           yaw_bias_sigma_rad_s}
+//     ground_truth: {enabled, name, rate_hz}
+//     rfid: {enabled, name, rate_hz, range_m, location_sigma_m}
+//     victim: {enabled, name, rate_hz, range_m, fov_rad, location_sigma_m}
+//     victim_parts: {enabled, name, rate_hz, range_m, fov_rad, noise_sigma_per_m}
+//     releaser: {tags_per_robot, first_id, per_run_ids}
 //
 // Every key is optional; absent keys keep their current value.
 #pragma once

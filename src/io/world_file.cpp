@@ -135,7 +135,8 @@ Status ReadStarts(const YAML::Node& list, const std::string& file, double radius
   if (!list.IsSequence()) return Error{"expected a list", file + ": start_poses"};
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = file + ": start_poses[" + std::to_string(i) + "]";
-    if (Status s = CheckKeys(list[i], at, {"tag", "x", "y", "yaw"}, {"tag", "x", "y", "yaw"}); !s) {
+    if (Status s = CheckKeys(list[i], at, {"tag", "x", "y", "yaw", "z"}, {"tag", "x", "y", "yaw"});
+        !s) {
       return s;
     }
     auto tag = ReadYamlString(list[i]["tag"], at + ".tag");
@@ -145,13 +146,20 @@ Status ReadStarts(const YAML::Node& list, const std::string& file, double radius
     if (!p) return p.error();
     auto yaw = ReadYamlDouble(list[i]["yaw"], at + ".yaw");
     if (!yaw) return yaw.error();
+    double z = 0.0;  // the PlayerStart's height above the floor, sent in NFO StartPoses
+    if (list[i]["z"]) {
+      auto height = ReadYamlDouble(list[i]["z"], at + ".z");
+      if (!height) return height.error();
+      if (*height < -100.0 || *height > 100.0) return Error{"must be in [-100, 100] m", at + ".z"};
+      z = *height;
+    }
     if (Status s = CheckFree(world.map, *p, radius_m, "start pose", at); !s) return s;
     for (const sim::StartPose& other : world.start_poses) {
       if ((other.pose.translation() - *p).Norm() < 2.0 * radius_m) {
         return Error{"start pose overlaps the robot at " + other.tag, at};
       }
     }
-    world.start_poses.push_back({*tag, geometry::SE2(p->x, p->y, *yaw)});
+    world.start_poses.push_back({*tag, geometry::SE2(p->x, p->y, *yaw), z});
   }
   return OkStatus();
 }

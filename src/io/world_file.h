@@ -1,6 +1,6 @@
 // Reads a simulator world (ARCHITECTURE.md, Files): a ROS map_server map (`image`,
 // `resolution`, `origin`, `negate`, `occupied_thresh`, `free_thresh`, optional `mode`) plus
-// `name`, `start_poses: [{tag, x, y, yaw}]`, `rfid_tags: [{id, x, y}]`,
+// `name`, `start_poses: [{tag, x, y, yaw, z}]` (z, the PlayerStart's height, optional), `rfid_tags: [{id, x, y}]`,
 // `victims: [{id, name, x, y, status}]` in the REP-103 world frame, and an optional `sim:`
 // section (io/sim_config.h). Pixels follow map_server: p = (255 - v) / 255 (v / 255 when
 // negate), occupied when p > occupied_thresh, free when p < free_thresh, unknown otherwise;

@@ -7,11 +7,15 @@
 #include <filesystem>
 #include <fstream>
 
+#include "usarsim/dialect.h"
+
 namespace manifold::io {
 namespace {
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / ("manifold_sim_config_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("manifold_sim_config_" + std::to_string(::getpid()) + "_" +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream(path) << text;
@@ -83,6 +87,30 @@ TEST(SimConfigTest, MissingFileAndSyntaxErrorsNameTheFile) {
   auto broken = LoadSimConfig(path);
   ASSERT_FALSE(broken.ok());
   EXPECT_EQ(broken.error().where, path);
+}
+
+TEST(SimConfigTest, DialectSensorsAndServerLimits) {
+  auto o = LoadSimConfig(
+      WriteTemp("f.yaml",
+                "sim:\n  dialect: ut2004\n  server: {max_connections: 3, idle_timeout_s: 5, "
+                "write_per_line: true}\n  rfid: {enabled: false}\n  laser: {name: lms200}\n"
+                "  releaser: {per_run_ids: false}\n"));
+  ASSERT_TRUE(o.ok()) << o.error().Message();
+  EXPECT_EQ(o->dialect, usarsim::Dialect::kUt2004);
+  EXPECT_EQ(o->server.max_connections, 3);
+  EXPECT_NEAR(o->server.idle_timeout_s, 5.0, 1e-12);
+  EXPECT_TRUE(o->server.write_per_line);
+  EXPECT_FALSE(o->rfid.enabled);
+  EXPECT_TRUE(o->victim.enabled);
+  EXPECT_EQ(o->laser.name, "lms200");
+  EXPECT_FALSE(o->releaser.per_run_ids);
+  auto shipped = LoadSimConfig(std::string(MANIFOLD_SOURCE_DIR) + "/config/sim.yaml");
+  ASSERT_TRUE(shipped.ok());
+  EXPECT_EQ(shipped->dialect, usarsim::Dialect::kUdk);
+  for (const char* bad : {"sim: {dialect: ut3}", "sim: {laser: {name: 'two words'}}",
+                          "sim: {server: {max_connections: -1}}"}) {
+    EXPECT_FALSE(LoadSimConfig(WriteTemp("g.yaml", bad)).ok()) << bad;
+  }
 }
 
 TEST(SimConfigTest, ApplyLeavesOptionsUnchangedOnError) {

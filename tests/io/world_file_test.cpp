@@ -15,7 +15,9 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempDir() {
-  const fs::path dir = fs::temp_directory_path() / ("manifold_world_file_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const fs::path dir =
+      fs::temp_directory_path() / ("manifold_world_file_" + std::to_string(::getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(dir);
   return dir;
 }
@@ -98,6 +100,10 @@ TEST(WorldFileTest, PixelsFollowMapServer) {
   EXPECT_TRUE(w->Occupied(-1.0 + 0.5 * 0.05, 2.5));                // border
   ASSERT_EQ(w->start_poses.size(), 1u);
   EXPECT_NEAR(w->start_poses[0].pose.theta(), 0.5, 1e-12);
+  EXPECT_NEAR(w->start_poses[0].z_m, 0.0, 1e-12);  // no height given
+  auto high = LoadWorld(Write("high.yaml", Replace(kGoodYaml, "yaw: 0.5}", "yaw: 0.5, z: 0.4}")));
+  ASSERT_TRUE(high.ok()) << high.error().Message();
+  EXPECT_NEAR(high->start_poses[0].z_m, 0.4, 1e-12);  // the PlayerStart's height
   EXPECT_EQ(w->rfid_tags.at(0).id, 3);
   EXPECT_EQ(w->victims.at(0).status, "alive");
   auto negated = LoadWorld(Write("neg.yaml", Replace(kGoodYaml, "negate: 0", "negate: 1")));
