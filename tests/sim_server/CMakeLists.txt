@@ -2,7 +2,7 @@ if(NOT TARGET manifold_sim_server)
   return()
 endif()
 # Integration tests over real loopback TCP on ephemeral ports, and the host unit tests.
-manifold_test(sim_server_test SOURCES server_test.cpp host_test.cpp test_client.cpp
+manifold_test(sim_server_test SOURCES server_test.cpp host_test.cpp dialect_host_test.cpp test_client.cpp
               DEPS manifold::sim_server)
 manifold_test(sim_server_cli_test SOURCES cli_test.cpp test_client.cpp DEPS manifold::sim_server)
 add_dependencies(sim_server_cli_test manifold)

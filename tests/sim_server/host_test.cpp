@@ -1,66 +1,12 @@
 // SimHost without sockets: lines in, lines out, stepped by hand on a synthetic world.
 #include <gtest/gtest.h>
 
-#include <map>
-#include <sstream>
-
+#include "host_fixture.h"
 #include "sim/server/host_impl.h"
 #include "test_client.h"
 
 namespace manifold::sim::server::testing {
 namespace {
-
-// A 10 m x 10 m room with a wall all around, two starts, one tag, one victim.
-World Room() {
-  World world;
-  world.name = "room";
-  world.map = OccupancyMap(200, 200, 0.05, {0.0, 0.0});
-  for (int i = 0; i < 200; ++i) {
-    world.map.SetBlocked(i, 0, true);
-    world.map.SetBlocked(i, 199, true);
-    world.map.SetBlocked(0, i, true);
-    world.map.SetBlocked(199, i, true);
-  }
-  world.start_poses = {{"Start1", geometry::SE2(2.0, 2.0, 0.0)},
-                       {"Start2", geometry::SE2(6.0, 6.0, 1.0)}};
-  world.rfid_tags = {{7, {3.0, 2.0}}};
-  world.victims = {{1, "Victim1", {4.0, 2.0}, "alive"}};
-  return world;
-}
-
-std::vector<std::string> Lines(const std::string& bytes) {
-  std::vector<std::string> lines;
-  std::istringstream in(bytes);
-  for (std::string line; std::getline(in, line);) {
-    EXPECT_TRUE(!line.empty() && line.back() == '\r') << line;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-  }
-  return lines;
-}
-
-// Steps `seconds` of sim time in 0.01 s steps; returns each client's lines.
-std::map<ClientId, std::vector<std::string>> StepFor(SimHost& host, double seconds) {
-  std::map<ClientId, std::vector<std::string>> out;
-  std::vector<ClientOutput> outputs;
-  for (int i = 0; i < static_cast<int>(seconds * 100 + 0.5); ++i) host.Step(0.01, &outputs);
-  for (auto& o : outputs) {
-    for (auto& line : Lines(o.bytes)) out[o.client].push_back(line);
-  }
-  return out;
-}
-
-int Count(const std::vector<std::string>& lines, const std::string& marker) {
-  int n = 0;
-  for (const auto& l : lines) n += l.find(marker) != std::string::npos;
-  return n;
-}
-
-std::string Handle(SimHost& host, ClientId client, const std::string& line) {
-  std::string reply;
-  host.HandleLine(client, line, &reply);
-  return reply;
-}
 
 TEST(SimHostTest, BannerNamesTheWorld) {
   SimHost host(Room(), SimOptions{}, 1);
@@ -94,7 +40,7 @@ TEST(SimHostTest, ConvertsWorldToWireFrame) {
   auto out = StepFor(host, 0.2);
   for (const auto& line : out[1]) {
     if (line.find("{Type GroundTruth}") == std::string::npos) continue;
-    EXPECT_EQ(Segment(line, "Location"), "5.0000,-3.0000,0.0000");
+    EXPECT_EQ(Segment(line, "Location"), "5.000,-3.000,0.000");  // UDK: FloatString(v, 3)
     const auto rpy = Vector3(Segment(line, "Orientation").value_or(""));
     ASSERT_TRUE(rpy);
     EXPECT_NEAR((*rpy)[2], -0.4, 1e-4);
@@ -166,7 +112,7 @@ TEST(SimHostTest, ReleaserFailsWithoutRobotAndWhenEmpty) {
   SimHost host(Room(), options, 1);
   host.Connect(1);
   const std::string set = "SET {Type RFIDReleaser} {Name Gun} {Opcode Release}";
-  EXPECT_NE(Handle(host, 1, set).find("{Status Failed}"), std::string::npos);
+  EXPECT_EQ(Handle(host, 1, set), "");  // no robot: no reply, as for every robot command
   Handle(host, 1, "INIT {ClassName USARBot.P2AT} {Name R} {Start Start1}");
   EXPECT_NE(Handle(host, 1, set).find("{Status OK}"), std::string::npos);
   EXPECT_NE(Handle(host, 1, set).find("{Status Failed}"), std::string::npos);

@@ -191,11 +191,12 @@ TEST_F(SimServerTest, LeftSlowerThanRightTurnsLeft) {
 TEST_F(SimServerTest, GetConfAndGetGeoDescribeRobotAndSensors) {
   RunningServer server(FastOptions());
   TestClient client;
-  ASSERT_TRUE(client.Connect(server.port()));
-  const std::pair<const char*, const char*> expected[] = {{"Robot", "{Type GroundVehicle}"},
-                                                          {"RangeScanner", "{Type RangeScanner}"},
-                                                          {"RFID", "{Type RFID}"},
-                                                          {"VictRFID", "{Type VictRFID}"}};
+  ASSERT_TRUE(Spawn(client, server.port(), "R1", server.world().start_poses.at(0).tag));
+  const std::pair<const char*, const char*> expected[] = {
+      {"Robot", "{Type GroundVehicle}"},     {"RangeScanner", "{Type RangeScanner}"},
+      {"Odometry", "{Type Odometry}"},       {"INS", "{Type INS}"},
+      {"GroundTruth", "{Type GroundTruth}"}, {"RFID", "{Type RFID}"},
+      {"VictRFID", "{Type VictRFID}"}};
   for (const auto& [type, marker] : expected) {
     for (const char* command : {"CONF", "GEO"}) {
       client.SendLine(std::string("GET") + command + " {Type " + type + "}");

@@ -34,6 +34,8 @@ class Host {
   virtual void HandleLine(ClientId client, std::string_view line, std::string* reply) = 0;
   // The client is gone: its robot is removed.
   virtual void Disconnect(ClientId client) = 0;
+  // True once the client's INIT spawned a robot (and until that robot is removed).
+  virtual bool Spawned(ClientId client) const = 0;
   // The clients whose robot was spawned under `name` (INIT {Name name}); empty when none.
   virtual std::vector<ClientId> ClientsOfRobot(const std::string& name) const = 0;
   // Advances the simulation by dt_s; appends each client's new lines to `outputs`.

@@ -2,19 +2,26 @@
 
 #include <spdlog/spdlog.h>
 
-#include <type_traits>
+#include <algorithm>
 
+#include "usarsim/dialect.h"
 #include "usarsim/frames.h"
+#include "usarsim/numbers.h"
 
 namespace manifold::sim::server {
 
 namespace {
 
+using usarsim::Dialect;
 using usarsim::EqualsIgnoreCase;
 
-bool KnownRobotClass(const std::string& class_name) {
-  return EqualsIgnoreCase(class_name, "USARBot.P2AT") ||
-         EqualsIgnoreCase(class_name, "USARBot.P3AT");
+// "USARBot.P2AT" -> "P2AT" for the two classes the simulator models (one body for both:
+// PROTOCOL-NOTES.md), nullopt for any other class.
+std::optional<std::string> RobotClass(const std::string& class_name) {
+  for (const char* known : {"P2AT", "P3AT"}) {
+    if (EqualsIgnoreCase(class_name, std::string("USARBot.") + known)) return std::string(known);
+  }
+  return std::nullopt;
 }
 
 template <typename T, typename V>
@@ -22,10 +29,37 @@ const T* As(const V& v) {
   return std::get_if<T>(&v);
 }
 
+// The raw value of a DRIVE flag, or nullopt when absent.
+std::optional<std::string> Flag(const usarsim::ParsedLine& line, std::string_view key) {
+  const usarsim::Segment* s = line.Find(key);
+  if (s == nullptr) return std::nullopt;
+  return s->value;
+}
+
+// SET {Type INS} {Opcode POSE} {Params x,y,z,r,p,y}: six reals in the wire frame.
+std::optional<geometry::SE2> InsPose(const std::optional<std::string>& params) {
+  if (!params) return std::nullopt;
+  auto v = usarsim::ParseRealList(*params, 6);
+  if (!v || v->size() != 6) return std::nullopt;
+  return usarsim::WireToWorldSE2((*v)[0], (*v)[1], (*v)[5]);
+}
+
+SimOptions WithRunBase(SimOptions options, std::int64_t run_index) {
+  if (options.releaser.per_run_ids && run_index > 0) {
+    options.releaser.first_id += run_index * kTagIdsPerRun;
+  }
+  return options;
+}
+
 }  // namespace
 
 SimHost::SimHost(World world, SimOptions options, std::uint64_t seed, HostOptions host_options)
-    : sim_(std::move(world), std::move(options), seed), options_(std::move(host_options)) {}
+    : sim_(std::move(world), WithRunBase(std::move(options), host_options.run_index), seed),
+      options_(host_options) {
+  std::int64_t next = sim_.options().releaser.first_id;
+  for (const auto& tag : sim_.world().rfid_tags) next = std::max(next, tag.id + 1);
+  first_released_id_ = next;
+}
 
 SimHost::Session& SimHost::SessionOf(ClientId client) {
   auto it = sessions_.find(client);
@@ -33,38 +67,60 @@ SimHost::Session& SimHost::SessionOf(ClientId client) {
     it = sessions_.emplace(client, Session{}).first;
     it->second.client = client;
     it->second.label = "client " + std::to_string(client);
+    it->second.wire.options = &sim_.options();
   }
   return it->second;
+}
+
+bool SimHost::Alive(const Session& s) const {
+  if (!s.robot) return false;
+  const auto info = sim_.info(*s.robot);
+  return info && info->battery_s > 0.0;
 }
 
 std::string SimHost::Connect(ClientId client) {
   SessionOf(client);
   return usarsim::Encode(
-      usarsim::NfoBanner{"BotDeathMatch", sim_.world().name, options_.time_limit_min},
-      options_.encode);
+      usarsim::NfoBanner{"BotDeathMatch", sim_.world().name, options_.time_limit_min});
 }
 
 void SimHost::HandleLine(ClientId client, std::string_view line, std::string* reply) {
   Session& s = SessionOf(client);
-  const Result<usarsim::Message> message = usarsim::Decode(line);
+  auto parsed = usarsim::ParseLine(line);
+  Result<usarsim::Message> message =
+      parsed ? usarsim::Decode(*parsed) : Result<usarsim::Message>(parsed.error());
   if (!message.ok()) {
     s.log.Warn(s.label, "ignored line (" + message.error().Message() + ")");
     return;
   }
-  Dispatch(s, *message, reply);
+  Dispatch(s, Received{std::move(*parsed), std::move(*message)}, reply);
 }
 
-void SimHost::Dispatch(Session& s, const usarsim::Message& m, std::string* reply) {
+void SimHost::Dispatch(Session& s, const Received& r, std::string* reply) {
+  const usarsim::Message& m = r.message;
   if (const auto* init = As<usarsim::Init>(m)) return OnInit(s, *init);
-  if (const auto* drive = As<usarsim::Drive>(m)) return OnDrive(s, *drive);
-  if (const auto* set = As<usarsim::Set>(m)) return OnSet(s, *set, reply);
-  if (const auto* conf = As<usarsim::GetConf>(m)) return OnGetConf(*conf, reply);
-  if (const auto* geo = As<usarsim::GetGeo>(m)) return OnGetGeo(*geo, reply);
-  if (As<usarsim::GetStartPoses>(m)) {
+  if (As<usarsim::GetStartPoses>(m)) {  // served with or without a robot
     reply->append(StartPosesLine());
     return;
   }
-  s.log.Warn(s.label, "ignored " + usarsim::MessageName(m) + " (not a client command)");
+  const bool command = As<usarsim::Drive>(m) || As<usarsim::Set>(m) || As<usarsim::GetConf>(m) ||
+                       As<usarsim::GetGeo>(m);
+  if (!command) {
+    s.log.Warn(s.label, "ignored " + usarsim::MessageName(m) + " (not a client command)");
+    return;
+  }
+  if (!Alive(s)) {  // UDK's BotConnection and UT2004's KRobot drop them silently
+    s.log.Warn(s.label, usarsim::MessageName(m) + " ignored: " +
+                            (s.robot ? "the battery is empty" : "no robot yet (send INIT first)"));
+    return;
+  }
+  if (const auto* drive = As<usarsim::Drive>(m)) return OnDrive(s, r.line, *drive);
+  if (const auto* set = As<usarsim::Set>(m)) return OnSet(s, *set, reply);
+  if (const auto* conf = As<usarsim::GetConf>(m)) {
+    reply->append(ConfLine(conf->type, conf->name, s.wire));
+  } else if (const auto* geo = As<usarsim::GetGeo>(m)) {
+    reply->append(GeoLine(geo->type, geo->name, s.wire));
+  }
 }
 
 void SimHost::OnInit(Session& s, const usarsim::Init& init) {
@@ -72,7 +128,8 @@ void SimHost::OnInit(Session& s, const usarsim::Init& init) {
     s.log.Warn(s.label, "INIT ignored: this connection already has robot '" + s.robot_name + "'");
     return;
   }
-  if (!KnownRobotClass(init.class_name)) {
+  const std::optional<std::string> robot_class = RobotClass(init.class_name);
+  if (!robot_class) {
     s.log.Warn(s.label, "INIT ignored: unsupported ClassName '" + init.class_name +
                             "' (USARBot.P2AT or USARBot.P3AT)");
     return;
@@ -80,6 +137,13 @@ void SimHost::OnInit(Session& s, const usarsim::Init& init) {
   std::string name = init.name;
   if (name.empty()) name = "Robot" + std::to_string(s.client);
   Result<RobotHandle> robot = Error{"INIT needs {Start tag} or {Location x,y,z}", "INIT"};
+  if (init.start && sim_.world().FindStart(*init.start) == nullptr) {
+    // UDK would spawn the robot at the origin (ProcessInit keeps a zero location when no
+    // PlayerStart matches); manifold refuses instead (PROTOCOL-NOTES.md).
+    s.log.Warn(s.label, "INIT of '" + name + "' refused: unknown start tag '" + *init.start +
+                            "' (UDK would spawn it at the origin; manifold does not)");
+    return;
+  }
   if (init.start) {
     robot = sim_.SpawnAtStart(name, *init.start);
   } else if (init.location) {
@@ -93,57 +157,82 @@ void SimHost::OnInit(Session& s, const usarsim::Init& init) {
   s.robot = *robot;
   s.robot_name = name;
   s.label = name;
+  s.wire.robot_class = *robot_class;
   names_[robot->value] = name;
   owners_[robot->value] = s.client;
-  spdlog::info("sim server: spawned robot '{}' at sim time {:.2f} s", name, sim_.time_s());
+  spdlog::info("sim server: spawned robot '{}' ({}) at sim time {:.2f} s", name, *robot_class,
+               sim_.time_s());
 }
 
-void SimHost::OnDrive(Session& s, const usarsim::Drive& drive) {
-  if (!s.robot) {
-    s.log.Warn(s.label, "DRIVE ignored: no robot yet (send INIT first)");
-    return;
-  }
-  const Status status =
-      sim_.Drive(*s.robot, drive.left, drive.right, drive.normalized.value_or(false));
+void SimHost::OnDrive(Session& s, const usarsim::ParsedLine& line, const usarsim::Drive& drive) {
+  const bool udk = sim_.options().dialect == Dialect::kUdk;
+  // UDK: `value == "true"` (case-sensitive) and Normalized is kept until changed.
+  auto flag = [&](std::string_view key, bool current, bool keep) {
+    const std::optional<std::string> raw = Flag(line, key);
+    if (!raw) return keep ? current : false;
+    if (!udk) return EqualsIgnoreCase(*raw, "true");
+    if (*raw != "true" && EqualsIgnoreCase(*raw, "true")) {
+      s.log.Warn(s.label, "DRIVE {" + std::string(key) + " " + *raw +
+                              "} reads as false: UDK takes only lower-case \"true\"");
+    }
+    return *raw == "true";
+  };
+  s.normalized = flag("Normalized", s.normalized, udk);
+  if (Flag(line, "Light")) s.wire.light = flag("Light", s.wire.light, true);
+  const Status status = sim_.Drive(*s.robot, drive.left, drive.right, s.normalized);
   if (!status.ok()) s.log.Warn(s.label, "DRIVE ignored: " + status.error().Message());
 }
 
+std::string SimHost::Res(const std::string& type, const std::string& name, bool ok) const {
+  const usarsim::Message res = usarsim::Res{sim_.time_s(), type, name, ok ? "OK" : "Failed", {}};
+  return usarsim::Encode(res, usarsim::ServerFormat(sim_.options().dialect, res));
+}
+
+// UDK answers no SET (BotConnection discards Item.Set's result); UT2004 answers each with RES.
+// The RFIDReleaser (not in UDK) answers with RES in both dialects.
 void SimHost::OnSet(Session& s, const usarsim::Set& set, std::string* reply) {
-  if (!EqualsIgnoreCase(set.type, "RFIDReleaser") || !EqualsIgnoreCase(set.opcode, "Release")) {
-    s.log.Warn(s.label, "SET {Type " + set.type + "} {Opcode " + set.opcode + "} not supported");
-    return;
+  const bool udk = sim_.options().dialect == Dialect::kUdk;
+  if (EqualsIgnoreCase(set.type, "RFIDReleaser") && EqualsIgnoreCase(set.opcode, "Release")) {
+    return OnRelease(s, set, reply);
   }
-  usarsim::Res res{
-      sim_.time_s(), "RFIDReleaser", set.name.empty() ? "Gun" : set.name, "Failed", {}};
-  if (!s.robot) {
-    s.log.Warn(s.label, "RFIDReleaser: no robot yet");
-  } else if (const Result<ReleasedTag> tag = sim_.ReleaseTag(*s.robot); tag.ok()) {
-    res.status = "OK";
+  const SimOptions& o = sim_.options();
+  std::optional<Status> done;
+  if (EqualsIgnoreCase(set.type, "Odometry") && o.odometry.enabled &&
+      EqualsIgnoreCase(set.opcode, "RESET")) {
+    done = sim_.ResetOdometry(*s.robot);
+  } else if (EqualsIgnoreCase(set.type, "INS") && o.ins.enabled &&
+             EqualsIgnoreCase(set.opcode, "POSE")) {
+    const auto pose = InsPose(set.params);
+    done = pose ? sim_.SetInsPose(*s.robot, *pose)
+                : Status(Error{"Params must be x,y,z,roll,pitch,yaw", "SET INS POSE"});
+  }
+  if (!done || !done->ok()) {
+    s.log.Warn(s.label, "SET {Type " + set.type + "} {Opcode " + set.opcode + "} " +
+                            (done ? "failed: " + done->error().Message() : "not supported"));
+  }
+  if (!udk) reply->append(Res(set.type, set.name, done && done->ok()));
+}
+
+void SimHost::OnRelease(Session& s, const usarsim::Set& set, std::string* reply) {
+  const Result<ReleasedTag> tag = sim_.ReleaseTag(*s.robot);
+  if (tag.ok()) {
     spdlog::info("sim server: '{}' released tag {} at ({:.2f}, {:.2f}), {} left", s.robot_name,
                  tag->id, tag->position.x, tag->position.y, tag->remaining);
   } else {
     s.log.Warn(s.label, "RFIDReleaser: " + tag.error().Message());
   }
-  reply->append(usarsim::Encode(res, options_.encode));
-}
-
-void SimHost::OnGetConf(const usarsim::GetConf& get, std::string* reply) const {
-  reply->append(ConfLine(get.type, get.name, sim_.options(),
-                         WireNames{options_.laser_name, options_.robot_model}, options_.encode));
-}
-
-void SimHost::OnGetGeo(const usarsim::GetGeo& get, std::string* reply) const {
-  reply->append(GeoLine(get.type, get.name, sim_.options(),
-                        WireNames{options_.laser_name, options_.robot_model}, options_.encode));
+  reply->append(Res("RFIDReleaser", set.name.empty() ? "Gun" : set.name, tag.ok()));
 }
 
 std::string SimHost::StartPosesLine() const {
   usarsim::NfoStartPoses nfo;
   for (const auto& start : sim_.world().start_poses) {
-    const usarsim::Pose3 wire = usarsim::WorldSE2ToWire(start.pose);
+    usarsim::Pose3 wire = usarsim::WorldSE2ToWire(start.pose);
+    wire.location.z = -start.z_m;  // the PlayerStart's height, z down
     nfo.poses.push_back({start.tag, wire.location, wire.orientation});
   }
-  return usarsim::Encode(nfo, options_.encode);
+  const usarsim::Message m = nfo;
+  return usarsim::Encode(m, usarsim::ServerFormat(sim_.options().dialect, m));
 }
 
 void SimHost::Disconnect(ClientId client) {
@@ -170,7 +259,6 @@ std::vector<ClientId> SimHost::ClientsOfRobot(const std::string& name) const {
 void SimHost::Step(double dt_s, std::vector<ClientOutput>* outputs) {
   events_.clear();
   sim_.Step(dt_s, &events_);
-  const WireNames names{options_.laser_name, options_.robot_model};
   const std::size_t first = outputs->size();
   for (const SensorEvent& event : events_) {
     const std::uint32_t robot = sim::RobotOf(event).value;
@@ -187,7 +275,7 @@ void SimHost::Step(double dt_s, std::vector<ClientOutput>* outputs) {
       if ((*outputs)[i].client == owner->second) target = &(*outputs)[i];
     }
     if (target == nullptr) target = &outputs->emplace_back(ClientOutput{owner->second, {}});
-    AppendEvent(event, sim_.options(), names, options_.encode, &target->bytes);
+    AppendEvent(event, sessions_.at(owner->second).wire, &target->bytes);
   }
 }
 

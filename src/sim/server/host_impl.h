@@ -1,10 +1,18 @@
 // SimHost: the Host of `manifold sim` over the simulator core (sim/simulation.h) and the
-// USARSim codec (usarsim/messages.h). One session per client; a session owns at most one
-// robot (PROTOCOL.md Part 1, "Session"). World -> wire conversion goes through usarsim/frames.h
-// only. Records the truth (pose at every scan, landmarks) for --truth-out.
+// USARSim codec (usarsim/messages.h), in the dialect of SimOptions::dialect (usarsim/dialect.h;
+// what each dialect does and where manifold departs: src/usarsim/PROTOCOL-NOTES.md). One
+// session per client; a session owns at most one robot (PROTOCOL.md Part 1, "Session").
+// World -> wire conversion goes through usarsim/frames.h only. Records the truth (pose at every
+// scan, landmarks) for --truth-out.
+//
+// As both real servers do, a robot's commands (DRIVE, SET, GETCONF, GETGEO) are served only
+// while it lives (spawned, battery not empty); before INIT they get no reply. UDK reads DRIVE
+// {Normalized} and {Light} as true only when written "true", and Normalized stays until a later
+// DRIVE changes it; UT2004 takes any case and resets Normalized when it is absent.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -18,11 +26,14 @@
 
 namespace manifold::sim::server {
 
+// Released tag ids of run r start at first_id + r * kTagIdsPerRun (ReleaserOptions::per_run_ids).
+inline constexpr std::int64_t kTagIdsPerRun = 10000;
+
 struct HostOptions {
-  std::int64_t time_limit_min = 0;      // NFO {TimeLimit}
-  std::string laser_name = "Scanner1";  // SEN/CONF/GEO RangeScanner {Name}
-  std::string robot_model = "P2AT";     // CONF/GEO Robot {Name}
-  usarsim::EncodeOptions encode;
+  std::int64_t time_limit_min = 0;  // NFO {TimeLimit}
+  // Which run this is (e.g. wall seconds mod 100000, picked by the caller): released tags get
+  // ids from first_id + run_index * kTagIdsPerRun when the options ask for per-run ids.
+  std::int64_t run_index = 0;
 };
 
 class SimHost final : public Host {
@@ -32,6 +43,7 @@ class SimHost final : public Host {
   std::string Connect(ClientId client) override;
   void HandleLine(ClientId client, std::string_view line, std::string* reply) override;
   void Disconnect(ClientId client) override;
+  bool Spawned(ClientId client) const override { return RobotOf(client).has_value(); }
   std::vector<ClientId> ClientsOfRobot(const std::string& name) const override;
   void Step(double dt_s, std::vector<ClientOutput>* outputs) override;
   double time_s() const override { return sim_.time_s(); }
@@ -43,6 +55,8 @@ class SimHost final : public Host {
   const TruthRecorder& truth() const { return truth_; }
   // The robot a client owns, if any.
   std::optional<RobotHandle> RobotOf(ClientId client) const;
+  // The first id a released tag gets in this run.
+  std::int64_t first_released_id() const { return first_released_id_; }
 
  private:
   struct Session {
@@ -50,20 +64,27 @@ class SimHost final : public Host {
     std::string label;  // "client 3" or the robot's name, for logs
     std::optional<RobotHandle> robot;
     std::string robot_name;
+    WireContext wire;         // robot class and headlights, for its lines
+    bool normalized = false;  // DRIVE {Normalized}, sticky in UDK
     RateLimitedLog log;
   };
+  struct Received {
+    usarsim::ParsedLine line;  // for the raw text of DRIVE's flags
+    usarsim::Message message;
+  };
   Session& SessionOf(ClientId client);
-  void Dispatch(Session& s, const usarsim::Message& m, std::string* reply);
+  bool Alive(const Session& s) const;
+  void Dispatch(Session& s, const Received& r, std::string* reply);
   void OnInit(Session& s, const usarsim::Init& init);
-  void OnDrive(Session& s, const usarsim::Drive& drive);
+  void OnDrive(Session& s, const usarsim::ParsedLine& line, const usarsim::Drive& drive);
   void OnSet(Session& s, const usarsim::Set& set, std::string* reply);
-  void OnGetConf(const usarsim::GetConf& get, std::string* reply) const;
-  void OnGetGeo(const usarsim::GetGeo& get, std::string* reply) const;
+  void OnRelease(Session& s, const usarsim::Set& set, std::string* reply);
   std::string StartPosesLine() const;
-  void EncodeEvent(const SensorEvent& event, std::string* out);
+  std::string Res(const std::string& type, const std::string& name, bool ok) const;
 
   Simulation sim_;
   HostOptions options_;
+  std::int64_t first_released_id_ = 0;
   std::unordered_map<ClientId, Session> sessions_;
   std::unordered_map<std::uint32_t, ClientId> owners_;    // robot handle -> client
   std::unordered_map<std::uint32_t, std::string> names_;  // robot handle -> name

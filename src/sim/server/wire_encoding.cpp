@@ -1,25 +1,20 @@
 #include "sim/server/wire_encoding.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <type_traits>
 
+#include "usarsim/dialect.h"
 #include "usarsim/frames.h"
 #include "usarsim/laser.h"
-#include "usarsim/numbers.h"
 
 namespace manifold::sim::server {
 
 namespace {
 
-using usarsim::EqualsIgnoreCase;
+using usarsim::Dialect;
 using usarsim::Vec3;
-
-// P2AT body (UT2004 USARSim 3.x, PROTOCOL.md Part 2 §6.4).
-constexpr double kP2atMassKg = 14.0;
-constexpr double kP2atMaxTorque = 60.0;
-constexpr Vec3 kP2atDimensionsM{0.5238, 0.4968, 0.2913};
-constexpr double kP2atWheelBaseM = 0.2884;
-constexpr double kLaserMountZM = 0.2;  // above the robot centre: wire z = -0.2
 
 usarsim::Pose3 WirePose(const geometry::SE2& world) { return usarsim::WorldSE2ToWire(world); }
 
@@ -27,146 +22,95 @@ Vec3 WirePoint(const geometry::Point2& world) {
   return usarsim::WorldToWirePoint(Vec3{world.x, world.y, 0.0});
 }
 
-std::string Encode(const StatusReading& r, const SimOptions&, const WireNames&,
-                   const usarsim::EncodeOptions& e) {
+// [0, 2 pi), as UDK's INS (normRad_ZeroTo2PI) and every UT2004 orientation are written.
+double ZeroTo2Pi(double a) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  double r = std::fmod(a, two_pi);
+  if (r < 0.0) r += two_pi;
+  return r >= two_pi ? 0.0 : r;
+}
+
+std::string Line(const usarsim::Message& m, const WireContext& w) {
+  return usarsim::Encode(m, usarsim::ServerFormat(w.dialect(), m));
+}
+
+std::string Encode(const StatusReading& r, const WireContext& w) {
   usarsim::Sta sta;
   sta.time_s = r.time_s;
   sta.battery_s = static_cast<std::int64_t>(std::floor(std::max(0.0, r.battery_s)));
-  sta.light_toggle = false;
-  sta.light_intensity = 0.0;
+  sta.light_toggle = w.light;
+  // UDK's WheeledVehicle writes a constant {LightIntensity 100}; UT2004 (MOAST) shows 0.
+  sta.light_intensity = w.dialect() == Dialect::kUdk ? 100.0 : 0.0;
   sta.front_steer_rad = 0.0;
   sta.rear_steer_rad = 0.0;
-  return usarsim::Encode(sta, e);
+  if (w.dialect() == Dialect::kUt2004) sta.view = -1;  // no MultiView camera tile
+  return Line(sta, w);
 }
 
-std::string Encode(const LaserReading& r, const SimOptions& o, const WireNames& n,
-                   const usarsim::EncodeOptions& e) {
-  usarsim::RangeScannerReading wire = usarsim::FromLaserScan(r.scan, n.laser);
+std::string Encode(const LaserReading& r, const WireContext& w) {
+  const LaserOptions& o = w.options->laser;
+  usarsim::RangeScannerReading wire = usarsim::FromLaserScan(r.scan, o.name);
   wire.time_s = r.time_s;
-  // Part 1 writes the configured Resolution and FOV ({Resolution 0.0174} {FOV 3.1415}).
-  wire.resolution_rad = o.laser.resolution_rad;
-  wire.fov_rad = o.laser.fov_rad;
-  return usarsim::Encode(wire, e);
+  // The configured Resolution and FOV ({Resolution 0.0174} {FOV 3.1415}), written with the
+  // digits that give the beam count back (usarsim::AngleDecimals).
+  wire.resolution_rad = o.resolution_rad;
+  wire.fov_rad = o.fov_rad;
+  return Line(wire, w);
 }
 
-std::string Encode(const OdometryReading& r, const SimOptions&, const WireNames&,
-                   const usarsim::EncodeOptions& e) {
+std::string Encode(const OdometryReading& r, const WireContext& w) {
   const usarsim::Pose3 p = WirePose(r.odom_T_robot);
-  return usarsim::Encode(
-      usarsim::OdometryReading{r.time_s, "Odometry", p.location.x, p.location.y, p.orientation.z},
-      e);
+  return Line(usarsim::OdometryReading{r.time_s, w.options->odometry.name, p.location.x,
+                                       p.location.y, p.orientation.z},
+              w);
 }
 
-std::string Encode(const InsReading& r, const SimOptions&, const WireNames&,
-                   const usarsim::EncodeOptions& e) {
-  return usarsim::Encode(usarsim::InsReading{std::nullopt, "INS", WirePose(r.world_T_robot)}, e);
+// The INS reports where it is mounted, 0.2 m above the centre (UDK INS.GetData starts from the
+// item's own Location), its yaw in [0, 2 pi), and no Time (bWithTimeStamp=false).
+std::string Encode(const InsReading& r, const WireContext& w) {
+  usarsim::Pose3 p = WirePose(r.world_T_robot);
+  p.location.z = -kSensorMountHeightM;
+  p.orientation.z = ZeroTo2Pi(p.orientation.z);
+  return Line(usarsim::InsReading{std::nullopt, w.options->ins.name, p}, w);
 }
 
-std::string Encode(const GroundTruthReading& r, const SimOptions&, const WireNames&,
-                   const usarsim::EncodeOptions& e) {
-  return usarsim::Encode(
-      usarsim::GroundTruthReading{r.time_s, "GroundTruth", WirePose(r.world_T_robot)}, e);
+std::string Encode(const GroundTruthReading& r, const WireContext& w) {
+  usarsim::Pose3 p = WirePose(r.world_T_robot);
+  if (w.dialect() == Dialect::kUt2004) p.orientation.z = ZeroTo2Pi(p.orientation.z);
+  return Line(usarsim::GroundTruthReading{r.time_s, w.options->ground_truth.name, p}, w);
 }
 
-std::string Encode(const RfidReading& r, const SimOptions&, const WireNames&,
-                   const usarsim::EncodeOptions& e) {
-  usarsim::RfidReading wire{r.time_s, "RFID", {}};
+std::string Encode(const RfidReading& r, const WireContext& w) {
+  const bool ut2004 = w.dialect() == Dialect::kUt2004;
+  // UT2004: {Type RFIDTag}, no Time; a line only when a tag is in range (maldo's parser needs
+  // one, and the sources do not show an empty one).
+  if (ut2004 && r.tags.empty()) return {};
+  usarsim::RfidReading wire{ut2004 ? std::nullopt : std::optional<double>(r.time_s),
+                            w.options->rfid.name,
+                            {},
+                            ut2004 ? "RFIDTag" : "RFID"};
   for (const auto& tag : r.tags) wire.tags.push_back({tag.id, WirePoint(tag.robot_p_tag), {}});
-  return usarsim::Encode(wire, e);
+  return Line(wire, w);
 }
 
-std::string Encode(const VictimReading& r, const SimOptions&, const WireNames&,
-                   const usarsim::EncodeOptions& e) {
-  usarsim::VictRfidReading wire{r.time_s, "VictRFID", {}};
+std::string Encode(const VictimReading& r, const WireContext& w) {
+  usarsim::VictRfidReading wire{r.time_s, w.options->victim.name, {}};
   for (const auto& v : r.victims) {
     wire.victims.push_back({v.id, v.name, v.status, WirePoint(v.robot_p_victim)});
   }
-  return usarsim::Encode(wire, e);
+  return Line(wire, w);
 }
 
-std::string Encode(const VictimPartsReading& r, const SimOptions&, const WireNames&,
-                   const usarsim::EncodeOptions& e) {
-  usarsim::VictSensorReading wire{r.time_s, "VictSensor", {}, r.parts.empty()};
+std::string Encode(const VictimPartsReading& r, const WireContext& w) {
+  usarsim::VictSensorReading wire{r.time_s, w.options->victim_parts.name, {}, r.parts.empty()};
   for (const auto& p : r.parts) wire.parts.push_back({p.part_name, WirePoint(p.robot_p_part)});
-  return usarsim::Encode(wire, e);
-}
-
-bool NameMatches(const std::optional<std::string>& wanted, std::string_view name) {
-  return !wanted || EqualsIgnoreCase(*wanted, name);
-}
-
-usarsim::Segment Real(std::string key, double v, const usarsim::EncodeOptions& e) {
-  return {std::move(key), usarsim::FormatReal(v, e.decimals)};
-}
-
-usarsim::GeoItem LaserGeo(const SimOptions& o, const WireNames& n) {
-  const geometry::SE2 mount(o.laser.mount_x_m, o.laser.mount_y_m, o.laser.mount_yaw_rad);
-  usarsim::Pose3 pose = WirePose(mount);
-  pose.location.z = -kLaserMountZM;
-  return {n.laser, pose, "HARD", std::nullopt};
+  return Line(wire, w);
 }
 
 }  // namespace
 
-void AppendEvent(const SensorEvent& event, const SimOptions& options, const WireNames& names,
-                 const usarsim::EncodeOptions& encode, std::string* out) {
-  out->append(std::visit([&](const auto& r) { return Encode(r, options, names, encode); }, event));
-}
-
-std::string ConfLine(std::string_view type, const std::optional<std::string>& name,
-                     const SimOptions& o, const WireNames& n, const usarsim::EncodeOptions& e) {
-  if (EqualsIgnoreCase(type, "Robot") || EqualsIgnoreCase(type, "GroundVehicle")) {
-    if (!NameMatches(name, n.robot_model)) return {};
-    return usarsim::Encode(
-        usarsim::RobotConf{"GroundVehicle", n.robot_model, "SkidSteered", kP2atMassKg,
-                           o.robot.max_wheel_spin_rad_s, kP2atMaxTorque, 0.0, 0.0},
-        e);
-  }
-  if (EqualsIgnoreCase(type, "RangeScanner")) {
-    if (!NameMatches(name, n.laser)) return {};
-    usarsim::RangeScannerConf conf;
-    conf.items.push_back({n.laser, o.laser.max_range_m, o.laser.min_range_m, o.laser.resolution_rad,
-                          o.laser.fov_rad, false, false});
-    return usarsim::Encode(conf, e);
-  }
-  if (EqualsIgnoreCase(type, "RFID")) {
-    if (!NameMatches(name, "RFID")) return {};
-    return usarsim::Encode(
-        usarsim::GenericConf{"CONF", "RFID", {{"RFID", {Real("MaxRange", o.rfid.range_m, e)}}}}, e);
-  }
-  if (EqualsIgnoreCase(type, "VictRFID")) {
-    if (!NameMatches(name, "VictRFID")) return {};
-    return usarsim::Encode(
-        usarsim::GenericConf{
-            "CONF",
-            "VictRFID",
-            {{"VictRFID",
-              {Real("MaxRange", o.victim.range_m, e), Real("FOV", o.victim.fov_rad, e)}}}},
-        e);
-  }
-  return {};
-}
-
-std::string GeoLine(std::string_view type, const std::optional<std::string>& name,
-                    const SimOptions& o, const WireNames& n, const usarsim::EncodeOptions& e) {
-  if (EqualsIgnoreCase(type, "Robot") || EqualsIgnoreCase(type, "GroundVehicle")) {
-    if (!NameMatches(name, n.robot_model)) return {};
-    return usarsim::Encode(
-        usarsim::RobotGeo{"GroundVehicle", n.robot_model, kP2atDimensionsM, Vec3{},
-                          o.robot.wheel_radius_m, o.robot.wheel_separation_m, kP2atWheelBaseM},
-        e);
-  }
-  if (EqualsIgnoreCase(type, "RangeScanner")) {
-    if (!NameMatches(name, n.laser)) return {};
-    return usarsim::Encode(usarsim::SensorGeo{"RangeScanner", {LaserGeo(o, n)}}, e);
-  }
-  for (const char* sensor : {"RFID", "VictRFID"}) {
-    if (!EqualsIgnoreCase(type, sensor)) continue;
-    if (!NameMatches(name, sensor)) return {};
-    return usarsim::Encode(
-        usarsim::SensorGeo{sensor, {{sensor, usarsim::Pose3{}, "HARD", std::nullopt}}}, e);
-  }
-  return {};
+void AppendEvent(const SensorEvent& event, const WireContext& wire, std::string* out) {
+  out->append(std::visit([&](const auto& r) { return Encode(r, wire); }, event));
 }
 
 }  // namespace manifold::sim::server
