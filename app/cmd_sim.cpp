@@ -1,6 +1,7 @@
 // `manifold sim`: the USARSim-compatible simulator server (PROTOCOL.md Part 1) on a world file.
-// Loads the world (and optional sim config), serves until --duration sim seconds or SIGINT /
-// SIGTERM, then writes the truth files when --truth-out is given.
+// Loads the world (and optional sim config), serves in the UDK or UT2004 dialect
+// (usarsim/dialect.h; --dialect or the config's `dialect`) until --duration sim seconds or
+// SIGINT / SIGTERM, then writes the truth files when --truth-out is given.
 #ifdef MANIFOLD_HAVE_SIM_SERVER
 
 #include <spdlog/spdlog.h>
@@ -8,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <string>
 
@@ -17,6 +19,7 @@
 #include "io/world_file.h"
 #include "sim/server/host_impl.h"
 #include "sim/server/server.h"
+#include "usarsim/dialect.h"
 
 namespace {
 
@@ -35,6 +38,7 @@ struct SimArgs {
   std::string truth_out;
   double duration_s = 0.0;
   std::string port_file;
+  std::string dialect;  // empty: the config's (udk by default)
 };
 
 SimArgs args;
@@ -56,6 +60,10 @@ void Add(CLI::App& sub) {
       ->capture_default_str();
   sub.add_option("--config", args.config, "Simulator options, e.g. config/sim.yaml");
   sub.add_option("--port-file", args.port_file, "Write the bound port number to this file");
+  sub.add_option("--dialect", args.dialect,
+                 "Wire dialect: udk (USARSim for UDK, the default) or ut2004 (USARSim 3.x); "
+                 "overrides the config's sim.dialect")
+      ->check(CLI::IsMember({"udk", "ut2004"}, CLI::ignore_case));
 }
 
 int Fail(int code, const std::string& message) {
@@ -78,6 +86,7 @@ int Run() {
   }
   auto world = manifold::io::LoadWorld(args.world, &sim_options);
   if (!world.ok()) return Fail(kExitBadInput, world.error().Message());
+  if (!args.dialect.empty()) sim_options.dialect = *manifold::usarsim::ParseDialect(args.dialect);
   const std::string world_name = world->name;
   const std::string example_tag =
       world->start_poses.empty() ? std::string("Start1") : world->start_poses.front().tag;
@@ -90,19 +99,28 @@ int Run() {
   options.duration_s = args.duration_s;
   options.handle_signals = true;
   options.truth_out_dir = args.truth_out;
+  options.max_connections = sim_options.server.max_connections;
+  options.idle_timeout_s = sim_options.server.idle_timeout_s;
+  options.write_per_line = sim_options.server.write_per_line;
   server::HostOptions host_options;
   host_options.time_limit_min = static_cast<std::int64_t>(std::ceil(args.duration_s / 60.0));
-  server::Server sim_server(
-      std::make_unique<server::SimHost>(std::move(*world), sim_options, args.seed, host_options),
-      options);
+  // A restarted world's released tags must not take an earlier run's ids (issue 13): each
+  // run gets its own block of ids, picked by the wall clock.
+  host_options.run_index = static_cast<std::int64_t>(std::time(nullptr) % 100000);
+  auto host =
+      std::make_unique<server::SimHost>(std::move(*world), sim_options, args.seed, host_options);
+  spdlog::info("sim: {} dialect; released RFID tags get ids from {}",
+               manifold::usarsim::DialectName(sim_options.dialect), host->first_released_id());
+  server::Server sim_server(std::move(host), options);
   if (const auto listening = sim_server.Listen(); !listening.ok()) {
     return Fail(kExitFailure, listening.error().Message());
   }
   std::printf(
-      "manifold sim: serving world '%s' on %s:%u (time-scale %g) — connect with a USARSim "
-      "client, e.g. INIT {ClassName USARBot.P2AT} {Name R1} {Start %s}\n",
+      "manifold sim: serving world '%s' on %s:%u (time-scale %g, %s dialect) — connect with a "
+      "USARSim client, e.g. INIT {ClassName USARBot.P2AT} {Name R1} {Start %s}\n",
       world_name.c_str(), args.bind.c_str(), static_cast<unsigned>(sim_server.port()),
-      args.time_scale, example_tag.c_str());
+      args.time_scale, std::string(manifold::usarsim::DialectName(sim_options.dialect)).c_str(),
+      example_tag.c_str());
   std::fflush(stdout);
   if (!args.port_file.empty()) {
     const auto written =

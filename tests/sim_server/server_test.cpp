@@ -13,6 +13,7 @@
 #include "server_fixture.h"
 #include "test_client.h"
 #include "usarsim/frames.h"
+#include "usarsim/messages.h"
 
 namespace manifold::sim::server::testing {
 namespace {
@@ -387,6 +388,74 @@ TEST_F(SimServerTest, StopsByItselfAfterDuration) {
   ASSERT_TRUE(server.Run().ok());
   EXPECT_LT(Clock::now() - start, 2s);
   EXPECT_NEAR(server.sim_time_s(), 2.0, 0.02);
+}
+
+}  // namespace
+}  // namespace manifold::sim::server::testing
+
+namespace manifold::sim::server::testing {
+namespace {
+
+// Issue 13: beyond max_connections a connection is refused; the ones inside are served.
+TEST_F(SimServerTest, RefusesConnectionsBeyondTheCap) {
+  ServerOptions options = FastOptions();
+  options.max_connections = 2;
+  RunningServer server(options);
+  TestClient a, b, c;
+  ASSERT_TRUE(a.Connect(server.port()));
+  ASSERT_TRUE(a.WaitForPrefix("NFO"));
+  ASSERT_TRUE(b.Connect(server.port()));
+  ASSERT_TRUE(b.WaitForPrefix("NFO"));
+  ASSERT_TRUE(c.Connect(server.port()));  // the handshake completes; then the server closes it
+  EXPECT_TRUE(c.WaitForClose(2s));
+  EXPECT_EQ(server.server().connection_count(), 2u);
+  a.Close();
+  // A place is free again.
+  const auto deadline = Clock::now() + 2s;
+  while (server.server().connection_count() > 1 && Clock::now() < deadline) {
+    std::this_thread::sleep_for(5ms);
+  }
+  TestClient d;
+  ASSERT_TRUE(d.Connect(server.port()));
+  EXPECT_TRUE(d.WaitForPrefix("NFO"));
+}
+
+// Issue 13: a connection that never spawns a robot is dropped after idle_timeout_s; one that
+// did stays.
+TEST_F(SimServerTest, DropsConnectionsThatNeverInit) {
+  ServerOptions options = FastOptions();
+  options.idle_timeout_s = 0.4;
+  RunningServer server(options);
+  TestClient idle, busy;
+  ASSERT_TRUE(idle.Connect(server.port()));
+  ASSERT_TRUE(Spawn(busy, server.port(), "R1", server.world().start_poses.at(0).tag));
+  const auto start = Clock::now();
+  idle.SendLine("GETSTARTPOSES");  // talking is not spawning
+  EXPECT_TRUE(idle.WaitForClose(3s));
+  const double waited = std::chrono::duration<double>(Clock::now() - start).count();
+  EXPECT_GT(waited, 0.3);
+  EXPECT_LT(waited, 1.5);
+  EXPECT_TRUE(GroundTruth(busy).has_value()) << "the robot's connection stays";
+}
+
+// USARSim writes each line on its own (SendLine); with write_per_line the stream stays whole.
+TEST_F(SimServerTest, OneWritePerLineKeepsEveryLine) {
+  ServerOptions options = FastOptions();
+  options.write_per_line = true;
+  RunningServer server(options);
+  TestClient client;
+  ASSERT_TRUE(Spawn(client, server.port(), "R1", server.world().start_poses.at(0).tag));
+  int lasers = 0, decoded = 0, lines = 0;
+  const auto end = Clock::now() + 1s;
+  while (Clock::now() < end) {
+    const auto line = client.ReadLine(500ms);
+    if (!line) break;
+    ++lines;
+    decoded += usarsim::Decode(*line).ok();
+    lasers += IsLaser(*line);
+  }
+  EXPECT_GT(lasers, 10);  // 1 s wall at time-scale 20: about 100 scans
+  EXPECT_EQ(decoded, lines);
 }
 
 }  // namespace

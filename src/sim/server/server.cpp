@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cassert>
 #include <chrono>
@@ -25,6 +26,8 @@ class Server::Impl {
       : sim_strand_(asio::make_strand(io_)),
         acceptor_(sim_strand_),
         timer_(sim_strand_),
+        accept_timer_(sim_strand_),
+        idle_timer_(sim_strand_),
         signals_(io_),
         host_(std::move(host)),
         options_(std::move(options)) {}
@@ -42,6 +45,11 @@ class Server::Impl {
  private:
   void DoAccept();
   void OnAccept(const ErrorCode& ec, tcp::socket socket);
+  void AcceptFailed(const ErrorCode& ec);
+  void Admit(tcp::socket socket);
+  void ScheduleIdleCheck();
+  void DropIdle();
+  void SendTo(Connection& connection, std::string bytes);
   void OnLine(ClientId id, const std::string& line);
   void OnClosed(ClientId id);
   std::size_t CloseRobot(const std::string& name);
@@ -55,10 +63,15 @@ class Server::Impl {
   asio::strand<asio::io_context::executor_type> sim_strand_;  // guards everything below
   tcp::acceptor acceptor_;
   asio::steady_timer timer_;
+  asio::steady_timer accept_timer_;  // the backoff after a failed accept
+  asio::steady_timer idle_timer_;    // the check for connections that never INIT
   asio::signal_set signals_;
   std::unique_ptr<Host> host_;
   ServerOptions options_;
   std::unordered_map<ClientId, std::shared_ptr<Connection>> connections_;
+  std::unordered_map<ClientId, Clock::time_point> connected_at_;
+  double accept_delay_s_ = 0.0;  // current accept backoff; 0 after a good accept
+  RateLimitedLog accept_log_;
   std::vector<ClientOutput> outputs_;
   ClientId next_id_ = 1;
   Clock::time_point start_wall_;
@@ -105,6 +118,7 @@ Status Server::Impl::Run() {
     start_wall_ = Clock::now();
     DoAccept();
     ScheduleTick();
+    ScheduleIdleCheck();
   });
   {
     std::lock_guard<std::mutex> lock(serving_mutex_);
@@ -133,30 +147,101 @@ void Server::Impl::DoAccept() {
 
 void Server::Impl::OnAccept(const ErrorCode& ec, tcp::socket socket) {
   if (stopping_) return;
-  if (ec) {
-    spdlog::warn("sim server: accept failed: {}", ec.message());
-  } else {
-    if (options_.socket_send_buffer_bytes > 0) {
-      ErrorCode ignored;
-      socket.set_option(asio::socket_base::send_buffer_size(options_.socket_send_buffer_bytes),
-                        ignored);
-    }
-    const ClientId id = next_id_++;
-    ConnectionHooks hooks;
-    hooks.on_line = [this](ClientId client, std::string line) {
-      asio::post(sim_strand_, [this, client, l = std::move(line)] { OnLine(client, l); });
-    };
-    hooks.on_closed = [this](ClientId client) {
-      asio::post(sim_strand_, [this, client] { OnClosed(client); });
-    };
-    auto connection =
-        std::make_shared<Connection>(std::move(socket), id, options_.max_queued_bytes, hooks);
-    spdlog::info("sim server: {} connected (client {})", connection->peer(), id);
-    connections_[id] = connection;
-    connection_count_ = connections_.size();
-    connection->Start(host_->Connect(id));
-  }
+  if (ec) return AcceptFailed(ec);
+  accept_delay_s_ = 0.0;
+  Admit(std::move(socket));
   DoAccept();
+}
+
+// At the fd limit accept fails at once, again and again: wait, doubling the wait, so the
+// loop neither spins at 100% CPU nor floods the log (issue 13).
+void Server::Impl::AcceptFailed(const ErrorCode& ec) {
+  accept_delay_s_ = accept_delay_s_ > 0.0
+                        ? std::min(2.0 * accept_delay_s_, options_.max_accept_backoff_s)
+                        : options_.accept_backoff_s;
+  accept_log_.Warn("sim server", "accept failed: " + ec.message() + "; retrying in " +
+                                     std::to_string(static_cast<int>(accept_delay_s_ * 1000)) +
+                                     " ms");
+  accept_timer_.expires_after(
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(accept_delay_s_)));
+  accept_timer_.async_wait([this](const ErrorCode& wait_ec) {
+    if (!wait_ec && !stopping_) DoAccept();
+  });
+}
+
+void Server::Impl::Admit(tcp::socket socket) {
+  ErrorCode ignored;
+  const auto remote = socket.remote_endpoint(ignored);
+  const std::string peer = remote.address().to_string() + ":" + std::to_string(remote.port());
+  if (options_.max_connections > 0 &&
+      connections_.size() >= static_cast<std::size_t>(options_.max_connections)) {
+    accept_log_.Warn("sim server", "refused " + peer + ": " + std::to_string(connections_.size()) +
+                                       " connections open (max_connections " +
+                                       std::to_string(options_.max_connections) + ")");
+    socket.close(ignored);
+    return;
+  }
+  if (options_.socket_send_buffer_bytes > 0) {
+    socket.set_option(asio::socket_base::send_buffer_size(options_.socket_send_buffer_bytes),
+                      ignored);
+  }
+  const ClientId id = next_id_++;
+  ConnectionHooks hooks;
+  hooks.on_line = [this](ClientId client, std::string line) {
+    asio::post(sim_strand_, [this, client, l = std::move(line)] { OnLine(client, l); });
+  };
+  hooks.on_closed = [this](ClientId client) {
+    asio::post(sim_strand_, [this, client] { OnClosed(client); });
+  };
+  auto connection =
+      std::make_shared<Connection>(std::move(socket), id, options_.max_queued_bytes, hooks);
+  spdlog::info("sim server: {} connected (client {})", connection->peer(), id);
+  connections_[id] = connection;
+  connected_at_[id] = Clock::now();
+  connection_count_ = connections_.size();
+  connection->Start(host_->Connect(id));
+}
+
+void Server::Impl::ScheduleIdleCheck() {
+  if (!(options_.idle_timeout_s > 0.0)) return;
+  idle_timer_.expires_after(std::chrono::milliseconds(250));
+  idle_timer_.async_wait([this](const ErrorCode& ec) {
+    if (ec || stopping_) return;
+    DropIdle();
+    ScheduleIdleCheck();
+  });
+}
+
+void Server::Impl::DropIdle() {
+  const auto now = Clock::now();
+  std::vector<ClientId> idle;
+  for (const auto& [id, since] : connected_at_) {
+    if (!host_->Spawned(id) &&
+        std::chrono::duration<double>(now - since).count() >= options_.idle_timeout_s) {
+      idle.push_back(id);
+    }
+  }
+  for (const ClientId id : idle) {
+    const auto it = connections_.find(id);
+    if (it == connections_.end()) continue;
+    const std::shared_ptr<Connection> connection = it->second;
+    spdlog::warn("sim server: dropping {} (client {}): no INIT in {} s (idle_timeout_s)",
+                 connection->peer(), id, options_.idle_timeout_s);
+    OnClosed(id);
+    connection->Close();
+  }
+}
+
+// With write_per_line each CR LF line goes to the socket as its own write.
+void Server::Impl::SendTo(Connection& connection, std::string bytes) {
+  if (!options_.write_per_line) return connection.Send(std::move(bytes));
+  std::size_t start = 0;
+  while (start < bytes.size()) {
+    std::size_t end = bytes.find("\r\n", start);
+    end = end == std::string::npos ? bytes.size() : end + 2;
+    connection.Send(bytes.substr(start, end - start));
+    start = end;
+  }
 }
 
 void Server::Impl::OnLine(ClientId id, const std::string& line) {
@@ -164,10 +249,11 @@ void Server::Impl::OnLine(ClientId id, const std::string& line) {
   if (it == connections_.end()) return;  // closed meanwhile
   std::string reply;
   host_->HandleLine(id, line, &reply);
-  if (!reply.empty()) it->second->Send(std::move(reply));
+  if (!reply.empty()) SendTo(*it->second, std::move(reply));
 }
 
 void Server::Impl::OnClosed(ClientId id) {
+  connected_at_.erase(id);
   if (connections_.erase(id) == 0) return;
   connection_count_ = connections_.size();
   host_->Disconnect(id);
@@ -248,7 +334,7 @@ void Server::Impl::Flush() {
   for (auto& output : outputs_) {
     const auto it = connections_.find(output.client);
     if (it != connections_.end() && !output.bytes.empty()) {
-      it->second->Send(std::move(output.bytes));
+      SendTo(*it->second, std::move(output.bytes));
     }
   }
   outputs_.clear();
@@ -260,6 +346,8 @@ void Server::Impl::Shutdown() {
   ErrorCode ignored;
   acceptor_.close(ignored);
   timer_.cancel();
+  accept_timer_.cancel();
+  idle_timer_.cancel();
   signals_.cancel(ignored);
   for (auto& [id, connection] : connections_) connection->Close();
 }

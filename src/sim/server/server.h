@@ -30,6 +30,17 @@ struct ServerOptions {
   int socket_send_buffer_bytes = 0;        // SO_SNDBUF of accepted sockets; 0 = system default
   bool handle_signals = false;             // stop on SIGINT / SIGTERM
   std::string truth_out_dir;               // when set, Run() writes truth files there at the end
+  // Connections beyond this many are refused (accepted, logged and closed); 0 = no cap.
+  int max_connections = 64;
+  // A connection that has not spawned a robot this many wall seconds after connecting is
+  // dropped (logged); 0 = never.
+  double idle_timeout_s = 120.0;
+  // One socket write per protocol line, as USARSim's SendLine does, instead of one per tick.
+  bool write_per_line = false;
+  // After a failed accept (e.g. no file descriptors left) the next one waits this long,
+  // doubling up to max_accept_backoff_s, so the loop never spins.
+  double accept_backoff_s = 0.01;
+  double max_accept_backoff_s = 1.0;
 };
 
 class Server {
