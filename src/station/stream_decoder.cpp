@@ -17,12 +17,13 @@ struct StreamDecoder::Robot {
   // carry the odometry of 0.1 s before).
   std::optional<ScanEventIn> scan_held;
   usarsim::LaserScanOptions laser;
-  bool scanned = false;        // a scan was emitted since the last INIT
+  bool scanned = false;  // a scan was emitted since the last INIT
   bool pending_new_track = false;
-  double last_time_s = 0.0;    // latest sensor time, for readings without {Time}
-  bool conf_pending = false;   // a GETCONF {Type RangeScanner} sent and not answered yet
-  bool geo_pending = false;    // the same for GETGEO
+  double last_time_s = 0.0;               // latest sensor time, for readings without {Time}
+  bool conf_pending = false;              // a GETCONF {Type RangeScanner} sent and not answered yet
+  bool geo_pending = false;               // the same for GETGEO
   std::vector<usarsim::Message> waiting;  // readings that came while a reply was pending
+  usarsim::DialectDetector dialect;       // from the server's lines
 };
 
 StreamDecoder::StreamDecoder() = default;
@@ -66,6 +67,7 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
   auto& slot = robots_[robot_name];
   if (!slot) slot = std::make_unique<Robot>();
   Robot& robot = *slot;
+  robot.dialect.Observe(m);
 
   if (const auto* get = std::get_if<usarsim::GetConf>(&m); get && get->type == "RangeScanner") {
     robot.conf_pending = true;
@@ -109,6 +111,12 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
   return st;
 }
 
+std::optional<usarsim::Dialect> StreamDecoder::dialect(const std::string& robot) const {
+  const auto it = robots_.find(robot);
+  if (it == robots_.end()) return std::nullopt;
+  return it->second->dialect.dialect();
+}
+
 void StreamDecoder::Release(const std::string& robot_name, Robot& robot,
                             std::vector<StreamEvent>* out) {
   robot.conf_pending = robot.geo_pending = false;
@@ -130,8 +138,8 @@ void StreamDecoder::Flush(const std::string& robot_name, std::vector<StreamEvent
   ReleaseScan(it->second->scan_held, out);
 }
 
-Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
-                             const usarsim::Message& m, std::vector<StreamEvent>* out) {
+Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot, const usarsim::Message& m,
+                             std::vector<StreamEvent>* out) {
   if (const auto* poses = std::get_if<usarsim::NfoStartPoses>(&m)) {
     start_tags_.clear();
     for (const auto& p : poses->poses) {
@@ -183,9 +191,9 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
     robot.last_time_s = scan->timestamp_s;
     ReleaseScan(robot.scan_held, out);  // no odometry came for the previous one: it keeps the last
     const double t = scan->timestamp_s;
-    robot.scan_held = ScanEventIn{robot_name,
-                                  std::make_shared<const scan::LaserScan>(std::move(*scan)),
-                                  robot.odom, robot.world_T_start, robot.pending_new_track};
+    robot.scan_held =
+        ScanEventIn{robot_name, std::make_shared<const scan::LaserScan>(std::move(*scan)),
+                    robot.odom, robot.world_T_start, robot.pending_new_track};
     robot.pending_new_track = false;
     robot.scanned = true;
     // The odometry of this time came first (a server that sends it before the laser): no wait.

@@ -15,6 +15,9 @@
 // kMaxHeldScans scans, with the laser settings known by then; Flush releases them at the end of
 // a stream.
 //
+// Both USARSim dialects decode the same way (usarsim/dialect.h); the dialect of each robot's
+// server is told from its first STA line (dialect()), for status and logs.
+//
 // The odometry of a scan is the odometry at the scan's Time: our simulator sends the laser line
 // just before the odometry line of the same Time, so a scan is held until that reading comes
 // (interpolated between readings when the times differ), or until the next scan, an INIT or
@@ -33,6 +36,7 @@
 #include "common/result.h"
 #include "geometry/se2.h"
 #include "scan/laser_scan.h"
+#include "usarsim/dialect.h"
 #include "usarsim/messages.h"
 
 namespace manifold::station {
@@ -69,7 +73,7 @@ class StreamDecoder {
   Status Feed(const std::string& robot, std::string_view line, std::vector<StreamEvent>* out);
   // The same for a line already decoded (the live station decodes once and looks at RES too).
   Status Feed(const std::string& robot, const usarsim::Message& message,
-            std::vector<StreamEvent>* out);
+              std::vector<StreamEvent>* out);
 
   // Releases every held reading and scan (all robots, or one whose session ended) with the
   // laser settings and odometry known now.
@@ -78,6 +82,9 @@ class StreamDecoder {
 
   // Readings held for an unanswered GETCONF / GETGEO at most (5 s of a 5 Hz laser).
   static constexpr int kMaxHeldScans = 25;
+
+  // The dialect of the server this robot talks to, once its lines have told (nullopt before).
+  std::optional<usarsim::Dialect> dialect(const std::string& robot) const;
 
   // Start poses learnt elsewhere (the live station asks on one robot's connection only).
   void SetStartPoses(const std::map<std::string, geometry::SE2>& poses) { start_poses_ = poses; }
