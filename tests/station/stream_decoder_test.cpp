@@ -5,8 +5,15 @@
 #include "station/stream_decoder.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <tuple>
+
+#include "io/session_log.h"
+#include "station/replay.h"
 
 namespace manifold::station {
 namespace {
@@ -24,7 +31,8 @@ const std::string kScan =
 
 // The same scan at another Time (the server's clock only goes forward).
 std::string ScanAt(const std::string& time) {
-  return "SEN {Time " + time + "} {Type RangeScanner} {Name Scanner1} {Resolution 0.7854} "
+  return "SEN {Time " + time +
+         "} {Type RangeScanner} {Name Scanner1} {Resolution 0.7854} "
          "{FOV 3.1416} {Range 1.0,2.0,3.0,4.0,5.0}";
 }
 
@@ -100,7 +108,8 @@ TEST(StreamDecoder, ASecondInitStartsANewTrackAtItsOwnPose) {
   EXPECT_FALSE(std::get<ScanEventIn>(ScanWithOdometry(d, "A")[0]).new_track);
   EXPECT_TRUE(Feed(d, "A", ScanAt("1.7")).empty());
   // The respawn releases the old track's held scan (as part of the old track).
-  auto released = Feed(d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Location 5.0,-6.0,0.0} {Rotation 0,0,1.0}");
+  auto released = Feed(
+      d, "A", "INIT {ClassName USARBot.P2AT} {Name A} {Location 5.0,-6.0,0.0} {Rotation 0,0,1.0}");
   ASSERT_EQ(released.size(), 1u);
   EXPECT_FALSE(std::get<ScanEventIn>(released[0]).new_track);
   EXPECT_TRUE(Feed(d, "A", ScanAt("1.8")).empty());
@@ -167,8 +176,10 @@ TEST(StreamDecoder, ReadingsBeforeTheLaserRepliesWaitForThemAndGetTheMount) {
   SpawnAndAsk(d);
   EXPECT_TRUE(Feed(d, "A", kConf).empty());  // GEO still unanswered
   EXPECT_TRUE(Feed(d, "A", kScan).empty());
-  EXPECT_TRUE(Feed(d, "A", "SEN {Time 1.5} {Type Odometry} {Name Odometry} {Pose 0.5,0,0}").empty());
-  EXPECT_TRUE(Feed(d, "A", "SEN {Time 1.5} {Type RFID} {Name RFID} {ID 7} {Location 1,0,0}").empty());
+  EXPECT_TRUE(
+      Feed(d, "A", "SEN {Time 1.5} {Type Odometry} {Name Odometry} {Pose 0.5,0,0}").empty());
+  EXPECT_TRUE(
+      Feed(d, "A", "SEN {Time 1.5} {Type RFID} {Name RFID} {ID 7} {Location 1,0,0}").empty());
   const auto released = Feed(d, "A", kGeo);
   ASSERT_EQ(released.size(), 2u);  // the scan, then the tag, in their order
   const auto& first = std::get<ScanEventIn>(released[0]);
@@ -232,6 +243,95 @@ TEST(StreamDecoder, ABadScanIsAnErrorWhenItComesEvenWhileReadingsWait) {
                    .ok());
   d.Flush(&out);
   EXPECT_TRUE(out.empty());
+}
+
+// ---- recorded sessions of both dialects (tests/usarsim/data) -------------------------------
+
+std::string FixturePath(const std::string& name) {
+  return std::string(MANIFOLD_SOURCE_DIR) + "/tests/usarsim/data/" + name;
+}
+
+struct Decoded {
+  std::vector<ScanEventIn> scans;
+  int sightings = 0, errors = 0;
+  std::optional<usarsim::Dialect> dialect;
+};
+
+// Feeds every record of a session log (both directions, in order) through one decoder.
+Decoded DecodeSession(const std::string& name, const std::string& robot) {
+  std::ifstream in(FixturePath(name));
+  EXPECT_TRUE(in.good()) << name;
+  StreamDecoder d;
+  std::vector<StreamEvent> out;
+  Decoded result;
+  for (std::string text; std::getline(in, text);) {
+    if (text.empty() || text[0] == '#') continue;
+    auto record = io::ParseSessionRecord(text);
+    if (!record) {
+      ADD_FAILURE() << record.error().Message();
+      continue;
+    }
+    result.errors += !d.Feed(record->robot, record->line, &out).ok();
+  }
+  d.Flush(&out);
+  for (auto& e : out) {
+    if (auto* scan = std::get_if<ScanEventIn>(&e)) result.scans.push_back(std::move(*scan));
+    result.sightings += std::holds_alternative<SightingIn>(e);
+  }
+  result.dialect = d.dialect(robot);
+  return result;
+}
+
+// A robot's scans carry the laser mount of the GEO reply (even the first ones, which came
+// before it), the odometry and the start pose, in both dialects. UDK writes the GEO vector
+// with 2 decimals (string(vector)): the 0.144 m mount reads 0.14.
+TEST(StreamDecoderSessions, BothDialectsOfOurSimulatorDecodeAlike) {
+  for (const auto& [file, dialect, mount_x] :
+       {std::tuple{"session-udk.log", usarsim::Dialect::kUdk, 0.14},
+        std::tuple{"session-ut2004.log", usarsim::Dialect::kUt2004, 0.144}}) {
+    const Decoded d = DecodeSession(file, "Robot1");
+    EXPECT_EQ(d.errors, 0) << file;
+    EXPECT_EQ(d.dialect, dialect) << file;
+    ASSERT_GE(d.scans.size(), 25u) << file;
+    for (const ScanEventIn& s : d.scans) {
+      EXPECT_NEAR(s.scan->robot_T_laser.x(), mount_x, 1e-9) << file;
+      EXPECT_EQ(s.scan->ranges_m.size(), 181u);
+      EXPECT_TRUE(s.odom_T_robot.has_value());
+      ASSERT_TRUE(s.world_T_start.has_value());
+      EXPECT_NEAR(s.world_T_start->x(), 1.0, 1e-6) << file;  // testroom Start1
+    }
+    EXPECT_GT(d.sightings, 50) << file;
+  }
+}
+
+TEST(StreamDecoderSessions, HandWrittenUt2004Session) {
+  const Decoded d = DecodeSession("session-ut2004-handwritten.log", "Alpha");
+  EXPECT_EQ(d.errors, 1);  // MISSTA
+  EXPECT_EQ(d.dialect, usarsim::Dialect::kUt2004);
+  ASSERT_EQ(d.scans.size(), 12u);
+  EXPECT_NEAR(d.scans.front().scan->robot_T_laser.x(), 0.1439, 1e-9);  // grouped GEO
+  ASSERT_TRUE(d.scans.front().world_T_start.has_value());
+  EXPECT_NEAR(d.scans.front().world_T_start->y(), 1.0, 1e-9);  // {Location 1.00,-1.00,1.80}
+  ASSERT_TRUE(d.scans.back().odom_T_robot.has_value());
+  EXPECT_NEAR(d.scans.back().odom_T_robot->x(), 0.4, 1e-9);  // drove 0.4 m
+  EXPECT_EQ(d.sightings, 18);  // RFID (with Mem) and RFIDTag tags; VictSensor parts are not
+}
+
+// `manifold replay` of each recorded session: one robot, every scan mapped.
+TEST(StreamDecoderSessions, EachSessionReplays) {
+  for (const char* file : {"session-udk.log", "session-ut2004.log"}) {
+    const auto out = std::filesystem::temp_directory_path() /
+                     ("manifold_dialect_replay_" + std::to_string(::getpid()) + "_" + file);
+    std::filesystem::remove_all(out);
+    auto summary = Replay(FixturePath(file), out.string(), ReplayOptions{});
+    ASSERT_TRUE(summary.ok()) << file << ": " << summary.error().Message();
+    EXPECT_EQ(summary->robots, 1u) << file;
+    EXPECT_GE(summary->scans, 25u) << file;
+    EXPECT_EQ(summary->lines_skipped, 0u) << file;
+    EXPECT_GT(summary->landmark_sightings, 50u) << file;
+    EXPECT_TRUE(std::filesystem::exists(out / "trajectories" / "Robot1.tum")) << file;
+    std::filesystem::remove_all(out);
+  }
 }
 
 }  // namespace
