@@ -117,6 +117,13 @@ std::optional<usarsim::Dialect> StreamDecoder::dialect(const std::string& robot)
   return it->second->dialect.dialect();
 }
 
+bool StreamDecoder::AwaitingLaserReplies(const std::string& robot) const {
+  const auto it = robots_.find(robot);
+  if (it == robots_.end()) return false;
+  const Robot& r = *it->second;
+  return (r.conf_pending || r.geo_pending) && !r.waiting.empty();
+}
+
 void StreamDecoder::Release(const std::string& robot_name, Robot& robot,
                             std::vector<StreamEvent>* out) {
   robot.conf_pending = robot.geo_pending = false;

@@ -85,6 +85,11 @@ class StreamDecoder {
 
   // The dialect of the server this robot talks to, once its lines have told (nullopt before).
   std::optional<usarsim::Dialect> dialect(const std::string& robot) const;
+  // True while the robot streams readings (held here) but its GETCONF / GETGEO {Type
+  // RangeScanner} is unanswered. A real server drops commands that come before the robot
+  // exists (the bot spawns a tick after INIT; `manifold sim` with server.spawn_delay_s), so
+  // the caller may send them again now.
+  bool AwaitingLaserReplies(const std::string& robot) const;
 
   // Start poses learnt elsewhere (the live station asks on one robot's connection only).
   void SetStartPoses(const std::map<std::string, geometry::SE2>& poses) { start_poses_ = poses; }

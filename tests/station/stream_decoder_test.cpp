@@ -245,6 +245,24 @@ TEST(StreamDecoder, ABadScanIsAnErrorWhenItComesEvenWhileReadingsWait) {
   EXPECT_TRUE(out.empty());
 }
 
+// The hook for a server that dropped the laser requests (they came before the robot existed).
+TEST(StreamDecoder, SaysWhenTheLaserRepliesAreOverdue) {
+  StreamDecoder d;
+  EXPECT_FALSE(d.AwaitingLaserReplies("A"));
+  SpawnAndAsk(d);
+  EXPECT_FALSE(d.AwaitingLaserReplies("A"));  // asked, nothing streams yet
+  Feed(d, "A", kScan);
+  EXPECT_TRUE(d.AwaitingLaserReplies("A"));
+  Feed(d, "A", "GETCONF {Type RangeScanner}");  // asked again: still waiting
+  EXPECT_TRUE(d.AwaitingLaserReplies("A"));
+  Feed(d, "A",
+       "CONF {Type RangeScanner} {Name Scanner1} {MaxRange 20.0} {MinRange 0.1} "
+       "{Resolution 0.7854} {Fov 3.1416}");
+  Feed(d, "A",
+       "GEO {Type RangeScanner} {Name Scanner1} {Location 0.14,0,-0.2} {Orientation 0,0,0}");
+  EXPECT_FALSE(d.AwaitingLaserReplies("A"));
+}
+
 // ---- recorded sessions of both dialects (tests/usarsim/data) -------------------------------
 
 std::string FixturePath(const std::string& name) {
