@@ -105,6 +105,11 @@ struct ServerLimits {
   int max_connections = 64;       // UDK's BotServer MaxConnections; more are refused
   double idle_timeout_s = 120.0;  // wall seconds a connection may stay without a robot; 0 = ever
   bool write_per_line = false;    // one socket write per line, as USARSim's SendLine does
+  // Sim seconds between INIT and the robot's existence. A real server spawns the bot on a
+  // later tick and drops the commands that come before it (UDK's BotConnection serves DRIVE,
+  // GETCONF, ... only once TheBot is set): a client that sends GETCONF right after INIT gets
+  // no reply. 0 = INIT spawns at once.
+  double spawn_delay_s = 0.0;
 };
 
 struct SimOptions {

@@ -329,3 +329,26 @@ TEST(DialectHost, DeadRobotsAnswerNothing) {
 
 }  // namespace
 }  // namespace manifold::sim::server::testing
+
+namespace manifold::sim::server::testing {
+namespace {
+
+// A real server spawns the bot on a later tick: what comes right after INIT gets nothing.
+TEST(DialectHost, CommandsBeforeADelayedSpawnGetNoReply) {
+  SimOptions o;
+  o.server.spawn_delay_s = 0.1;
+  SimHost host(Room(), o, 1);
+  host.Connect(1);
+  Handle(host, 1, kInit);
+  EXPECT_TRUE(host.Spawned(1));  // for the idle timeout: it did send INIT
+  EXPECT_EQ(host.robot_count(), 0u);
+  EXPECT_EQ(Handle(host, 1, "GETCONF {Type RangeScanner}"), "");
+  EXPECT_EQ(Handle(host, 1, kInit), "");  // a second INIT is still refused
+  const auto lines = StepFor(host, 0.5)[1];
+  EXPECT_EQ(host.robot_count(), 1u);
+  EXPECT_NEAR(Count(lines, "{Type RangeScanner}"), 2, 1);  // from 0.1 s on, at 5 Hz
+  EXPECT_NE(Handle(host, 1, "GETCONF {Type RangeScanner}"), "");
+}
+
+}  // namespace
+}  // namespace manifold::sim::server::testing

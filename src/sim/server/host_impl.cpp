@@ -111,7 +111,9 @@ void SimHost::Dispatch(Session& s, const Received& r, std::string* reply) {
   }
   if (!Alive(s)) {  // UDK's BotConnection and UT2004's KRobot drop them silently
     s.log.Warn(s.label, usarsim::MessageName(m) + " ignored: " +
-                            (s.robot ? "the battery is empty" : "no robot yet (send INIT first)"));
+                            (s.robot     ? "the battery is empty"
+                             : s.pending ? "the robot does not exist yet (spawn_delay_s)"
+                                         : "no robot yet (send INIT first)"));
     return;
   }
   if (const auto* drive = As<usarsim::Drive>(m)) return OnDrive(s, r.line, *drive);
@@ -124,8 +126,9 @@ void SimHost::Dispatch(Session& s, const Received& r, std::string* reply) {
 }
 
 void SimHost::OnInit(Session& s, const usarsim::Init& init) {
-  if (s.robot) {
-    s.log.Warn(s.label, "INIT ignored: this connection already has robot '" + s.robot_name + "'");
+  if (s.robot || s.pending) {
+    s.log.Warn(s.label, "INIT ignored: this connection already has robot '" +
+                            (s.robot ? s.robot_name : s.pending->name) + "'");
     return;
   }
   const std::optional<std::string> robot_class = RobotClass(init.class_name);
@@ -134,34 +137,63 @@ void SimHost::OnInit(Session& s, const usarsim::Init& init) {
                             "' (USARBot.P2AT or USARBot.P3AT)");
     return;
   }
-  std::string name = init.name;
-  if (name.empty()) name = "Robot" + std::to_string(s.client);
-  Result<RobotHandle> robot = Error{"INIT needs {Start tag} or {Location x,y,z}", "INIT"};
-  if (init.start && sim_.world().FindStart(*init.start) == nullptr) {
-    // UDK would spawn the robot at the origin (ProcessInit keeps a zero location when no
-    // PlayerStart matches); manifold refuses instead (PROTOCOL-NOTES.md).
-    s.log.Warn(s.label, "INIT of '" + name + "' refused: unknown start tag '" + *init.start +
-                            "' (UDK would spawn it at the origin; manifold does not)");
-    return;
-  }
+  PendingSpawn spawn{init.name.empty() ? "Robot" + std::to_string(s.client) : init.name,
+                     {},
+                     *robot_class,
+                     sim_.time_s() + sim_.options().server.spawn_delay_s};
   if (init.start) {
-    robot = sim_.SpawnAtStart(name, *init.start);
+    const StartPose* start = sim_.world().FindStart(*init.start);
+    if (start == nullptr) {
+      // UDK would spawn the robot at the origin (ProcessInit keeps a zero location when no
+      // PlayerStart matches); manifold refuses instead (PROTOCOL-NOTES.md).
+      s.log.Warn(s.label, "INIT of '" + spawn.name + "' refused: unknown start tag '" +
+                              *init.start +
+                              "' (UDK would spawn it at the origin; manifold does not)");
+      return;
+    }
+    spawn.world_T_robot = start->pose;
   } else if (init.location) {
     const usarsim::Vec3 rot = init.rotation.value_or(usarsim::Vec3{});
-    robot = sim_.Spawn(name, usarsim::WireToWorldSE2(init.location->x, init.location->y, rot.z));
+    spawn.world_T_robot = usarsim::WireToWorldSE2(init.location->x, init.location->y, rot.z);
+  } else {
+    s.log.Warn(s.label, "INIT ignored: needs {Start tag} or {Location x,y,z}");
+    return;
   }
+  if (sim_.options().server.spawn_delay_s > 0.0) {
+    s.pending = std::move(spawn);  // Step() spawns it when due
+    return;
+  }
+  SpawnNow(s, spawn);
+}
+
+void SimHost::SpawnNow(Session& s, const PendingSpawn& spawn) {
+  const Result<RobotHandle> robot = sim_.Spawn(spawn.name, spawn.world_T_robot);
   if (!robot.ok()) {
-    s.log.Warn(s.label, "INIT of '" + name + "' failed: " + robot.error().Message());
+    s.log.Warn(s.label, "INIT of '" + spawn.name + "' failed: " + robot.error().Message());
     return;
   }
   s.robot = *robot;
-  s.robot_name = name;
-  s.label = name;
-  s.wire.robot_class = *robot_class;
-  names_[robot->value] = name;
+  s.robot_name = spawn.name;
+  s.label = spawn.name;
+  s.wire.robot_class = spawn.robot_class;
+  names_[robot->value] = spawn.name;
   owners_[robot->value] = s.client;
-  spdlog::info("sim server: spawned robot '{}' ({}) at sim time {:.2f} s", name, *robot_class,
-               sim_.time_s());
+  spdlog::info("sim server: spawned robot '{}' ({}) at sim time {:.2f} s", spawn.name,
+               spawn.robot_class, sim_.time_s());
+}
+
+void SimHost::SpawnDue() {
+  for (auto& [client, s] : sessions_) {
+    if (!s.pending || s.pending->due_s > sim_.time_s() + 1e-9) continue;
+    const PendingSpawn spawn = std::move(*s.pending);
+    s.pending.reset();
+    SpawnNow(s, spawn);
+  }
+}
+
+bool SimHost::Spawned(ClientId client) const {
+  const auto it = sessions_.find(client);
+  return it != sessions_.end() && (it->second.robot || it->second.pending);
 }
 
 void SimHost::OnDrive(Session& s, const usarsim::ParsedLine& line, const usarsim::Drive& drive) {
@@ -257,6 +289,7 @@ std::vector<ClientId> SimHost::ClientsOfRobot(const std::string& name) const {
 }
 
 void SimHost::Step(double dt_s, std::vector<ClientOutput>* outputs) {
+  SpawnDue();
   events_.clear();
   sim_.Step(dt_s, &events_);
   const std::size_t first = outputs->size();

@@ -43,7 +43,8 @@ class SimHost final : public Host {
   std::string Connect(ClientId client) override;
   void HandleLine(ClientId client, std::string_view line, std::string* reply) override;
   void Disconnect(ClientId client) override;
-  bool Spawned(ClientId client) const override { return RobotOf(client).has_value(); }
+  // Spawned, or waiting out SimOptions::server.spawn_delay_s after its INIT.
+  bool Spawned(ClientId client) const override;
   std::vector<ClientId> ClientsOfRobot(const std::string& name) const override;
   void Step(double dt_s, std::vector<ClientOutput>* outputs) override;
   double time_s() const override { return sim_.time_s(); }
@@ -59,8 +60,15 @@ class SimHost final : public Host {
   std::int64_t first_released_id() const { return first_released_id_; }
 
  private:
+  struct PendingSpawn {  // an INIT waiting for spawn_delay_s
+    std::string name;
+    geometry::SE2 world_T_robot;
+    std::string robot_class;
+    double due_s = 0.0;
+  };
   struct Session {
     ClientId client = 0;
+    std::optional<PendingSpawn> pending;
     std::string label;  // "client 3" or the robot's name, for logs
     std::optional<RobotHandle> robot;
     std::string robot_name;
@@ -76,6 +84,8 @@ class SimHost final : public Host {
   bool Alive(const Session& s) const;
   void Dispatch(Session& s, const Received& r, std::string* reply);
   void OnInit(Session& s, const usarsim::Init& init);
+  void SpawnNow(Session& s, const PendingSpawn& spawn);
+  void SpawnDue();
   void OnDrive(Session& s, const usarsim::ParsedLine& line, const usarsim::Drive& drive);
   void OnSet(Session& s, const usarsim::Set& set, std::string* reply);
   void OnRelease(Session& s, const usarsim::Set& set, std::string* reply);
