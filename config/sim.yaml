@@ -12,6 +12,8 @@ sim:
     max_connections: 64         # UDK's BotServer MaxConnections; more are refused (logged)
     idle_timeout_s: 120         # wall seconds a connection may stay without INIT; 0 = forever
     write_per_line: false       # one socket write per line, as USARSim's SendLine does
+    spawn_delay_s: 0            # sim s from INIT to the robot; commands before it get nothing,
+                                # as on a real server that spawns the bot a tick later
   robot:
     wheel_radius_m: 0.13
     wheel_separation_m: 0.4712

@@ -6,7 +6,7 @@
 //   sim:
 //     physics_step_s: 0.01
 //     dialect: udk | ut2004
-//     server: {max_connections, idle_timeout_s, write_per_line}
+//     server: {max_connections, idle_timeout_s, write_per_line, spawn_delay_s}
 //     robot: {wheel_radius_m, wheel_separation_m, max_wheel_spin_rad_s, radius_m, battery_life_s}
 //     status: {rate_hz}
 //     laser: {enabled, name, rate_hz, fov_rad, resolution_rad, min_range_m, max_range_m,
