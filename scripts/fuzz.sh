@@ -36,6 +36,17 @@ if [ -d "$samples" ]; then
 else
   echo "no samples at $samples; starting from an empty corpus" >&2
 fi
+# The recorded sessions of both dialects (tests/usarsim/data): a few lines of each kind.
+for f in "$root"/tests/usarsim/data/*.log; do
+  [ -f "$f" ] || continue
+  grep -v '^#' "$f" | cut -d' ' -f4- | grep -v '^$' | awk '!seen[$1 $2 $3]++' | head -60 | {
+    n=0
+    while IFS= read -r line; do
+      n=$((n + 1))
+      printf '%s\r\n' "$line" >"$corpus/session-$(basename "$f" .log)-$n"
+    done
+  }
+done
 # A dictionary of protocol words helps the fuzzer past the keyword checks.
 dict="$build/usarsim.dict"
 : >"$dict"
@@ -43,7 +54,8 @@ for w in '{' '}' '}{' '\x0D\x0A' ',' ', ' SEN STA NFO CONF GEO RES INIT DRIVE SE
          GETSTARTPOSES Type Name Time Range FOV Resolution RangeScanner Odometry INS GroundTruth \
          RFID VictRFID VictSensor Touch Encoder Sonar Location Orientation Pose ID Mem PartName \
          Status NoVictims Tick StartPoses Gametype Level TimeLimit Battery GroundVehicle Left Right \
-         Normalized True False Mount Fov MaxRange MinRange ClassName Start Rotation; do
+         Normalized True False Mount Fov MaxRange MinRange ClassName Start Rotation RFIDTag View \
+         Paning Panning Tilting HARD MountLink Opcode Params Light Flip LightToggle; do
   printf '"%s"\n' "$w" >>"$dict"
 done
 
