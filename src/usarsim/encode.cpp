@@ -43,16 +43,32 @@ std::string Steer(double v, const EncodeOptions& o) {
   return Udk(o) && v == 0.0 ? std::string("0") : Num(v, o);
 }
 
+// A key Sta decodes into a field of its own: an extra segment with it (a repeated key, which
+// decoding keeps as extra) must come after that field, or decoding would take it instead.
+bool IsStaField(std::string_view key) {
+  for (const char* k : {"Time", "Type", "Battery", "LightToggle", "LightIntensity", "FrontSteer",
+                        "RearSteer", "View"}) {
+    if (EqualsIgnoreCase(key, k)) return true;
+  }
+  return false;
+}
+
 std::string EncodeUt2004(const Sta& m, const EncodeOptions& o) {
   Line l("STA");
   l.Str("Type", m.type).Time(m.time_s, o);
   if (m.front_steer_rad) l.Str("FrontSteer", Steer(*m.front_steer_rad, o));
   if (m.rear_steer_rad) l.Str("RearSteer", Steer(*m.rear_steer_rad, o));
-  l.Segments(m.extra);  // flippers sit between the steer angles and the lights (MOAST)
+  // Flippers and other extras sit between the steer angles and the lights (MOAST).
+  for (const Segment& s : m.extra) {
+    if (!IsStaField(s.key)) l.Str(s.key, s.value);
+  }
   if (m.light_toggle) l.Bool("LightToggle", *m.light_toggle);
   if (m.light_intensity) l.Str("LightIntensity", FormatReal(*m.light_intensity, 0));
   if (m.battery_s) l.Int("Battery", *m.battery_s);
   if (m.view) l.Int("View", *m.view);
+  for (const Segment& s : m.extra) {
+    if (IsStaField(s.key)) l.Str(s.key, s.value);
+  }
   return l.Done();
 }
 

@@ -73,6 +73,21 @@ TEST(DialectLayout, StaInEachOrder) {
   }
 }
 
+// Found by usarsim_fuzz: a repeated key kept as extra must not move ahead of the field it
+// repeats, or the re-encoded line decodes the other value (here "99,99", not a Battery).
+TEST(DialectLayout, RepeatedStaKeysStayBehindTheirFields) {
+  const std::string line =
+      "STA {Time 477.7582} {Battery 99999} {Type GroundVehicle} {LightToggleTime 477.7582} "
+      "{Battery 99,99} {Type Ger 0} {RearSteer 0}";
+  auto m = Decode(line);
+  ASSERT_TRUE(m.ok());
+  for (const std::string& again : {Udk(*m), Ut(*m)}) {
+    auto back = Decode(again);
+    ASSERT_TRUE(back.ok()) << again << back.error().Message();
+    EXPECT_EQ(*std::get<Sta>(*back).battery_s, 99999) << again;
+  }
+}
+
 TEST(DialectLayout, RobotConfStartsWithNameInUdkAndTypeInUt2004) {
   const RobotConf conf{"GroundVehicle", "P3AT", "SkidSteered", 14.0, 5.385, 60.0, 0.0, 0.0};
   EXPECT_EQ(Udk(conf),
