@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "command.h"
-#include "io/mission_config.h"
-#include "io/slam_config.h"
+#include "config/mission_config.h"
+#include "config/slam_config.h"
 #include "progress.h"
 #include "station/replay.h"
 #include "station/scan_source.h"
@@ -18,9 +18,9 @@ struct Args {
   std::string out;
   std::string config;
   std::string motion_prior;
-} args;
+};
 
-void Add(CLI::App& sub) {
+void Add(CLI::App& sub, Args& args) {
   sub.add_option("LOG", args.log,
                  "CARMEN log (FLASER/ROBOTLASER1/ODOM, plain or .gz) or manifold session.log")
       ->required();
@@ -42,21 +42,21 @@ void Add(CLI::App& sub) {
       "reported with their line number and skipped.");
 }
 
-int Run() {
+int Run(const Args& args) {
   using namespace manifold;
   station::ReplayOptions options;
   if (!args.config.empty()) {
-    auto c = io::LoadSlamConfig(args.config);
+    auto c = config::LoadSlamConfig(args.config);
     if (!c) {
       spdlog::error("{}", c.error().Message());
       return app::kExitBadInput;
     }
     options.config = *c;
   } else if (station::IsSessionLog(args.log)) {
-    options.config = io::DefaultMissionSlamConfig();  // reproduce the live mission
+    options.config = config::DefaultMissionSlamConfig();  // reproduce the live mission
   }
   if (!args.motion_prior.empty()) {
-    options.config.slam.motion_prior = *io::ParseMotionPrior(args.motion_prior);  // CLI-checked
+    options.config.slam.motion_prior = *config::ParseMotionPrior(args.motion_prior);  // CLI-checked
   }
   app::ProgressBar bar("replay");
   options.progress = [&bar](double f) { bar.Update(f); };
@@ -78,8 +78,8 @@ int Run() {
       "%zu loop-closure links (landmarks), %zu (nearby nodes)\n"
       "outputs in %s\n",
       s.scans, s.data_duration_s, s.wall_time_s, s.slam_time_s, s.real_time_factor, s.nodes,
-      s.links, s.components, s.relocalizations, s.match_failures, s.lost, s.fallback_matches,
-      s.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
+      s.links, s.components, s.slam.relocalizations, s.slam.failures, s.slam.lost,
+      s.slam.fallbacks, s.slam.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
       args.out.c_str());
   if (s.online_closings > 0) {
     std::printf("online loop closing: %zu passes added %zu links\n", s.online_closings,
@@ -89,6 +89,6 @@ int Run() {
 }
 
 const bool kRegistered = manifold::app::RegisterCommand(
-    {"replay", "Run the SLAM offline on a CARMEN log or a session log", Add, Run, 20});
+    {"replay", "Run the SLAM offline on a CARMEN log or a session log", manifold::app::WithArgs(Add, Run), 20});
 
 }  // namespace

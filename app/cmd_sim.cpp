@@ -2,11 +2,11 @@
 // Loads the world (and optional sim config), serves in the UDK or UT2004 dialect
 // (usarsim/dialect.h; --dialect or the config's `dialect`) until --duration sim seconds or
 // SIGINT / SIGTERM, then writes the truth files when --truth-out is given.
-#ifdef MANIFOLD_HAVE_SIM_SERVER
 
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -15,11 +15,11 @@
 
 #include "command.h"
 #include "io/atomic_file.h"
-#include "io/sim_config.h"
-#include "io/world_file.h"
+#include "config/sim_config.h"
+#include "config/world_config.h"
 #include "sim/server/host_impl.h"
 #include "sim/server/server.h"
-#include "usarsim/dialect.h"
+#include "sim/truth_files.h"
 
 namespace {
 
@@ -28,7 +28,7 @@ using manifold::app::kExitFailure;
 using manifold::app::kExitOk;
 namespace server = manifold::sim::server;
 
-struct SimArgs {
+struct Args {
   std::string world;
   std::string config;
   std::string bind = "127.0.0.1";
@@ -41,9 +41,8 @@ struct SimArgs {
   std::string dialect;  // empty: the config's (udk by default)
 };
 
-SimArgs args;
 
-void Add(CLI::App& sub) {
+void Add(CLI::App& sub, Args& args) {
   sub.add_option("--world", args.world, "World file, e.g. maps/office/world.yaml")->required();
   sub.add_option("--port", args.port, "TCP port (0 = pick a free one)")
       ->check(CLI::Range(0, 65535))
@@ -71,7 +70,7 @@ int Fail(int code, const std::string& message) {
   return code;
 }
 
-int Run() {
+int Run(const Args& args) {
   if (!(args.time_scale > 0.0) || !std::isfinite(args.time_scale)) {
     return Fail(kExitBadInput, "--time-scale must be a positive number");
   }
@@ -80,13 +79,17 @@ int Run() {
   }
   manifold::sim::SimOptions sim_options;
   if (!args.config.empty()) {
-    auto loaded = manifold::io::LoadSimConfig(args.config);
+    auto loaded = manifold::config::LoadSimConfig(args.config);
     if (!loaded.ok()) return Fail(kExitBadInput, loaded.error().Message());
     sim_options = *loaded;
   }
-  auto world = manifold::io::LoadWorld(args.world, &sim_options);
+  auto world = manifold::config::LoadWorld(args.world, &sim_options);
   if (!world.ok()) return Fail(kExitBadInput, world.error().Message());
-  if (!args.dialect.empty()) sim_options.dialect = *manifold::usarsim::ParseDialect(args.dialect);
+  if (!args.dialect.empty()) {  // udk or ut2004 in any case (checked by the option)
+    sim_options.dialect = args.dialect;
+    for (char& c : sim_options.dialect)
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
   const std::string world_name = world->name;
   const std::string example_tag =
       world->start_poses.empty() ? std::string("Start1") : world->start_poses.front().tag;
@@ -98,7 +101,11 @@ int Run() {
   options.physics_step_s = sim_options.physics_step_s;
   options.duration_s = args.duration_s;
   options.handle_signals = true;
-  options.truth_out_dir = args.truth_out;
+  if (!args.truth_out.empty()) {
+    options.write_truth = [dir = args.truth_out](const manifold::sim::Truth& truth) {
+      return manifold::sim::WriteTruthFiles(dir, truth);
+    };
+  }
   options.max_connections = sim_options.server.max_connections;
   options.idle_timeout_s = sim_options.server.idle_timeout_s;
   options.write_per_line = sim_options.server.write_per_line;
@@ -109,8 +116,8 @@ int Run() {
   host_options.run_index = static_cast<std::int64_t>(std::time(nullptr) % 100000);
   auto host =
       std::make_unique<server::SimHost>(std::move(*world), sim_options, args.seed, host_options);
-  spdlog::info("sim: {} dialect; released RFID tags get ids from {}",
-               manifold::usarsim::DialectName(sim_options.dialect), host->first_released_id());
+  spdlog::info("sim: {} dialect; released RFID tags get ids from {}", sim_options.dialect,
+               host->first_released_id());
   server::Server sim_server(std::move(host), options);
   if (const auto listening = sim_server.Listen(); !listening.ok()) {
     return Fail(kExitFailure, listening.error().Message());
@@ -119,8 +126,7 @@ int Run() {
       "manifold sim: serving world '%s' on %s:%u (time-scale %g, %s dialect) — connect with a "
       "USARSim client, e.g. INIT {ClassName USARBot.P2AT} {Name R1} {Start %s}\n",
       world_name.c_str(), args.bind.c_str(), static_cast<unsigned>(sim_server.port()),
-      args.time_scale, std::string(manifold::usarsim::DialectName(sim_options.dialect)).c_str(),
-      example_tag.c_str());
+      args.time_scale, sim_options.dialect.c_str(), example_tag.c_str());
   std::fflush(stdout);
   if (!args.port_file.empty()) {
     const auto written =
@@ -133,9 +139,8 @@ int Run() {
   return kExitOk;
 }
 
-const bool kRegistered = manifold::app::RegisterCommand(
-    {"sim", "Serve a world as a USARSim-compatible simulator", Add, Run, 30});
+const bool kRegistered =
+    manifold::app::RegisterCommand({"sim", "Serve a world as a USARSim-compatible simulator",
+                                    manifold::app::WithArgs(Add, Run), 30});
 
 }  // namespace
-
-#endif  // MANIFOLD_HAVE_SIM_SERVER

@@ -1,4 +1,4 @@
-# manifold sim: the simulator core's options (io/sim_config.h). Defaults follow
+# manifold sim: the simulator core's options (config/sim_config.h). Defaults follow
 # /work/shared/usarsim/PROTOCOL.md Part 1 (USARSim 3.x P2AT and its sensors). A world file may
 # carry a `sim:` section with the same layout that overrides these. Units are in the key names.
 # Robots carry the sensors marked `enabled` (USARBot.ini's AddParts), each under its `name`; a

@@ -1,6 +1,6 @@
 // Options of the simulator core: robot model, physics step, sensor rates, ranges and noise.
 // Defaults follow docs PROTOCOL.md Part 1 (USARSim 3.x P2AT, UT2004-era sensors); config/sim.yaml
-// and a world's optional `sim:` section override them (io/sim_config.h).
+// and a world's optional `sim:` section override them (config/sim_config.h).
 //
 // Sensors as configured (USARBot.ini's AddParts): each sensor section says whether the robots
 // carry it (`enabled`) and under which item name (`name`); a robot without a sensor sends none
@@ -114,7 +114,7 @@ struct ServerLimits {
 
 struct SimOptions {
   double physics_step_s = 0.01;  // sim-time step; Step() sub-steps long steps into these
-  usarsim::Dialect dialect = usarsim::Dialect::kUdk;  // what the server writes (usarsim/dialect.h)
+  std::string dialect = "udk";  // what the server writes: udk | ut2004 (usarsim/dialect.h)
   ServerLimits server;
   RobotOptions robot;
   StatusOptions status;
@@ -129,6 +129,8 @@ struct SimOptions {
 
   // Number of laser beams: floor(fov / resolution) + 1.
   int LaserBeams() const;
+  // `dialect` as the codec's value (UDK for anything but "ut2004").
+  usarsim::Dialect WireDialect() const;
 };
 
 }  // namespace manifold::sim

@@ -18,7 +18,7 @@ using usarsim::Dialect;
 
 SimOptions In(Dialect dialect) {
   SimOptions o;
-  o.dialect = dialect;
+  o.dialect = usarsim::DialectName(dialect);
   return o;
 }
 
@@ -224,7 +224,7 @@ TEST(DialectHost, RescueSensorLinesByDialect) {
   SimOptions udk_options = In(Dialect::kUdk);
   udk_options.victim_parts.enabled = true;
   SimOptions ut_options = udk_options;
-  ut_options.dialect = Dialect::kUt2004;
+  ut_options.dialect = "ut2004";
   SimHost udk(Room(), udk_options, 1);
   SimHost ut(Room(), ut_options, 1);
   for (SimHost* host : {&udk, &ut}) {

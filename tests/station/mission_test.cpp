@@ -18,13 +18,15 @@
 #include <sstream>
 #include <thread>
 
-#include "io/world_file.h"
+#include "config/world_config.h"
 #include "sim/server/host_impl.h"
 #include "sim/server/server.h"
+#include "sim/truth_files.h"
 #include "station/replay.h"
-#include "station/scoring.h"
+#include "evaluation/scoring.h"
+#include "support/files.h"
 
-// ThreadSanitizer: GDAL (under OpenCV's imread, used by io::LoadWorld) takes its locks in an
+// ThreadSanitizer: GDAL (under OpenCV's imread, used by config::LoadWorld) takes its locks in an
 // order TSan reports as a potential deadlock; not manifold's code (as in usarsim_client tests).
 extern "C" const char* __tsan_default_suppressions() { return "deadlock:libgdal.so\n"; }
 
@@ -36,21 +38,7 @@ using namespace std::chrono_literals;
 
 std::string Testroom() { return std::string(MANIFOLD_SOURCE_DIR) + "/maps/testroom/world.yaml"; }
 
-fs::path TempDir() {
-  auto d = fs::temp_directory_path() /
-           ("manifold_mission_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A loopback port nothing listens on right now.
 std::uint16_t FreePort() {
@@ -71,13 +59,13 @@ class Simulator {
  public:
   Simulator(double time_scale, const std::string& truth_dir, std::uint16_t port = 0) {
     sim::SimOptions sim_options;
-    auto world = io::LoadWorld(Testroom(), &sim_options);
+    auto world = config::LoadWorld(Testroom(), &sim_options);
     EXPECT_TRUE(world.ok());
     sim::server::ServerOptions o;
     o.port = port;
     o.time_scale = time_scale;
     o.physics_step_s = sim_options.physics_step_s;
-    o.truth_out_dir = truth_dir;
+    o.write_truth = [truth_dir](const sim::Truth& t) { return sim::WriteTruthFiles(truth_dir, t); };
     server_ = std::make_unique<sim::server::Server>(
         std::make_unique<sim::server::SimHost>(std::move(*world), sim_options, 3), o);
     EXPECT_TRUE(server_->Listen().ok());
@@ -101,7 +89,7 @@ class Simulator {
 
 MissionOptions Options(std::uint16_t port, const fs::path& out, int robots, double duration_s) {
   MissionOptions o;
-  o.config = io::DefaultMissionConfig();
+  o.config = config::DefaultMissionConfig();
   o.config.port = port;
   o.config.robot_count = robots;
   o.config.duration_s = duration_s;
@@ -125,7 +113,7 @@ struct Lines {
 };
 
 TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   Simulator sim(10.0, (dir / "truth").string());
   MissionOptions o = Options(sim.port(), dir / "out", 2, 45.0);
   Lines lines;
@@ -150,7 +138,7 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
   EXPECT_NE(lines.text.find("Robot1: connected"), std::string::npos) << lines.text;
 
   // Against the simulator's truth: the office targets, on the small world.
-  auto score = ScoreMission((dir / "out").string(), Testroom(), (dir / "truth").string());
+  auto score = evaluation::ScoreMission((dir / "out").string(), Testroom(), (dir / "truth").string());
   ASSERT_TRUE(score.ok()) << score.error().Message();
   std::printf("testroom, 2 robots, 45 s: coverage %.3f, precision %.3f, RMSE %.3f / %.3f m\n",
               score->map.coverage, score->map.precision,
@@ -165,7 +153,7 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
     EXPECT_LE(r.agreement.ate_rmse_m, 0.10) << r.name;
   }
   // The testroom has RFID tags and victims everywhere: both robots saw some.
-  EXPECT_NE(ReadText(dir / "out" / "landmarks.csv").find("rfid,"), std::string::npos);
+  EXPECT_NE(testing::ReadText(dir / "out" / "landmarks.csv").find("rfid,"), std::string::npos);
 
   // Live/replay agreement: the session log replays to the same trajectories and map, bit for
   // bit (no scan was dropped live, checked above).
@@ -175,12 +163,12 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
   ASSERT_TRUE(replayed.ok()) << replayed.error().Message();
   for (const char* f : {"trajectories/Robot1.tum", "trajectories/Robot2.tum", "map.pgm",
                         "landmarks.csv", "graph.g2o"}) {
-    EXPECT_EQ(ReadText(dir / "out" / f), ReadText(dir / "replay" / f)) << f;
+    EXPECT_EQ(testing::ReadText(dir / "out" / f), testing::ReadText(dir / "replay" / f)) << f;
   }
 }
 
 TEST(Mission, WaitsForAServerThatStartsLateAndSaysSo) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   const std::uint16_t port = FreePort();
   MissionOptions o = Options(port, dir / "out", 1, 5.0);
   Lines lines;
@@ -199,7 +187,7 @@ TEST(Mission, WaitsForAServerThatStartsLateAndSaysSo) {
 }
 
 TEST(Mission, NoServerWithinTheStartupTimeoutIsAClearError) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   MissionOptions o = Options(FreePort(), dir / "out", 1, 5.0);
   o.startup_timeout_s = 1.0;
   auto result = RunMission(o);
@@ -209,7 +197,7 @@ TEST(Mission, NoServerWithinTheStartupTimeoutIsAClearError) {
 }
 
 TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   Simulator sim(8.0, "");
   MissionOptions o = Options(sim.port(), dir / "out", 2, 30.0);
   o.reconnect_delay_s = 0.3;
@@ -236,7 +224,7 @@ TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
 }
 
 TEST(Mission, AStopRequestEndsTheMissionAndWritesTheOutputs) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   Simulator sim(4.0, "");
   std::atomic<bool> stop{false};
   MissionOptions o = Options(sim.port(), dir / "out", 2, 1000.0);
@@ -250,44 +238,18 @@ TEST(Mission, AStopRequestEndsTheMissionAndWritesTheOutputs) {
   EXPECT_EQ(result->stop_reason, "stop requested");
   EXPECT_LT(result->sim_duration_s, 100.0);
   EXPECT_TRUE(fs::exists(dir / "out" / "map.png"));
-  EXPECT_NE(ReadText(dir / "out" / "summary.yaml").find("stop_reason: \"stop requested\""),
+  EXPECT_NE(testing::ReadText(dir / "out" / "summary.yaml").find("stop_reason: \"stop requested\""),
             std::string::npos);
 }
 
 TEST(Mission, AnExistingSessionLogIsNeverOverwrittenWithoutOverwrite) {
-  const fs::path dir = TempDir();
+  const fs::path dir = testing::FreshTestDir("mission");
   fs::create_directories(dir / "out");
   { std::ofstream(dir / "out" / "session.log") << "precious\n"; }
   MissionOptions o = Options(FreePort(), dir / "out", 1, 5.0);
   auto result = RunMission(o);
   ASSERT_FALSE(result.ok());
-  EXPECT_EQ(ReadText(dir / "out" / "session.log"), "precious\n");
-}
-
-TEST(ResolveRobots, FillsFreeStartTagsInTheServersOrderAndRejectsUnknownOnes) {
-  io::MissionConfig c = io::DefaultMissionConfig();
-  c.robot_count = 3;
-  auto r = ResolveRobots(c, {"S1", "S2", "S3", "S4"});
-  ASSERT_TRUE(r.ok());
-  ASSERT_EQ(r->size(), 3u);
-  EXPECT_EQ((*r)[0].name, "Robot1");
-  EXPECT_EQ((*r)[2].start_tag.value_or(""), "S3");
-
-  c.robots = {{"A", "USARBot.P2AT", std::string("S2"), std::nullopt},
-              {"B", "USARBot.P2AT", std::nullopt, std::nullopt}};
-  r = ResolveRobots(c, {"S1", "S2"});
-  ASSERT_TRUE(r.ok());
-  EXPECT_EQ((*r)[1].start_tag.value_or(""), "S1");  // S2 is taken by A
-
-  c.robots[0].start_tag = "Nowhere";
-  r = ResolveRobots(c, {"S1", "S2"});
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().Message().find("Nowhere"), std::string::npos);
-  EXPECT_NE(r.error().Message().find("robots[0].start"), std::string::npos);
-
-  c.robots.clear();
-  c.robot_count = 3;
-  EXPECT_FALSE(ResolveRobots(c, {"S1", "S2"}).ok());  // more robots than start poses
+  EXPECT_EQ(testing::ReadText(dir / "out" / "session.log"), "precious\n");
 }
 
 }  // namespace

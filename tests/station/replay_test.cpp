@@ -14,24 +14,19 @@
 #include "io/atomic_file.h"
 #include "io/session_log.h"
 #include "io/tum.h"
-#include "synthetic_world.h"
+#include "support/synthetic_world.h"
 #include "usarsim/frames.h"
 #include "usarsim/laser.h"
 #include "usarsim/messages.h"
+#include "support/files.h"
 
 namespace manifold::station {
 namespace {
 
 using geometry::SE2;
-namespace synth = matching::testing;
+namespace synth = manifold::testing;
 namespace fs = std::filesystem;
 
-fs::path TempDir(const std::string& name) {
-  auto d = fs::temp_directory_path() / ("manifold_replay_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 synth::World Building() {
   synth::World w;
@@ -75,10 +70,9 @@ std::string CarmenLog(const std::vector<SE2>& path) {
   return text;
 }
 
-std::string Slurp(const fs::path& p) { return *io::ReadFile(p.string()); }
 
 TEST(Replay, CarmenLogGivesOutputsWithOnePosePerScanAndReportsCorruptLines) {
-  const auto dir = TempDir("carmen");
+  const auto dir = testing::FreshTestDir("replay");
   const auto path = Drive(SE2(), 120);
   ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(path)));
   auto r = Replay((dir / "log.clf").string(), (dir / "out").string(), {});
@@ -97,14 +91,14 @@ TEST(Replay, CarmenLogGivesOutputsWithOnePosePerScanAndReportsCorruptLines) {
     // Laser only, 9.5 m of driving: within 5 cm of the truth.
     EXPECT_LT(((*traj)[i].pose.translation() - path[i].translation()).Norm(), 0.05) << i;
   }
-  EXPECT_NE(Slurp(dir / "out" / "summary.yaml").find("lines_skipped: 1"), std::string::npos);
+  EXPECT_NE(testing::ReadText(dir / "out" / "summary.yaml").find("lines_skipped: 1"), std::string::npos);
 }
 
 // A GMapping-corrected log: after each scan an ODOM line with ipc_timestamp 0 resets the raw
 // odometry to the corrected pose; the raw lines after it go on from there. The scans' odometry
 // must chain the raw increments and skip the resets (a jump of frame, not motion).
 TEST(Replay, OdometryResetsOfCorrectedLogsAreNotMotion) {
-  const fs::path dir = TempDir("resets");
+  const fs::path dir = testing::FreshTestDir("replay");
   auto s = synth::Cast(Building(), SE2(), synth::LaserSpec{}, 3);
   std::string text = "ODOM 0 0 0 0 0 0 0.100000 host 0.1\n";
   text += FlaserLine(s, SE2(), 0.2);
@@ -118,8 +112,8 @@ TEST(Replay, OdometryResetsOfCorrectedLogsAreNotMotion) {
   auto first = (*source)->Next();
   auto second = (*source)->Next();
   ASSERT_TRUE(first && second);
-  const auto& a = std::get<ScanEventIn>(*first);
-  const auto& b = std::get<ScanEventIn>(*second);
+  const auto& a = std::get<ScanInput>(*first);
+  const auto& b = std::get<ScanInput>(*second);
   ASSERT_TRUE(a.odom_T_robot && b.odom_T_robot);
   // Raw motion after the reset: a 0.1 rad turn (1.0 -> 1.1), then 1 m along raw heading 1.0,
   // which is straight ahead of the first scan's heading: (1, 0, 0.1) from scan one. Taking the
@@ -128,28 +122,28 @@ TEST(Replay, OdometryResetsOfCorrectedLogsAreNotMotion) {
   EXPECT_NEAR(d.x(), 1.0, 1e-5);
   EXPECT_NEAR(d.y(), 0.0, 1e-5);
   EXPECT_NEAR(d.theta(), 0.1, 1e-6);
-  EXPECT_FALSE((*source)->StartsKnown());
+  EXPECT_FALSE((*source)->SharesWorldFrame());
 }
 
 TEST(Replay, SameInputGivesBitIdenticalOutputs) {
-  const auto dir = TempDir("determinism");
+  const auto dir = testing::FreshTestDir("replay");
   ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(Drive(SE2(), 80))));
   ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "a").string(), {}).ok());
   ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "b").string(), {}).ok());
   for (const char* f : {"trajectory.tum", "graph.g2o", "map.pgm", "map.yaml", "map.png"})
-    EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
+    EXPECT_EQ(testing::ReadText(dir / "a" / f), testing::ReadText(dir / "b" / f)) << f;
 }
 
 // Online loop closing (loop_closure.online_every_nodes): closures are found and refitted while
 // the log is replayed, the SLAM goes on from the refitted poses, the outputs stay accurate and
 // deterministic.
 TEST(Replay, OnlineLoopClosingClosesTheLapWhileReplaying) {
-  const auto dir = TempDir("online");
+  const auto dir = testing::FreshTestDir("replay");
   // Two laps around the building's middle.
   const auto path = synth::PolygonLaps({{-2, -2.5}, {12, -2.5}, {12, 4}, {-2, 4}}, 2);
   ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(path)));
   ReplayOptions o;
-  o.config.close_loops_every_nodes = 10;
+  o.config.online_every_nodes = 10;
   // Without re-localisation the second lap makes nodes of its own (with it, the robot goes on
   // from the first lap's nodes and there is no loop left to close).
   o.config.slam.relocalize = false;
@@ -166,16 +160,16 @@ TEST(Replay, OnlineLoopClosingClosesTheLapWhileReplaying) {
     worst = std::max(worst, ((*traj)[i].pose.translation() - path[i].translation()).Norm());
   }
   EXPECT_LT(worst, 0.05);  // 2 x 41 m of laser-only driving
-  EXPECT_NE(Slurp(dir / "a" / "summary.yaml").find("online_closure_links: " +
+  EXPECT_NE(testing::ReadText(dir / "a" / "summary.yaml").find("online_closure_links: " +
                                                   std::to_string(r->online_closure_links)),
             std::string::npos);
   ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "b").string(), o).ok());
   for (const char* f : {"trajectory.tum", "graph.g2o", "map.pgm"})
-    EXPECT_EQ(Slurp(dir / "a" / f), Slurp(dir / "b" / f)) << f;
+    EXPECT_EQ(testing::ReadText(dir / "a" / f), testing::ReadText(dir / "b" / f)) << f;
 }
 
 TEST(Replay, UnreadableInputIsAnErrorAndWritesNothing) {
-  const auto dir = TempDir("unreadable");
+  const auto dir = testing::FreshTestDir("replay");
   auto r = Replay((dir / "missing.clf").string(), (dir / "out").string(), {});
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().Message().find("missing.clf"), std::string::npos);
@@ -189,7 +183,7 @@ TEST(Replay, UnreadableInputIsAnErrorAndWritesNothing) {
 
 // A two-robot session log as the station records it: start poses, INIT by tag, then lasers.
 TEST(Replay, SessionLogReplaysEveryRobotFromItsStartPose) {
-  const auto dir = TempDir("session");
+  const auto dir = testing::FreshTestDir("replay");
   const std::string log = (dir / "session.log").string();
   auto writer = io::SessionLogWriter::Create(log, {{"world", "synthetic"}});
   ASSERT_TRUE(writer.ok()) << writer.error().Message();

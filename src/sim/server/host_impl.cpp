@@ -197,7 +197,7 @@ bool SimHost::Spawned(ClientId client) const {
 }
 
 void SimHost::OnDrive(Session& s, const usarsim::ParsedLine& line, const usarsim::Drive& drive) {
-  const bool udk = sim_.options().dialect == Dialect::kUdk;
+  const bool udk = sim_.options().WireDialect() == Dialect::kUdk;
   // UDK: `value == "true"` (case-sensitive) and Normalized is kept until changed.
   auto flag = [&](std::string_view key, bool current, bool keep) {
     const std::optional<std::string> raw = Flag(line, key);
@@ -217,13 +217,13 @@ void SimHost::OnDrive(Session& s, const usarsim::ParsedLine& line, const usarsim
 
 std::string SimHost::Res(const std::string& type, const std::string& name, bool ok) const {
   const usarsim::Message res = usarsim::Res{sim_.time_s(), type, name, ok ? "OK" : "Failed", {}};
-  return usarsim::Encode(res, usarsim::ServerFormat(sim_.options().dialect, res));
+  return usarsim::Encode(res, usarsim::ServerFormat(sim_.options().WireDialect(), res));
 }
 
 // UDK answers no SET (BotConnection discards Item.Set's result); UT2004 answers each with RES.
 // The RFIDReleaser (not in UDK) answers with RES in both dialects.
 void SimHost::OnSet(Session& s, const usarsim::Set& set, std::string* reply) {
-  const bool udk = sim_.options().dialect == Dialect::kUdk;
+  const bool udk = sim_.options().WireDialect() == Dialect::kUdk;
   if (EqualsIgnoreCase(set.type, "RFIDReleaser") && EqualsIgnoreCase(set.opcode, "Release")) {
     return OnRelease(s, set, reply);
   }
@@ -264,7 +264,7 @@ std::string SimHost::StartPosesLine() const {
     nfo.poses.push_back({start.tag, wire.location, wire.orientation});
   }
   const usarsim::Message m = nfo;
-  return usarsim::Encode(m, usarsim::ServerFormat(sim_.options().dialect, m));
+  return usarsim::Encode(m, usarsim::ServerFormat(sim_.options().WireDialect(), m));
 }
 
 void SimHost::Disconnect(ClientId client) {
@@ -318,8 +318,8 @@ std::optional<RobotHandle> SimHost::RobotOf(ClientId client) const {
   return it->second.robot;
 }
 
-Status SimHost::WriteTruth(const std::string& dir) const {
-  return truth_.Write(dir, sim_.tags(), sim_.world().victims);
+Truth SimHost::truth() const {
+  return {truth_.trajectories(), sim_.tags(), sim_.world().victims};
 }
 
 }  // namespace manifold::sim::server

@@ -21,7 +21,7 @@ struct WireContext {
   const SimOptions* options = nullptr;  // never null when used
   std::string robot_class = "P2AT";     // as INIT named it, without "USARBot."
   bool light = false;                   // headlights (DRIVE {Light}), echoed in STA
-  usarsim::Dialect dialect() const { return options->dialect; }
+  usarsim::Dialect dialect() const { return options->WireDialect(); }
 };
 
 // Height of the laser and the INS above the robot centre (P3AT ini: Z=-0.2): wire z = -0.2.

@@ -1,0 +1,288 @@
+#include "station/robot_session.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "usarsim/frames.h"
+#include "usarsim/messages.h"
+
+namespace manifold::station {
+
+using usarsim::client::ConnectionState;
+
+namespace {
+
+std::string_view StripLineEnd(std::string_view line) {
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.remove_suffix(1);
+  return line;
+}
+
+}  // namespace
+
+RobotSession::RobotSession(RobotId id, RobotSpawn spawn, RobotSessionOptions options,
+                           graph::Graph* graph, const slam::SlamOptions& slam,
+                           SessionRecorder* recorder)
+    : id_(id),
+      spawn_(std::move(spawn)),
+      options_(std::move(options)),
+      recorder_(recorder),
+      mapper_(id, spawn_.name, graph, slam) {
+  options_.connection.label = spawn_.name;
+}
+
+RobotSession::~RobotSession() { StopSession(); }
+
+Status RobotSession::Connect() {
+  StopSession();
+  {
+    std::lock_guard lock(mu_);
+    session_ended_ = false;
+    connection_ended_ = false;
+    ++status_.sessions;
+    status_.session_running = true;
+    status_.connection = ConnectionState::kConnecting;
+  }
+  usarsim::client::ConnectionCallbacks callbacks;
+  callbacks.on_line = [this](std::string_view line, double) { OnLine(line); };
+  callbacks.on_state = [this](ConnectionState state) { OnState(state); };
+  callbacks.on_error = [this](const Error& error) {
+    spdlog::warn("{}", error.Message());
+    std::lock_guard lock(mu_);
+    status_.last_error = error.Message();
+  };
+  connection_ = std::make_unique<usarsim::client::Connection>(options_.connection, callbacks);
+  slam_thread_ = std::thread([this] { SlamLoop(); });
+  if (Status st = connection_->Start(); !st) {
+    StopSession();
+    return st;
+  }
+  return OkStatus();
+}
+
+Status RobotSession::Spawn(const std::map<std::string, geometry::SE2>& start_poses) {
+  {
+    std::lock_guard lock(stream_mu_);
+    decoder_.SetStartPoses(start_poses);
+  }
+  usarsim::Init init;
+  init.class_name = spawn_.class_name;
+  init.name = spawn_.name;
+  if (spawn_.start_tag) {
+    init.start = spawn_.start_tag;
+  } else if (spawn_.world_T_start) {
+    const usarsim::Pose3 wire = usarsim::WorldSE2ToWire(*spawn_.world_T_start);
+    init.location = wire.location;
+    init.rotation = wire.orientation;
+  }
+  if (Status st = Send(init); !st) return st;
+  if (Status st = Send(usarsim::GetConf{"RangeScanner", std::nullopt}); !st) return st;
+  return Send(usarsim::GetGeo{"RangeScanner", std::nullopt});
+}
+
+Status RobotSession::Send(const usarsim::Message& message) {
+  usarsim::client::Connection* connection = connection_.get();
+  if (connection == nullptr || SessionEnded()) {
+    return Error{"no session", spawn_.name};
+  }
+  const std::string encoded = usarsim::Encode(message);
+  const std::string_view line = StripLineEnd(encoded);
+  std::vector<StreamInput> events;
+  {
+    std::lock_guard lock(stream_mu_);
+    if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kSent, line);
+    // The decoder gets the line as the replay will read it back (numbers rounded as sent),
+    // not `message`: a location spawn must give the same start pose live and in replay.
+    static_cast<void>(decoder_.Feed(spawn_.name, line, &events));
+  }
+  // A sent INIT may release readings the decoder held for the previous spawn (stream_decoder.h):
+  // they go to the SLAM thread as the replay of this line gives them.
+  const double now = Now();
+  for (auto& e : events) Push(std::move(e), now);
+  return connection->Send(line);
+}
+
+void RobotSession::OnLine(std::string_view line) {
+  const double now = Now();
+  std::lock_guard stream(stream_mu_);
+  if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kReceived, line);
+  decoded_.clear();
+  auto message = usarsim::Decode(line);
+  Status st = message ? decoder_.Feed(spawn_.name, *message, &decoded_) : Status(message.error());
+  bool res_ok = false, res_failed = false;
+  if (message) {
+    if (const auto* res = std::get_if<usarsim::Res>(&*message); res && res->type == "RFIDReleaser") {
+      (res->status == "OK" ? res_ok : res_failed) = true;
+    }
+  }
+  {
+    std::lock_guard lock(mu_);
+    ++status_.lines_received;
+    if (!st) {
+      if (status_.malformed_lines++ < 5) {
+        spdlog::warn("{}: skipped a malformed line: {}", spawn_.name, st.error().Message());
+      }
+    }
+    status_.tags_released += res_ok ? 1 : 0;
+    status_.releases_failed += res_failed ? 1 : 0;
+  }
+  for (auto& e : decoded_) Push(std::move(e), now);
+}
+
+void RobotSession::Push(StreamInput event, double receive_s) {
+  {
+    std::lock_guard lock(mu_);
+    if (const auto* scan = std::get_if<ScanInput>(&event)) {
+      ++status_.scans_received;
+      status_.last_scan_receive_s = receive_s;
+      status_.sim_time_s = std::max(status_.sim_time_s, scan->scan->timestamp_s);
+    }
+    if (queue_.size() >= options_.max_queued_events) {
+      // Drop the oldest scan (sightings are tiny and rare: they stay).
+      auto it = std::find_if(queue_.begin(), queue_.end(), [](const Queued& q) {
+        return std::holds_alternative<ScanInput>(q.event);
+      });
+      if (it == queue_.end()) it = queue_.begin();
+      if (std::holds_alternative<ScanInput>(it->event)) ++status_.scans_dropped;
+      queue_.erase(it);
+    }
+    queue_.push_back(Queued{std::move(event), receive_s});
+    status_.queue_depth = queue_.size();
+    status_.max_queue_depth = std::max(status_.max_queue_depth, queue_.size());
+  }
+  cv_.notify_one();
+}
+
+void RobotSession::FlushDecoder() {
+  const double now = Now();
+  std::vector<StreamInput> held;
+  {
+    std::lock_guard stream(stream_mu_);
+    decoder_.Flush(spawn_.name, &held);
+  }
+  for (auto& e : held) Push(std::move(e), now);
+}
+
+void RobotSession::OnState(ConnectionState state) {
+  // Readings still held for the laser's CONF / GEO, and the last scan held for its odometry,
+  // go to this session's SLAM thread before it is told to end (the replay releases them at the
+  // robot's next INIT or the end of the log).
+  if (state == ConnectionState::kDisconnected || state == ConnectionState::kFailed) FlushDecoder();
+  {
+    std::lock_guard lock(mu_);
+    status_.connection = state;
+    if (state == ConnectionState::kDisconnected || state == ConnectionState::kFailed) {
+      connection_ended_ = true;
+      session_ended_ = true;
+    }
+  }
+  if (state == ConnectionState::kDisconnected || state == ConnectionState::kFailed) {
+    cv_.notify_all();
+  }
+}
+
+void RobotSession::SlamLoop() {
+  std::unique_lock lock(mu_);
+  while (true) {
+    cv_.wait(lock, [this] { return !queue_.empty() || session_ended_; });
+    if (queue_.empty()) break;
+    Queued q = std::move(queue_.front());
+    queue_.pop_front();
+    status_.queue_depth = queue_.size();
+    lock.unlock();
+
+    const bool is_scan = std::holds_alternative<ScanInput>(q.event);
+    const auto work_start = std::chrono::steady_clock::now();
+    if (is_scan) {
+      mapper_.OnScan(std::get<ScanInput>(q.event));
+    } else {
+      mapper_.OnSighting(std::get<SightingInput>(q.event));
+    }
+    MappingStats stats = mapper_.stats();
+    const slam::TrajectoryEntry* entry = is_scan ? mapper_.last_entry() : nullptr;
+    const double lag = recorder_ != nullptr ? Now() - q.receive_s : 0.0;
+    const double work_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - work_start).count();
+
+    lock.lock();
+    status_.mapping = stats;
+    status_.slam_time_s += work_s;
+    if (is_scan) {
+      ++status_.scans_processed;
+      status_.last_lag_s = lag;
+      status_.max_lag_s = std::max(status_.max_lag_s, lag);
+      if (lag > options_.late_lag_s) ++status_.late_scans;
+      status_.world_T_robot = mapper_.world_T_robot();
+      status_.last_scan = mapper_.last_scan();
+      if (entry != nullptr) trajectory_.push_back(*entry);
+    }
+  }
+  status_.session_running = false;
+}
+
+bool RobotSession::SessionEnded() const {
+  std::lock_guard lock(mu_);
+  return connection_ended_;
+}
+
+void RobotSession::JoinEnded() {
+  if (SessionEnded() && slam_thread_.joinable()) {
+    {
+      std::lock_guard lock(mu_);
+      session_ended_ = true;
+    }
+    cv_.notify_all();
+    slam_thread_.join();
+    if (connection_) connection_->Stop();
+  }
+}
+
+void RobotSession::StopSession() {
+  if (connection_) connection_->Stop();
+  FlushDecoder();
+  {
+    std::lock_guard lock(mu_);
+    connection_ended_ = true;
+    session_ended_ = true;
+    if (status_.connection != ConnectionState::kDisconnected &&
+        status_.connection != ConnectionState::kFailed && connection_) {
+      status_.connection = ConnectionState::kStopped;
+    }
+  }
+  cv_.notify_all();
+  if (slam_thread_.joinable()) slam_thread_.join();
+  {
+    std::lock_guard lock(mu_);
+    status_.session_running = false;
+    if (connection_) status_.connect_attempts = connection_->counters().connect_attempts;
+  }
+}
+
+std::map<std::string, geometry::SE2> RobotSession::StartPoses() const {
+  std::lock_guard lock(stream_mu_);
+  return decoder_.start_poses();
+}
+
+std::vector<std::string> RobotSession::StartTags() const {
+  std::lock_guard lock(stream_mu_);
+  return decoder_.start_tags();
+}
+
+LiveRobotStatus RobotSession::status() const {
+  LiveRobotStatus s;
+  {
+    std::lock_guard lock(mu_);
+    s = status_;
+  }
+  if (connection_ && s.session_running) s.connect_attempts = connection_->counters().connect_attempts;
+  return s;
+}
+
+std::vector<slam::TrajectoryEntry> RobotSession::TrajectoryPoses() const {
+  std::lock_guard lock(mu_);
+  return trajectory_;
+}
+
+
+}  // namespace manifold::station

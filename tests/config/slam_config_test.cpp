@@ -1,0 +1,67 @@
+#include "config/slam_config.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include "support/files.h"
+
+namespace manifold::config {
+namespace {
+
+std::string Write(const std::string& name, const std::string& text) {
+  return manifold::testing::WriteText(manifold::testing::FreshTestDir("slam_config") / (name + ".yaml"), text);
+}
+
+TEST(SlamConfig, OnlineLoopClosingIsOptIn) {  // every other default: round_trip_test.cpp
+  EXPECT_EQ(DefaultSlamConfig().online_every_nodes, 0);
+}
+
+TEST(SlamConfig, KeyframeLogSettingsLoad) {
+  auto c = LoadSlamConfig(std::string(MANIFOLD_SOURCE_DIR) + "/config/slam-keyframes.yaml");
+  ASSERT_TRUE(c.ok()) << c.error().Message();
+  EXPECT_NEAR(c->slam.matcher.min_overlap_ratio, 0.15, 1e-12);
+  EXPECT_NEAR(c->loop_closure.loss_scale, 10.0, 1e-12);
+  EXPECT_EQ(c->online_every_nodes, 25);
+  EXPECT_EQ(c->loop_closure.proximity_stride, 1);
+  EXPECT_NEAR(c->loop_closure.proximity_radius_m, 2.0, 1e-12);
+  // Everything else is slam.yaml's default.
+  EXPECT_EQ(c->slam.motion_prior, DefaultSlamConfig().slam.motion_prior);
+}
+
+TEST(SlamConfig, ReadsValuesAndChoices) {
+  auto c = LoadSlamConfig(Write("ok", "slam:\n  motion_prior: odometry\n  new_node: {distance_m: 1.5}\n"
+                                      "map: {resolution_m: 0.1}\n"));
+  ASSERT_TRUE(c.ok()) << c.error().Message();
+  EXPECT_EQ(c->slam.motion_prior, slam::MotionPrior::kOdometry);
+  EXPECT_NEAR(c->slam.new_node_distance_m, 1.5, 1e-12);
+  EXPECT_NEAR(c->map.resolution_m, 0.1, 1e-12);
+}
+
+TEST(SlamConfig, ErrorsNameTheFileAndTheKey) {
+  struct Case {
+    std::string text, where, what;
+  } cases[] = {
+      {"slam: {new_node: {distanse_m: 1}}\n", "slam.new_node.distanse_m", "unknown key"},
+      {"slam: {motion_prior: gps}\n", "slam.motion_prior", "not one of"},
+      {"slam: {matcher: {max_iterations: 0}}\n", "slam.matcher.max_iterations", "out of range"},
+      {"map: {resolution_m: fine}\n", "map.resolution_m", "number"},
+      {"mapping: {}\n", "mapping", "unknown key"},
+      {"slam: [1, 2\n", "", "YAML syntax error"},
+  };
+  int i = 0;
+  for (const auto& k : cases) {
+    const std::string path = Write("bad" + std::to_string(i++), k.text);
+    auto c = LoadSlamConfig(path);
+    ASSERT_FALSE(c.ok()) << k.text;
+    const std::string msg = c.error().Message();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(k.where), std::string::npos) << msg;
+    EXPECT_NE(msg.find(k.what), std::string::npos) << msg;
+  }
+  EXPECT_FALSE(LoadSlamConfig("/no/such/slam.yaml").ok());
+}
+
+}  // namespace
+}  // namespace manifold::config
