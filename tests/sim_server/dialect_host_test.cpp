@@ -190,7 +190,9 @@ TEST(DialectHost, OdometryResetsAndInsTakesAPose) {
     StepFor(host, 1.0);
     const std::string reset = Handle(host, 1, "SET {Type Odometry} {Name Odometry} {Opcode RESET}");
     EXPECT_EQ(reset.empty(), d == Dialect::kUdk) << reset;  // UDK never answers SET
-    if (d == Dialect::kUt2004) EXPECT_NE(reset.find("{Status OK}"), std::string::npos);
+    if (d == Dialect::kUt2004) {
+      EXPECT_NE(reset.find("{Status OK}"), std::string::npos);
+    }
     Handle(host, 1, "DRIVE {Left 0} {Right 0}");
     const std::string odo = First(StepFor(host, 0.2)[1], "{Type Odometry}");
     const auto pose = Vector3(Segment(odo, "Pose").value_or(""));
