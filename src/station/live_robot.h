@@ -38,6 +38,7 @@ struct LiveRobotStatus {
   int sessions = 0;
   std::uint64_t connect_attempts = 0;  // of the current session
   std::size_t lines_received = 0, malformed_lines = 0;
+  std::string dialect;  // the server's ("udk" or "ut2004"), once its lines have told it
   std::size_t scans_received = 0, scans_processed = 0, scans_dropped = 0;
   std::size_t queue_depth = 0, max_queue_depth = 0;
   std::size_t tags_released = 0, releases_failed = 0;

@@ -37,7 +37,8 @@ std::string RobotYaml(const RobotReport& r) {
          ", tags_released: " + std::to_string(s.tags_released) +
          ", malformed_lines: " + std::to_string(s.malformed_lines) +
          ", max_lag_s: " + Num(s.max_lag_s, 3) + ", late_scans: " + std::to_string(s.late_scans) +
-         ", slam_time_s: " + Num(s.slam_time_s, 3) + "}\n";
+         ", slam_time_s: " + Num(s.slam_time_s, 3) +
+         ", dialect: " + (s.dialect.empty() ? "unknown" : s.dialect) + "}\n";
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "usarsim/dialect.h"
 #include "usarsim/frames.h"
 #include "usarsim/messages.h"
 
@@ -122,6 +123,12 @@ void RobotSession::OnLine(std::string_view line) {
     if (!st) {
       if (status_.malformed_lines++ < 5) {
         spdlog::warn("{}: skipped a malformed line: {}", spawn_.name, st.error().Message());
+      }
+    }
+    if (status_.dialect.empty()) {
+      if (const auto dialect = decoder_.dialect(spawn_.name)) {
+        status_.dialect = std::string(usarsim::DialectName(*dialect));
+        spdlog::info("{}: the server speaks the {} dialect", spawn_.name, status_.dialect);
       }
     }
     status_.tags_released += res_ok ? 1 : 0;

@@ -56,6 +56,7 @@ TEST(MissionReport, SummaryYamlHoldsTheGraphAndEveryRobot) {
   EXPECT_NE(yaml.find("nodes: 1\n"), std::string::npos);
   EXPECT_NE(yaml.find("sim_duration_s: 42.040\n"), std::string::npos);
   EXPECT_NE(yaml.find("per_robot:\n  Robot1: {distance_m: 12.34, scans: 40,"), std::string::npos);
+  EXPECT_NE(yaml.find("dialect: unknown}\n"), std::string::npos) << "no line told it";
   slam::LoopClosureReport loops;
   loops.links = 3;
   loops.proximity_links = 5;

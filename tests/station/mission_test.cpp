@@ -136,6 +136,9 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   }
   EXPECT_NE(lines.text.find("Robot1: connected"), std::string::npos) << lines.text;
+  // The simulator speaks UDK by default; the station tells it from the lines.
+  EXPECT_NE(testing::ReadText(dir / "out" / "summary.yaml").find("dialect: udk}"),
+            std::string::npos);
 
   // Against the simulator's truth: the office targets, on the small world.
   auto score = evaluation::ScoreMission((dir / "out").string(), Testroom(), (dir / "truth").string());
