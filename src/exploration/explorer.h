@@ -4,6 +4,10 @@
 // robot (planner.h) and assigns frontiers greedily (assignment.h, after Burgard et al. 2005);
 // between replans each robot's PathFollower (controller.h) turns the path and its latest scan
 // into wheel speeds. Pure: the map, poses, scans and time come in as arguments.
+//
+// The operator may step in (issue 16): a held robot stands still and takes no frontier; a robot
+// sent to a point goes there (A* on the cost grid, planned again at every replan) instead of to
+// a frontier, and explores on its own again once it is there or the point cannot be reached.
 #pragma once
 
 #include <optional>
@@ -46,8 +50,12 @@ struct ExplorerOptions {
 
 struct RobotCommand {
   WheelCommand wheels;
-  // "waiting for map", "going to frontier k", "recovering", "scanning", "no path", "done".
+  // "waiting for map", "going to frontier k", "going to operator goal", "recovering",
+  // "scanning", "no path", "paused", "done".
   std::string state;
+  // What became of the operator's last goal, for a few seconds after: "operator goal reached",
+  // "operator goal unreachable", "operator goal given up" (stuck on the way); else empty.
+  std::string note;
   FollowState follow_state = FollowState::kIdle;
   int frontier = -1;  // index into frontiers() of the last replan, -1 for none
   std::optional<geometry::Point2> goal_world;
@@ -62,6 +70,17 @@ class ExplorationPlanner {
   std::vector<RobotCommand> Update(const grid::OccupancyGrid& map,
                                    const std::vector<geometry::SE2>& world_T_robots,
                                    const std::vector<const scan::LaserScan*>& scans, double time_s);
+
+  // The operator's say over one robot. Held: zero wheels, state "paused", no goal, no frontier
+  // (its teammates may take them); released, it plans again at the next update.
+  void SetHeld(std::size_t robot, bool held);
+  // Sends the robot to goal_world (and releases it). Its teammates keep away from the point as
+  // from an assigned frontier. Reached, unreachable or given up: RobotCommand::note says which.
+  void SetOperatorGoal(std::size_t robot, geometry::Point2 goal_world);
+  bool held(std::size_t robot) const { return robots_[robot].held; }
+  const std::optional<geometry::Point2>& operator_goal(std::size_t robot) const {
+    return robots_[robot].operator_goal;
+  }
 
   // True when no robot has a reachable frontier left.
   bool done() const;
@@ -84,12 +103,20 @@ class ExplorationPlanner {
     int goal_recoveries = 0;  // recoveries since the current goal was set
     double scan_until_s = -1.0;
     std::optional<geometry::Point2> scan_position;
+    bool held = false;
+    std::optional<geometry::Point2> operator_goal;
+    std::string note;
+    double note_until_s = -1.0;
   };
   bool NeedsReplan(const grid::OccupancyGrid& map, double time_s);
   void Replan(const grid::OccupancyGrid& map, const std::vector<geometry::SE2>& world_T_robots,
               double time_s);
   // A robot left without a goal: scan once where it is, else it is done.
   void NoGoal(Robot& robot, geometry::Point2 position, double time_s);
+  // The operator goals' part of NeedsReplan and Replan.
+  bool OperatorGoalEnded(Robot& robot, double time_s);
+  void PlanOperatorGoal(Robot& robot, geometry::Point2 position, double time_s);
+  static void EndOperatorGoal(Robot& robot, const char* note, double time_s);
   bool Blacklisted(geometry::Point2 p) const;
   bool GoalStillOpen(const grid::OccupancyGrid& map, geometry::Point2 goal) const;
   std::string StateText(const Robot& robot, FollowState follow, double time_s) const;
@@ -102,6 +129,7 @@ class ExplorationPlanner {
   std::vector<geometry::Point2> blacklist_;
   double last_replan_s_ = -1e300;
   int replans_ = 0;
+  bool replan_now_ = false;  // the operator changed something
 };
 
 }  // namespace manifold::exploration
