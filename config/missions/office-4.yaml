@@ -17,6 +17,10 @@ rfid_drop:                             # the robots mark their way with RFID tag
   every_m: 6.0                         # after this distance travelled since the last drop
   min_spacing_m: 4.0                   # never within this distance of a known tag
   max_tags: 20                         # per robot (the server's releaser holds 20)
+web:                                   # the operator's page; its URL is printed at the start
+  enabled: true                        # --web off (or enabled: false) turns it off
+  host: 127.0.0.1                      # another address needs the token to view, too
+  port: 8080                           # taken: the next free port (port_fallback)
 exploration:                           # the built-in defaults (io/mission_config.h), spelled out
   replan_period_s: 4.0                 # frontiers are reassigned at least this often
   controller:

@@ -187,6 +187,14 @@ Section MissionConfigSection(MissionConfig& c, int& port, std::string& slam_conf
                 {"min_spacing_m", &r.min_spacing_m, 0.0, 1000.0},
                 {"max_tags", &r.max_tags, 0, 100000}},
                {}};
+  auto& w = c.web;
+  Section web{{{"enabled", &w.enabled},
+               {"host", &w.host},
+               {"port", &w.port, 0, 65535},
+               {"port_fallback", &w.port_fallback},
+               {"token", &w.token},
+               {"max_viewers", &w.max_viewers, 1, 256}},
+              {}};
   return Section{{{"duration_s", &c.duration_s, 0.0, 1e7, true},
                   {"autosave_period_s", &c.autosave_period_s, 0.0, 1e7},
                   {"status_period_s", &c.status_period_s, 0.0, 86400.0, true},
@@ -195,6 +203,7 @@ Section MissionConfigSection(MissionConfig& c, int& port, std::string& slam_conf
                   {"slam_config", &slam_config}},
                  {{"server", server},
                   {"rfid_drop", rfid},
+                  {"web", web},
                   {"exploration", ExplorationSection(c.exploration)}},
                  {"robots"}};
 }
@@ -215,6 +224,8 @@ namespace {
 // Checks between keys, once everything is read.
 Status CheckMission(const YAML::Node& root, const std::string& path, const MissionConfig& c) {
   if (c.host.empty()) return Error{"empty host", path + ": server.host"};
+  if (c.web.host.empty()) return Error{"empty host", path + ": web.host"};
+  if (Status s = CheckWebToken(c.web.token); !s) return s.error().In(path + ": web.token");
   if (!c.robots.empty() && root["robot_count"] &&
       static_cast<std::size_t>(c.robot_count) != c.robots.size()) {
     return Error{"robot_count " + std::to_string(c.robot_count) + " disagrees with the " +
@@ -262,6 +273,15 @@ Result<MissionConfig> LoadMissionConfig(const std::string& yaml_path) {
     return Error{e.what(), yaml_path};
   }
   return c;
+}
+
+Status CheckWebToken(const std::string& token) {
+  // It travels in URLs (?token=...): URL-safe characters only.
+  if (token.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-._~") !=
+      std::string::npos) {
+    return Error{"a token of letters, digits and -._~ only", ""};
+  }
+  return OkStatus();
 }
 
 Status ParseHostPort(const std::string& text, std::string* host, std::uint16_t* port) {

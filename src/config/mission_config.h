@@ -27,6 +27,13 @@
 //     frontier: {eight_neighbour_unknown, min_size_cells, min_size_m, goal_search_radius_m}
 //     plan: {snap_radius_m}
 //     assignment: {gain_per_m, max_gain_m, spread_radius_m, spread_penalty_m, share_frontiers}
+//   web:                       # the operator's live view (issue 16), a page at http://host:port/
+//     enabled: true            # false: no web server
+//     host: 127.0.0.1          # bind address; another than loopback needs the token to view
+//     port: 8080               # 0: any free port
+//     port_fallback: true      # port taken: the next 9, then any free one (the URL tells)
+//     token: ""                # the operator's token for actions; empty: generated, printed
+//     max_viewers: 8
 //
 // Every key is optional; absent keys keep the defaults of the structs.
 #pragma once
@@ -97,6 +104,16 @@ inline exploration::ExplorerOptions DefaultMissionExploration() {
   return e;
 }
 
+// The operator's live web view of a mission (station/operator_view.h, web/server.h).
+struct WebConfig {
+  bool enabled = true;
+  std::string host = "127.0.0.1";
+  int port = 8080;  // 0 = any free port
+  bool port_fallback = true;
+  std::string token;  // empty: generated at start
+  int max_viewers = 8;
+};
+
 struct MissionConfig {
   std::string host = "127.0.0.1";
   std::uint16_t port = 3000;
@@ -107,6 +124,7 @@ struct MissionConfig {
   std::vector<MissionRobot> robots;  // empty: spawn robot_count robots at the first start poses
   int robot_count = 2;               // used when `robots` is empty; else robots.size()
   RfidDropPolicy rfid_drop;
+  WebConfig web;
   exploration::ExplorerOptions exploration = DefaultMissionExploration();
   // Live robots have odometry, and see each other: the mission's built-in SLAM defaults
   // (DefaultMissionSlamConfig) differ from the replay's. A slam_config file replaces them (its
@@ -129,6 +147,9 @@ std::string WriteMissionConfig(const MissionConfig& config);
 
 // The key table over `c` (port and the slam_config path through `port` and `slam_config`).
 Section MissionConfigSection(MissionConfig& c, int& port, std::string& slam_config);
+
+// An operator token may hold letters, digits and -._~ (it travels in URLs); "" is fine.
+Status CheckWebToken(const std::string& token);
 
 // "host:port" -> host, port; an Error naming `text` when malformed (port 1..65535).
 Status ParseHostPort(const std::string& text, std::string* host, std::uint16_t* port);

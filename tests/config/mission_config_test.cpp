@@ -46,6 +46,13 @@ TEST_F(MissionConfigTest, DefaultsAreTheMissionDefaults) {
   // Live robots have odometry and see each other: the mission's SLAM defaults say so.
   EXPECT_EQ(d.slam.slam.motion_prior, slam::MotionPrior::kOdometry);
   EXPECT_GT(d.slam.slam.matcher.model.drop_blobs_narrower_than_m, 0.0);
+  // The operator's web view: on, on loopback, port 8080 or the next free one, token generated.
+  EXPECT_TRUE(d.web.enabled);
+  EXPECT_EQ(d.web.host, "127.0.0.1");
+  EXPECT_EQ(d.web.port, 8080);
+  EXPECT_TRUE(d.web.port_fallback);
+  EXPECT_TRUE(d.web.token.empty());
+  EXPECT_EQ(d.web.max_viewers, 8);
 
   // An empty file and a file of comments are the defaults too.
   for (const char* text : {"", "# nothing here\n"}) {
@@ -74,6 +81,7 @@ robots:
   - {name: Bravo, location: [1.5, -2.0, 0.5]}
   - {name: Charlie}
 rfid_drop: {enabled: false, every_m: 3, min_spacing_m: 1.5, max_tags: 7}
+web: {enabled: false, host: 0.0.0.0, port: 9090, port_fallback: false, token: s3cr-et_1, max_viewers: 2}
 exploration:
   replan_period_s: 2.0
   scan_turn_radps: 0.5
@@ -111,6 +119,12 @@ exploration:
   EXPECT_NEAR(c->rfid_drop.every_m, 3.0, 1e-12);
   EXPECT_NEAR(c->rfid_drop.min_spacing_m, 1.5, 1e-12);
   EXPECT_EQ(c->rfid_drop.max_tags, 7);
+  EXPECT_FALSE(c->web.enabled);
+  EXPECT_EQ(c->web.host, "0.0.0.0");
+  EXPECT_EQ(c->web.port, 9090);
+  EXPECT_FALSE(c->web.port_fallback);
+  EXPECT_EQ(c->web.token, "s3cr-et_1");
+  EXPECT_EQ(c->web.max_viewers, 2);
 
   const auto& e = c->exploration;
   EXPECT_NEAR(e.replan_period_s, 2.0, 1e-12);
@@ -146,6 +160,12 @@ TEST_F(MissionConfigTest, ErrorsNameTheFileAndTheKey) {
       {"server: {host: ''}\n", ": server.host", "empty host"},
       {"server: 127.0.0.1:3000\n", ": server", "expected a mapping"},
       {"rfid_drop: {every_m: 0}\n", ": rfid_drop.every_m", "out of range"},
+      {"web: {port: 65536}\n", ": web.port", "out of range"},
+      {"web: {max_viewers: 0}\n", ": web.max_viewers", "out of range"},
+      {"web: {host: ''}\n", ": web.host", "empty host"},
+      {"web: {token: 'a b'}\n", ": web.token", "letters, digits"},
+      {"web: {token: 'a&b'}\n", ": web.token", "letters, digits"},
+      {"web: {bind: 0.0.0.0}\n", ": web.bind", "unknown key"},
       {"exploration: {replan_period_s: -1}\n", ": exploration.replan_period_s", "out of range"},
       {"exploration: {controller: {max_speed: 1}}\n", ": exploration.controller.max_speed",
        "unknown key"},
