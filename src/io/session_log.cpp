@@ -142,6 +142,18 @@ Status SessionLogWriter::Append(double time_s, std::string_view robot, Direction
   return OkStatus();
 }
 
+Status SessionLogWriter::AppendComment(std::string_view text) {
+  if (file_ == nullptr) return Error{"append after close", path_};
+  if (text.find_first_of("\r\n") != std::string_view::npos) {
+    return Error{"a comment holds a line break", path_};
+  }
+  const std::string line = "# " + std::string(text) + "\n";
+  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
+    return ErrnoError("write failed", path_);
+  }
+  return OkStatus();
+}
+
 Status SessionLogWriter::Flush() {
   if (file_ == nullptr) return Error{"flush after close", path_};
   if (std::fflush(file_) != 0) return ErrnoError("flush failed", path_);

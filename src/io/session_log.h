@@ -71,6 +71,9 @@ class SessionLogWriter {
 
   Status Append(double time_s, std::string_view robot, Direction direction,
                 std::string_view raw_line);
+  // A comment line "# <text>" (after the first record a reader skips it); an Error for text
+  // holding CR or LF.
+  Status AppendComment(std::string_view text);
   Status Flush();  // fflush + fsync
   Status Close();  // Flush, then close; further calls fail
   const std::string& path() const { return path_; }

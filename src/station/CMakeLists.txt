@@ -1,11 +1,13 @@
-# station: replay and missions: sessions, SLAM threads, exploration, autosave, status. The only
+# station: replay and missions: sessions, SLAM threads, exploration, autosave, status, the
+# operator's live view (the web server's views and actions). The only
 # module with threads (besides the servers' I/O contexts). It never sees the truth (evaluation).
 manifold_module(station
-  SOURCES autosaver.cpp exploration_control.cpp exploration_debug.cpp live_map.cpp mission.cpp
-          mission_clock.cpp mission_report.cpp outputs.cpp reconnection.cpp replay.cpp
+  SOURCES action_queue.cpp autosaver.cpp exploration_control.cpp exploration_debug.cpp
+          live_map.cpp mission.cpp mission_clock.cpp mission_report.cpp mission_web.cpp
+          operator_actions.cpp operator_view.cpp outputs.cpp reconnection.cpp replay.cpp
           robot_tracks.cpp robot_session.cpp scan_source.cpp session_recorder.cpp startup.cpp
-          stream_decoder.cpp tag_drop.cpp team_mask.cpp
+          stream_decoder.cpp tag_drop.cpp team_mask.cpp view_builder.cpp
   DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph
        manifold::optimization manifold::slam manifold::mapping manifold::exploration
-       manifold::usarsim manifold::usarsim_client manifold::io manifold::config
+       manifold::usarsim manifold::usarsim_client manifold::io manifold::config manifold::web
        Threads::Threads spdlog::spdlog)

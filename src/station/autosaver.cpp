@@ -10,9 +10,11 @@
 namespace manifold::station {
 
 Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam) {
+                                                    const config::SlamConfig& slam,
+                                                    std::vector<graph::Link>* closures) {
   auto output_graph = MakeOutputGraph(job.graph, job.tracks, slam, true);
   if (!output_graph) return output_graph.error();
+  if (closures != nullptr) *closures = output_graph->closures;
   const slam::LoopClosureReport& loops = output_graph->loops;
   MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
   if (Status st = WriteMapAndGraph(dir, *output_graph->graph, output_graph->tracks, map); !st) {
@@ -38,14 +40,23 @@ bool Autosaver::Start(OutputJob job) {
   thread_ = std::thread([this, job = std::move(job)] {
     const auto t = std::chrono::steady_clock::now();
     if (job.graph->num_nodes() > 0) {
-      if (auto st = WriteMissionOutputs(dir_, job, slam_); !st) {
+      std::vector<graph::Link> closures;
+      if (auto st = WriteMissionOutputs(dir_, job, slam_, &closures); !st) {
         spdlog::warn("autosave: {}", st.error().Message());
+      } else {
+        std::lock_guard lock(closures_mu_);
+        closures_ = std::move(closures);
       }
     }
     time_s_ = time_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     busy_ = false;
   });
   return true;
+}
+
+std::vector<graph::Link> Autosaver::closures() const {
+  std::lock_guard lock(closures_mu_);
+  return closures_;
 }
 
 void Autosaver::Join() {

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -25,9 +26,11 @@ struct OutputJob {
   std::string summary;  // summary.yaml without the loop-closing lines
 };
 
-// Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file in dir.
+// Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file in dir;
+// the links loop closing added go to *closures when given.
 Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam);
+                                                    const config::SlamConfig& slam,
+                                                    std::vector<graph::Link>* closures = nullptr);
 
 class Autosaver {
  public:
@@ -44,6 +47,8 @@ class Autosaver {
   bool busy() const { return busy_.load(); }
   std::size_t started() const { return started_; }
   double time_s() const { return time_s_.load(); }  // wall time spent writing, in total
+  // The loop closures of the last outputs written (for the operator's view), a copy.
+  std::vector<graph::Link> closures() const;
 
  private:
   std::string dir_;
@@ -52,6 +57,8 @@ class Autosaver {
   std::atomic<bool> busy_{false};
   std::atomic<double> time_s_{0.0};
   std::size_t started_ = 0;
+  mutable std::mutex closures_mu_;
+  std::vector<graph::Link> closures_;  // guarded by closures_mu_
 };
 
 }  // namespace manifold::station

@@ -34,11 +34,12 @@ std::vector<DriveCommand> ExplorationControl::Step(const graph::GraphData& snaps
     scans.push_back(r.live_scan);
   }
   const auto t_plan = std::chrono::steady_clock::now();
-  const auto commands = planner_.Update(live_map_.grid(), poses, scans, sim_t_s);
+  commands_ = planner_.Update(live_map_.grid(), poses, scans, sim_t_s);
   planner_s_ += SecondsSince(t_plan);
   std::vector<DriveCommand> out;
   for (std::size_t i = 0; i < robots.size(); ++i) {
-    if (scans[i] != nullptr) out.push_back({i, commands[i]});  // no scan yet: no command
+    // No scan yet: no command; held by the operator: none either (it got its stop).
+    if (scans[i] != nullptr && !planner_.held(i)) out.push_back({i, commands_[i]});
   }
   return out;
 }

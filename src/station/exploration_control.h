@@ -1,7 +1,8 @@
 // The control step of a live mission: the exploration's map is brought up to date from a graph
 // snapshot (live_map.h), the team's frontier exploration planned on it (exploration/explorer.h),
-// and one wheel command given to every robot that is connected and scanning. Pure apart from
-// timing its own work; the mission sends the commands.
+// and one wheel command given to every robot that is connected and scanning, unless the operator
+// holds it (issue 16: a held robot gets no command at all). Pure apart from timing its own work;
+// the mission sends the commands.
 #pragma once
 
 #include <optional>
@@ -43,6 +44,13 @@ class ExplorationControl {
                                  const std::vector<ExploringRobot>& robots, double sim_t_s);
   // Brings the map up to date without planning (before the final outputs).
   void UpdateMap(const graph::GraphData& snapshot) { live_map_.Update(snapshot, {}); }
+  // The operator's say (exploration::ExplorationPlanner::SetHeld, SetOperatorGoal).
+  void Hold(std::size_t robot, bool held) { planner_.SetHeld(robot, held); }
+  void SendTo(std::size_t robot, geometry::Point2 goal_world) {
+    planner_.SetOperatorGoal(robot, goal_world);
+  }
+  // The planner's command of each robot at the last Step() (empty before the first).
+  const std::vector<exploration::RobotCommand>& last_commands() const { return commands_; }
 
   const LiveMap& live_map() const { return live_map_; }
   const exploration::ExplorationPlanner& planner() const { return planner_; }
@@ -52,6 +60,7 @@ class ExplorationControl {
  private:
   LiveMap live_map_;
   exploration::ExplorationPlanner planner_;
+  std::vector<exploration::RobotCommand> commands_;
   double live_map_s_ = 0.0, planner_s_ = 0.0;
 };
 

@@ -12,6 +12,7 @@
 #include "station/exploration_control.h"
 #include "station/exploration_debug.h"
 #include "station/mission_report.h"
+#include "station/mission_web.h"
 #include "station/reconnection.h"
 #include "station/robot_session.h"
 #include "station/session_recorder.h"
@@ -34,7 +35,8 @@ class MissionRun {
         config_(options.config),
         clock_(options.clock != nullptr ? *options.clock : SteadyMissionClock()),
         t0_s_(clock_.NowS()),
-        autosaver_(options.out_dir, options.config.slam) {}
+        autosaver_(options.out_dir, options.config.slam),
+        web_(options.web, "mission on " + Server(), robots_, life_, drops_, statuses_) {}
 
   Result<MissionSummary> Run();
 
@@ -62,6 +64,10 @@ class MissionRun {
   OutputJob MakeJob(const std::string& stop_reason);
   double SimTime() const;
   double SimElapsed() const { return std::max(0.0, SimTime() - sim_start_s_); }
+  // The operator's view: actions applied (true: the operator ended the mission), a view
+  // published when due.
+  bool OperatorStep();
+  void PublishView(bool ended, const std::vector<graph::Link>& closures);
 
   MissionOptions options_;
   config::MissionConfig config_;
@@ -76,6 +82,8 @@ class MissionRun {
   std::map<std::string, geometry::SE2> start_poses_;
   std::unique_ptr<ExplorationControl> control_;
   Autosaver autosaver_;
+  MissionWeb web_;
+  bool export_pending_ = false;  // the operator asked for the outputs now
   double sim_start_s_ = -1.0;
   double last_plan_sim_s_ = -1e300;
   double last_autosave_sim_s_ = 0.0;
@@ -96,6 +104,30 @@ double MissionRun::SimTime() const {
 void MissionRun::RefreshStatuses() {
   for (std::size_t i = 0; i < robots_.size(); ++i) statuses_[i] = robots_[i]->status();
   for (const auto& s : statuses_) max_lag_s_ = std::max(max_lag_s_, s.max_lag_s);
+  web_.Track();
+}
+
+bool MissionRun::OperatorStep() {
+  const OperatorRequests asked = web_.ApplyActions(control_.get(), *recorder_,
+                                                   [this](const std::string& l) { EmitStatus(l); });
+  export_pending_ = export_pending_ || asked.export_now;
+  if (export_pending_ && !autosaver_.busy()) {
+    export_pending_ = false;
+    autosaver_.Start(MakeJob("running"));
+    EmitStatus("operator export: writing the outputs to " + options_.out_dir);
+  }
+  if (web_.Due(clock_.NowS())) PublishView(false, autosaver_.closures());
+  return asked.end_mission;
+}
+
+void MissionRun::PublishView(bool ended, const std::vector<graph::Link>& closures) {
+  MissionMoment m;
+  m.wall_s = clock_.NowS();
+  m.clock_s = SimElapsed();
+  m.time_left_s = std::max(0.0, config_.duration_s - SimElapsed());
+  m.session_s = recorder_->Now();
+  m.ended = ended;
+  web_.Publish(m, control_.get(), *graph_.Snapshot(), closures);
 }
 
 MissionProgress MissionRun::Progress() const {
@@ -271,6 +303,7 @@ std::string MissionRun::LoopUntilStopped() {
       last_autosave_sim_s_ = sim_t;
     }
     if (StopRequested()) return "stop requested";
+    if (OperatorStep()) return "ended by the operator";
     if (sim_start_s_ >= 0 && sim_t - sim_start_s_ >= config_.duration_s) return "duration";
     if (std::all_of(life_.begin(), life_.end(), [](const RobotLife& l) { return l.gone; })) {
       return "all robots lost";
@@ -323,11 +356,13 @@ Result<MissionSummary> MissionRun::Run() {
   OutputJob job = MakeJob(stop_reason);
   const Status closed = recorder_->Close();
   slam::LoopClosureReport loops;
+  std::vector<graph::Link> closures;
   if (job.graph->num_nodes() > 0) {
-    auto written = WriteMissionOutputs(options_.out_dir, job, config_.slam);
+    auto written = WriteMissionOutputs(options_.out_dir, job, config_.slam, &closures);
     if (!written) return written.error();
     loops = *written;
   }
+  PublishView(true, closures);
   if (!closed) return closed.error();
   return MakeMissionSummary(stop_reason, Progress(), *job.graph, loops, autosaver_.started(),
                             Reports());

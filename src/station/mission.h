@@ -8,8 +8,9 @@
 // the robots, then every few tens of milliseconds plans, drives, reconnects lost robots, flushes
 // the recording, prints status and starts autosaves (on their own thread, from a snapshot). It
 // stops after `duration_s` simulation seconds (the server's Time, counted from the first sensor
-// reading), when *stop becomes true (SIGINT/SIGTERM), or when every robot is gone for good; it
-// then stops the robots, drains the SLAM queues and writes the final outputs.
+// reading), when *stop becomes true (SIGINT/SIGTERM), when the operator ends it, or when every
+// robot is gone for good; it then stops the robots, drains the SLAM queues and writes the final
+// outputs. With an operator view it publishes views and applies the operator's actions.
 #pragma once
 
 #include <atomic>
@@ -21,6 +22,7 @@
 #include "grid/occupancy_grid.h"
 #include "config/mission_config.h"
 #include "station/mission_clock.h"
+#include "station/operator_view.h"
 
 namespace manifold::station {
 
@@ -48,6 +50,10 @@ struct MissionOptions {
   std::function<void(const std::string&)> status;
   // Extra header lines of the session log (e.g. the world file).
   std::vector<std::pair<std::string, std::string>> metadata;
+  // The operator's live view (operator_view.h, started by the caller): views published, actions
+  // applied (operator_actions.h; "end_mission" stops the mission as "ended by the operator",
+  // "export" writes the outputs now, as an autosave). Null: none.
+  OperatorView* web = nullptr;
 };
 
 struct RobotSummary {
@@ -61,7 +67,7 @@ struct RobotSummary {
 };
 
 struct MissionSummary {
-  std::string stop_reason;  // "duration", "stop requested", "all robots lost"
+  std::string stop_reason;  // "duration", "stop requested", "ended by the operator", ...
   double sim_duration_s = 0.0;
   double wall_time_s = 0.0;
   std::size_t nodes = 0, links = 0, components = 0, landmarks = 0, autosaves = 0;

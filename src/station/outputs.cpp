@@ -83,6 +83,7 @@ Result<OutputGraph> MakeOutputGraph(const std::shared_ptr<const graph::GraphData
     if (!closed) return closed.error();
     out.graph = closed->graph;
     out.loops = closed->report;
+    out.closures = closed->added_links;
   }
   for (const auto& t : tracks) {
     RobotTrajectory track{t.name, {}, t.robot};

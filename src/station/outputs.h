@@ -61,6 +61,7 @@ struct OutputGraph {
   std::shared_ptr<const graph::GraphData> graph;
   std::vector<RobotTrajectory> tracks;  // robots without a pose are left out
   slam::LoopClosureReport loops;
+  std::vector<graph::Link> closures;  // the links loop closing added to the snapshot
 };
 Result<OutputGraph> MakeOutputGraph(const std::shared_ptr<const graph::GraphData>& snapshot,
                             const std::vector<AnchoredTrajectory>& tracks, const config::SlamConfig& config,

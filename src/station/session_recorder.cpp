@@ -30,6 +30,14 @@ void SessionRecorder::Record(std::string_view robot, io::Direction direction,
   }
 }
 
+void SessionRecorder::RecordComment(std::string_view text) {
+  std::lock_guard lock(mu_);
+  if (closed_) return;
+  if (Status st = writer_.AppendComment(text); !st && errors_++ == 0) {
+    spdlog::error("session log: {}", st.error().Message());
+  }
+}
+
 Status SessionRecorder::Flush() {
   std::lock_guard lock(mu_);
   if (closed_) return OkStatus();

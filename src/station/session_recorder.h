@@ -26,6 +26,8 @@ class SessionRecorder {
   // Appends one line stamped with Now(). A write error is counted, logged once, and does not
   // stop the mission.
   void Record(std::string_view robot, io::Direction direction, std::string_view line);
+  // Appends a comment line "# text" (the replay skips it); errors as for Record.
+  void RecordComment(std::string_view text);
   Status Flush();
   Status Close();
   std::size_t records() const;

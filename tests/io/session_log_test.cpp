@@ -88,6 +88,32 @@ TEST(SessionLog, WriterValidatesItsInputs) {
   EXPECT_FALSE(SessionLogWriter::Create(TempPath("meta.log"), {{"bad key", "v"}}).ok());
 }
 
+TEST(SessionLog, CommentsAfterTheFirstRecordAreSkippedByTheReader) {
+  const std::string path = TempPath("comments.log");
+  {
+    auto w = SessionLogWriter::Create(path, {{"robots", "r1"}});
+    ASSERT_TRUE(w.ok());
+    ASSERT_TRUE(w->Append(0.5, "r1", Direction::kSent, "INIT {Name r1}").ok());
+    ASSERT_TRUE(w->AppendComment("operator 0.750000 pause r1").ok());
+    EXPECT_FALSE(w->AppendComment("two\nlines").ok());
+    EXPECT_FALSE(w->AppendComment("a\rb").ok());
+    ASSERT_TRUE(w->Append(1.0, "r1", Direction::kSent, "DRIVE {Left 0} {Right 0}").ok());
+    ASSERT_TRUE(w->Close().ok());
+    EXPECT_FALSE(w->AppendComment("after close").ok());
+  }
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\n# operator 0.750000 pause r1\n"), std::string::npos) << text;
+  auto r = SessionLogReader::Open(path);
+  ASSERT_TRUE(r.ok());
+  const auto first = r->Next(), second = r->Next();
+  ASSERT_TRUE(first && second);
+  EXPECT_EQ(first->line, "INIT {Name r1}");
+  EXPECT_EQ(second->line, "DRIVE {Left 0} {Right 0}");
+  EXPECT_FALSE(r->Next());
+  EXPECT_TRUE(r->warnings().empty());
+}
+
 TEST(SessionLog, CreateRefusesToClobberAnExistingRecording) {
   const std::string path = TempPath("existing.log");
   { ASSERT_TRUE(SessionLogWriter::Create(path, {}).ok()); }

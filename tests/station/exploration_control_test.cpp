@@ -47,6 +47,26 @@ TEST(ExplorationControl, OnlyRobotsWithALiveScanGetACommandAndTheMapIsUpToDate) 
   EXPECT_GE(control.planner_time_s(), 0.0);
 }
 
+TEST(ExplorationControl, AHeldRobotGetsNoCommandAndAGoalSendsItOn) {
+  Room room;
+  ExplorationControl control(1, exploration::ExplorerOptions{}, grid::GridOptions{});
+  const std::vector<ExploringRobot> team = {
+      {RobotId{0}, SE2(2.0, 3.0, 0.0), SE2(2.0, 3.0, 0.0), room.scan.get()}};
+  ASSERT_EQ(control.Step(*room.graph.Snapshot(), team, 1.0).size(), 1u);
+  control.Hold(0, true);
+  EXPECT_TRUE(control.Step(*room.graph.Snapshot(), team, 1.1).empty());
+  ASSERT_EQ(control.last_commands().size(), 1u);
+  EXPECT_EQ(control.last_commands()[0].state, "paused");
+  // A point on the known floor: the robot is released and driven there.
+  control.SendTo(0, {5.0, 3.0});
+  const auto commands = control.Step(*room.graph.Snapshot(), team, 1.2);
+  ASSERT_EQ(commands.size(), 1u);
+  EXPECT_EQ(commands[0].command.state, "going to operator goal");
+  ASSERT_TRUE(commands[0].command.goal_world.has_value());
+  EXPECT_NEAR(commands[0].command.goal_world->x, 5.0, 1e-9);
+  EXPECT_GT(commands[0].command.wheels.left_radps + commands[0].command.wheels.right_radps, 0.1);
+}
+
 TEST(ExplorationControl, FreeAreaCountsFreeCellsOnly) {
   grid::GridOptions o;
   o.resolution_m = 0.5;
