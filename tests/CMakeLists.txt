@@ -4,9 +4,10 @@ include(GoogleTest)
 set(MANIFOLD_DATASETS_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets" CACHE PATH "Public benchmark logs")
 set(MANIFOLD_USARSIM_SAMPLES_DIR "${PROJECT_SOURCE_DIR}/../shared/usarsim/samples" CACHE PATH "USARSim sample lines")
 
-# manifold_test(NAME SOURCES ... DEPS ...): one gtest executable, its cases listed by ctest.
+# manifold_test(NAME SOURCES ... DEPS ... [LABELS ...]): one gtest executable, its cases listed
+# by ctest (with the labels: `slow` ones are left out of the sanitizer stage, ctest -LE slow).
 function(manifold_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
@@ -14,8 +15,12 @@ function(manifold_test name)
     MANIFOLD_DATASETS_DIR="${MANIFOLD_DATASETS_DIR}"
     MANIFOLD_USARSIM_SAMPLES_DIR="${MANIFOLD_USARSIM_SAMPLES_DIR}"
     MANIFOLD_BINARY="$<TARGET_FILE:manifold>")
+  set(properties)
+  if(T_LABELS)
+    set(properties PROPERTIES LABELS "${T_LABELS}")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} ${properties})
 endfunction()
 
 # manifold_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark program (not a test).

@@ -4,7 +4,7 @@
 manifold_module(station
   SOURCES action_queue.cpp autosaver.cpp exploration_control.cpp exploration_debug.cpp
           live_map.cpp mission.cpp mission_clock.cpp mission_report.cpp mission_web.cpp
-          operator_actions.cpp operator_view.cpp outputs.cpp reconnection.cpp replay.cpp
+          operator_actions.cpp operator_view.cpp outputs.cpp reconnection.cpp replay.cpp replay_view.cpp
           robot_tracks.cpp robot_session.cpp scan_source.cpp session_recorder.cpp startup.cpp
           stream_decoder.cpp tag_drop.cpp team_mask.cpp view_builder.cpp
   DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph

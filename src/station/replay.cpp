@@ -2,18 +2,20 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <unordered_map>
 
-#include "io/flat_yaml.h"
 #include "common/text.h"
 #include "graph/graph.h"
 #include "io/atomic_file.h"
+#include "io/flat_yaml.h"
 #include "slam/loop_closure.h"
 #include "slam/robot_slam.h"
-#include "station/robot_tracks.h"
 #include "station/outputs.h"
+#include "station/replay_view.h"
+#include "station/robot_tracks.h"
 #include "station/scan_source.h"
 
 namespace manifold::station {
@@ -106,6 +108,9 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   const int every = options.config.close_loops ? options.config.online_every_nodes : 0;
   int new_nodes = 0;
   std::size_t online_links = 0, online_passes = 0;
+  const bool watched = options.web != nullptr || options.speed > 0.0;
+  ReplayView watch(options.web, "replay of " + std::filesystem::path(log_path).filename().string(),
+                   options.speed);
   while (auto e = (*source)->Next()) {
     if (const auto* scan = std::get_if<ScanInput>(&*e)) {
       const slam::ScanEvent event = tracks_of(scan->robot).OnScan(*scan);
@@ -123,6 +128,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
       const auto& sighting = std::get<SightingInput>(*e);
       tracks_of(sighting.robot).OnSighting(sighting);
     }
+    if (watched) watch.OnInput(*e, (*source)->Progress(), graph, robots);
     if (options.progress && (++events % 64) == 0) options.progress((*source)->Progress());
   }
   const auto t_slam_end = Clock::now();
@@ -172,6 +178,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     return st.error();
   }
   if (options.progress) options.progress(1.0);
+  if (watched) watch.Finish(graph, robots);
   return s;
 }
 

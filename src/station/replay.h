@@ -1,6 +1,7 @@
 // Offline replay (ARCHITECTURE.md, "Data flow"): feeds the per-robot SLAM pipeline from a
-// CARMEN log or a session log, in recorded order, as fast as the CPU allows, and writes the
-// output folder. Deterministic: the same input and config give bit-identical outputs.
+// CARMEN log or a session log, in recorded order, as fast as the CPU allows (or paced at a
+// speed, for the operator's page: replay_view.h), and writes the output folder. Deterministic:
+// the same input and config give bit-identical outputs, paced or not.
 #pragma once
 
 #include <functional>
@@ -9,6 +10,7 @@
 #include "common/result.h"
 #include "config/slam_config.h"
 #include "slam/robot_slam.h"
+#include "station/operator_view.h"
 
 namespace manifold::station {
 
@@ -16,6 +18,11 @@ struct ReplayOptions {
   config::SlamConfig config = config::DefaultSlamConfig();
   // Called now and then with the fraction of the input done (0..1); may be empty.
   std::function<void(double fraction)> progress;
+  // Data seconds (the scans' stamps) per wall second; 0 = as fast as possible.
+  double speed = 0.0;
+  // The operator's page (operator_view.h, started by the caller): a view of the replay every
+  // view period, the last one when the outputs are written. Null: none.
+  OperatorView* web = nullptr;
 };
 
 struct ReplaySummary {

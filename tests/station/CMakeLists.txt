@@ -1,5 +1,5 @@
 manifold_test(station_replay_test SOURCES replay_test.cpp
-              DEPS manifold::station manifold::test_support)
+              DEPS manifold::station manifold::test_support web_test_support)
 manifold_test(station_stream_test SOURCES stream_decoder_test.cpp live_map_test.cpp team_mask_test.cpp
               DEPS manifold::station)
 # The mission's units, each on its own with fakes and a manual clock.
@@ -13,3 +13,8 @@ manifold_test(station_mission_units_test
 manifold_test(station_mission_test SOURCES mission_test.cpp
               DEPS manifold::station manifold::sim_server manifold::sim_truth manifold::sim_config
                    manifold::evaluation manifold::test_support)
+# The operator's live view of a real mission: the tests' own WebSocket client as the operator
+# (threads: also under ThreadSanitizer).
+manifold_test(station_mission_web_test SOURCES mission_web_test.cpp
+              DEPS manifold::station manifold::web manifold::sim_server manifold::sim_truth
+                   manifold::sim_config manifold::test_support web_test_support)

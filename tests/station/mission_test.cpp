@@ -5,25 +5,19 @@
 #include "station/mission.h"
 
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <atomic>
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
-#include "config/world_config.h"
-#include "sim/server/host_impl.h"
-#include "sim/server/server.h"
-#include "sim/truth_files.h"
-#include "station/replay.h"
 #include "evaluation/scoring.h"
+#include "sim_fixture.h"
+#include "station/replay.h"
 #include "support/files.h"
 
 // ThreadSanitizer: GDAL (under OpenCV's imread, used by config::LoadWorld) takes its locks in an
@@ -36,56 +30,9 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-std::string Testroom() { return std::string(MANIFOLD_SOURCE_DIR) + "/maps/testroom/world.yaml"; }
-
-
-
-// A loopback port nothing listens on right now.
-std::uint16_t FreePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  EXPECT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
-  socklen_t len = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-// The simulator on the testroom, serving from a thread until Stop() (which writes the truth).
-class Simulator {
- public:
-  Simulator(double time_scale, const std::string& truth_dir, std::uint16_t port = 0) {
-    sim::SimOptions sim_options;
-    auto world = config::LoadWorld(Testroom(), &sim_options);
-    EXPECT_TRUE(world.ok());
-    sim::server::ServerOptions o;
-    o.port = port;
-    o.time_scale = time_scale;
-    o.physics_step_s = sim_options.physics_step_s;
-    o.write_truth = [truth_dir](const sim::Truth& t) { return sim::WriteTruthFiles(truth_dir, t); };
-    server_ = std::make_unique<sim::server::Server>(
-        std::make_unique<sim::server::SimHost>(std::move(*world), sim_options, 3), o);
-    EXPECT_TRUE(server_->Listen().ok());
-    thread_ = std::thread([this] { result_ = server_->Run(); });
-  }
-  ~Simulator() { Stop(); }
-  void Stop() {
-    if (thread_.joinable()) {
-      server_->Stop();
-      thread_.join();
-    }
-  }
-  std::uint16_t port() const { return server_->port(); }
-  sim::server::Server& server() { return *server_; }
-
- private:
-  std::unique_ptr<sim::server::Server> server_;
-  std::thread thread_;
-  Status result_ = OkStatus();
-};
+using testing::FreePort;
+using testing::Simulator;
+using testing::Testroom;
 
 MissionOptions Options(std::uint16_t port, const fs::path& out, int robots, double duration_s) {
   MissionOptions o;

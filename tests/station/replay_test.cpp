@@ -1,5 +1,4 @@
 #include "station/replay.h"
-#include "station/scan_source.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,18 +6,22 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
+#include <thread>
 
 #include "io/atomic_file.h"
 #include "io/session_log.h"
 #include "io/tum.h"
+#include "mission_viewer.h"
+#include "station/replay_view.h"
+#include "station/scan_source.h"
+#include "support/files.h"
 #include "support/synthetic_world.h"
 #include "usarsim/frames.h"
 #include "usarsim/laser.h"
 #include "usarsim/messages.h"
-#include "support/files.h"
 
 namespace manifold::station {
 namespace {
@@ -223,6 +226,85 @@ TEST(Replay, SessionLogReplaysEveryRobotFromItsStartPose) {
     ASSERT_EQ(traj->size(), 60u);
     EXPECT_LT((traj->front().pose.translation() - path->front().translation()).Norm(), 1e-3);
     EXPECT_LT((traj->back().pose.translation() - path->back().translation()).Norm(), 0.08) << name;
+  }
+}
+
+// Pacing (replay_view.h) on a manual clock: the first scan starts the clock, later ones wait
+// (t - t_first) / speed, times that go back do not wait, a long gap restarts the pace.
+TEST(Replay, ThePacerHoldsDataTimeToTheSpeed) {
+  ManualClock clock(100.0);
+  ReplayPacer pacer({.speed = 2.0, .max_wait_s = 5.0}, clock);
+  pacer.WaitUntil(10.0);
+  EXPECT_NEAR(clock.NowS(), 100.0, 1e-12);
+  pacer.WaitUntil(11.0);  // 1 data second at x2
+  EXPECT_NEAR(clock.NowS(), 100.5, 1e-12);
+  clock.Advance(0.2);  // the SLAM took its time: the next wait is shorter
+  pacer.WaitUntil(12.0);
+  EXPECT_NEAR(clock.NowS(), 101.0, 1e-12);
+  pacer.WaitUntil(11.5);  // back in time (another robot's stamp): due at once
+  EXPECT_NEAR(clock.NowS(), 101.0, 1e-12);
+  pacer.WaitUntil(60.0);  // 24 s of waiting: a gap, not waited out
+  EXPECT_NEAR(clock.NowS(), 101.0, 1e-12);
+  pacer.WaitUntil(61.0);
+  EXPECT_NEAR(clock.NowS(), 101.5, 1e-12);
+  ManualClock fast;
+  ReplayPacer unpaced({.speed = 0.0}, fast);
+  unpaced.WaitUntil(0.0);
+  unpaced.WaitUntil(1000.0);
+  EXPECT_NEAR(fast.NowS(), 0.0, 1e-12);
+}
+
+// `manifold replay LOG --web PORT --speed X`: the page's viewer sees the replay at X times the
+// log's time, the robot moving over the map, and the last view ended; the outputs are the ones
+// of an unpaced replay, bit for bit.
+TEST(Replay, APacedReplayIsShownInTheOperatorsPage) {
+  const auto dir = testing::FreshTestDir("replay");
+  const auto path = Drive(SE2(), 120);  // 24 s of scans, 0.2 s apart
+  ASSERT_TRUE(io::WriteFileAtomically((dir / "log.clf").string(), CarmenLog(path)));
+  OperatorViewOptions web;
+  web.server.port = 0;
+  web.server.token = "replay-token";
+  OperatorView view(web);
+  ASSERT_TRUE(view.Start().ok());
+  ReplayOptions options;
+  options.speed = 8.0;
+  options.web = &view;
+  Result<ReplaySummary> paced = Error{"not run", "test"};
+  const auto t0 = std::chrono::steady_clock::now();
+  double wall_s = 0.0;
+  std::thread replay([&] {
+    paced = Replay((dir / "log.clf").string(), (dir / "paced").string(), options);
+    wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  });
+  manifold::testing::MissionViewer viewer;
+  ASSERT_TRUE(viewer.Connect(view.server().port(), "replay-token"));
+  std::vector<double> xs, clocks;
+  bool ended = false, mapped = false;
+  while (!ended) {
+    auto v = viewer.NextView(std::chrono::milliseconds(5000));
+    if (!v) break;
+    ended = v->ended;
+    mapped = mapped || v->has_map;
+    ASSERT_EQ(v->robots.size(), 1u);
+    EXPECT_EQ(v->robots[0].name, "robot");
+    if (v->robots[0].pose) xs.push_back(v->robots[0].pose->x());
+    clocks.push_back(v->clock_s);
+  }
+  replay.join();
+  view.Stop();
+  ASSERT_TRUE(paced.ok()) << paced.error().Message();
+  EXPECT_TRUE(ended);
+  EXPECT_TRUE(mapped);
+  // 23.8 s of data at x8: about 3 s (the viewer's views came 2 a second meanwhile).
+  EXPECT_GT(wall_s, 23.8 / 8.0 * 0.95);
+  EXPECT_LT(wall_s, 23.8 / 8.0 + 3.0);
+  ASSERT_GE(xs.size(), 4u);
+  EXPECT_GT(xs.back() - xs.front(), 5.0) << "the robot drives 9.5 m";
+  EXPECT_TRUE(std::is_sorted(clocks.begin(), clocks.end()));
+  EXPECT_NEAR(clocks.back(), 23.8, 0.05);
+  ASSERT_TRUE(Replay((dir / "log.clf").string(), (dir / "fast").string(), {}).ok());
+  for (const char* f : {"trajectory.tum", "graph.g2o", "map.pgm"}) {
+    EXPECT_EQ(testing::ReadText(dir / "paced" / f), testing::ReadText(dir / "fast" / f)) << f;
   }
 }
 

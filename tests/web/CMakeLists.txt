@@ -10,12 +10,17 @@ manifold_test(web_test
 # client (threads: also run under ThreadSanitizer).
 add_library(web_test_support STATIC ws_client.cpp fake_station.cpp)
 target_link_libraries(web_test_support PUBLIC manifold::web)
+target_include_directories(web_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Headless Chromium over its DevTools protocol (also for the live-mission browser test in
+# tests/station).
+add_library(web_browser_support STATIC chromium.cpp)
+target_link_libraries(web_browser_support PUBLIC web_test_support)
 manifold_test(web_server_test SOURCES server_test.cpp DEPS manifold::web web_test_support)
 add_executable(web_fake_station fake_station_main.cpp)
 target_link_libraries(web_fake_station PRIVATE web_test_support)
 # The page in headless Chromium (skipped, saying why, where Chromium is absent).
-manifold_test(web_browser_test SOURCES browser_test.cpp chromium.cpp
-              DEPS manifold::web web_test_support ${OpenCV_LIBS})
+manifold_test(web_browser_test SOURCES browser_test.cpp
+              DEPS manifold::web web_browser_support ${OpenCV_LIBS})
 # What the web view costs: 32 robots, two viewers (a program, not a test).
 manifold_benchmark(web_benchmark SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/web_benchmark.cpp
                    DEPS manifold::web web_test_support ${OpenCV_LIBS})

@@ -1,0 +1,282 @@
+// The operator's live view of a real mission (issue 16): the simulator in this process on the
+// testroom, a two-robot mission with its web server, and the tests' own WebSocket client as the
+// operator. The views' robot poses must arrive and track the mission's outputs; a pause must
+// stop the robot (its truth stands still, no drive command follows until resume); a goal must
+// take the other robot there (its truth passes the point); a tag drop, an export and the end of
+// the mission go through too, every action is in session.log, and the session log still
+// replays to the same trajectories, bit for bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "io/session_log.h"
+#include "io/tum.h"
+#include "mission_viewer.h"
+#include "sim_fixture.h"
+#include "station/mission.h"
+#include "station/operator_actions.h"
+#include "station/replay.h"
+#include "support/files.h"
+
+// ThreadSanitizer: GDAL (under OpenCV's imread, used by config::LoadWorld) takes its locks in an
+// order TSan reports as a potential deadlock; not manifold's code (as in mission_test.cpp).
+extern "C" const char* __tsan_default_suppressions() { return "deadlock:libgdal.so\n"; }
+
+namespace manifold::station {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using manifold::testing::MissionViewer;
+using manifold::testing::SeenView;
+
+constexpr const char* kToken = "operator-test-token";
+
+struct StatusLines {
+  std::mutex mu;
+  std::string text;
+  std::function<void(const std::string&)> Sink() {
+    return [this](const std::string& l) {
+      std::lock_guard lock(mu);
+      text += l + "\n";
+    };
+  }
+  std::string Get() {
+    std::lock_guard lock(mu);
+    return text;
+  }
+};
+
+// Distance from p to the nearest point of a trajectory, among poses within [t0, t1].
+double DistanceToPath(const std::vector<io::StampedPose>& path, geometry::Point2 p,
+                      double t0 = -1e300, double t1 = 1e300) {
+  double best = 1e300;
+  for (const auto& s : path) {
+    if (s.timestamp_s >= t0 && s.timestamp_s <= t1) {
+      best = std::min(best, (s.pose.translation() - p).Norm());
+    }
+  }
+  return best;
+}
+
+// How far the poses within [t0, t1] stray from the first of them.
+double Spread(const std::vector<io::StampedPose>& path, double t0, double t1) {
+  std::optional<geometry::Point2> first;
+  double spread = 0.0;
+  for (const auto& s : path) {
+    if (s.timestamp_s < t0 || s.timestamp_s > t1) continue;
+    if (!first) first = s.pose.translation();
+    spread = std::max(spread, (s.pose.translation() - *first).Norm());
+  }
+  return spread;
+}
+
+TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
+  const fs::path dir = manifold::testing::FreshTestDir("mission_web");
+  manifold::testing::Simulator sim(4.0, (dir / "truth").string());
+
+  OperatorViewOptions web;
+  web.server.port = 0;
+  web.server.token = kToken;
+  OperatorView view(web);
+  ASSERT_TRUE(view.Start().ok());
+
+  MissionOptions o;
+  o.config = config::DefaultMissionConfig();
+  o.config.port = sim.port();
+  o.config.robot_count = 2;
+  o.config.duration_s = 1000.0;      // the operator ends it
+  o.config.autosave_period_s = 0.0;  // outputs only when the operator exports, and at the end
+  o.config.status_period_s = 1.0;
+  o.config.rfid_drop.enabled = false;  // the one tag is the operator's
+  o.out_dir = (dir / "out").string();
+  o.startup_timeout_s = 20.0;
+  o.web = &view;
+  StatusLines lines;
+  o.status = lines.Sink();
+  Result<MissionSummary> result = Error{"not run", "test"};
+  std::thread mission([&] { result = RunMission(o); });
+
+  MissionViewer viewer;
+  ASSERT_TRUE(viewer.Connect(view.server().port(), kToken));
+  struct Sample {
+    std::string robot;
+    geometry::SE2 pose;
+  };
+  std::vector<Sample> samples;
+  std::optional<SeenView> last;
+  auto next = [&]() -> bool {
+    last = viewer.NextView(5s);
+    if (!last) return false;
+    for (const auto& r : last->robots) {
+      if (r.pose) samples.push_back({r.name, *r.pose});
+    }
+    return true;
+  };
+  // Both robots mapped for 8 simulated seconds.
+  while (next() && !(last->clock_s > 8.0 && last->Robot("Robot1") && last->Robot("Robot1")->pose &&
+                     last->Robot("Robot2") && last->Robot("Robot2")->pose)) {
+  }
+  ASSERT_TRUE(last.has_value()) << lines.Get();
+  EXPECT_TRUE(last->has_map);
+  EXPECT_GT(viewer.maps(), 0u);
+
+  // Pause Robot1.
+  const std::uint64_t pause = viewer.Act(kToken, "pause", "Robot1");
+  const double paused_at = sim.server().sim_time_s();
+  while (next() && last->Robot("Robot1")->state != "paused") {
+  }
+  ASSERT_TRUE(last.has_value());
+  EXPECT_EQ(viewer.Reply(pause).value_or("no reply"), "");
+
+  // While it stands, send Robot2 to a point Robot1 drove through, away from both.
+  std::optional<geometry::Point2> target;
+  {
+    const auto& r1 = *last->Robot("Robot1");
+    const auto& r2 = *last->Robot("Robot2");
+    double best = 0.0;
+    for (const auto& p : r1.trail) {
+      const double d =
+          std::min((p - r1.pose->translation()).Norm(), (p - r2.pose->translation()).Norm());
+      if (d > best) best = d, target = p;
+    }
+    ASSERT_TRUE(target.has_value());
+    EXPECT_GT(best, 1.0) << "Robot1's trail should reach away from both robots";
+  }
+  const std::uint64_t go = viewer.Act(kToken, "goto", "Robot2", target);
+  const double goal_at = sim.server().sim_time_s();
+  bool going = false, reached = false;
+  for (int k = 0; k < 200 && next() && !reached; ++k) {
+    const auto* r2 = last->Robot("Robot2");
+    if (r2->state == "going to goal") {
+      going = true;
+      ASSERT_TRUE(r2->goal.has_value());
+      EXPECT_NEAR(r2->goal->x, target->x, 0.01);
+      EXPECT_NEAR(r2->goal->y, target->y, 0.01);
+    }
+    reached = going && r2->detail.find("operator goal reached") != std::string::npos;
+    EXPECT_EQ(last->Robot("Robot1")->state, "paused");
+    if (last->clock_s > 70.0) break;
+  }
+  EXPECT_TRUE(going);
+  EXPECT_TRUE(reached) << "Robot2: " << last->Robot("Robot2")->state << " ("
+                       << last->Robot("Robot2")->detail << ")";
+  EXPECT_EQ(viewer.Reply(go).value_or("no reply"), "");
+  const double resumed_at = sim.server().sim_time_s();
+  const std::uint64_t resume = viewer.Act(kToken, "resume", "Robot1");
+  for (int k = 0; k < 4; ++k) next();
+  EXPECT_NE(last->Robot("Robot1")->state, "paused");
+
+  // A tag now, the outputs now, then the end.
+  const std::uint64_t tag = viewer.Act(kToken, "drop_tag", "Robot1");
+  const std::uint64_t exported = viewer.Act(kToken, "export");
+  for (int k = 0; k < 4; ++k) next();
+  const std::uint64_t end = viewer.Act(kToken, "end_mission");
+  bool ended = false;
+  while (!ended && next()) ended = last->ended;
+  mission.join();
+  sim.Stop();
+  view.Stop();
+  EXPECT_TRUE(ended) << "the last view says the mission ended";
+  for (auto id : {resume, tag, exported, end}) {
+    EXPECT_EQ(viewer.Reply(id).value_or("no reply"), "") << id;
+  }
+
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  EXPECT_EQ(result->stop_reason, "ended by the operator");
+  EXPECT_GE(result->autosaves, 1u) << "the operator's export";
+  EXPECT_NE(lines.Get().find("operator export"), std::string::npos);
+  for (const auto& r : result->robots) EXPECT_EQ(r.scans_dropped, 0u) << r.name;
+  ASSERT_EQ(result->robots.size(), 2u);
+  EXPECT_EQ(result->robots[0].tags_released, 1u) << "the operator's tag";
+
+  // The poses the viewer saw track the outputs' trajectories.
+  std::map<std::string, std::vector<io::StampedPose>> out, truth;
+  for (const char* name : {"Robot1", "Robot2"}) {
+    auto o_path =
+        io::ReadTum((dir / "out" / "trajectories" / (std::string(name) + ".tum")).string());
+    auto t_path = io::ReadTum((dir / "truth" / (std::string(name) + ".tum")).string());
+    ASSERT_TRUE(o_path.ok() && t_path.ok()) << name;
+    out[name] = *o_path;
+    truth[name] = *t_path;
+  }
+  std::map<std::string, std::vector<double>> offsets;
+  for (const auto& s : samples) {
+    offsets[s.robot].push_back(DistanceToPath(out[s.robot], s.pose.translation()));
+  }
+  for (auto& [name, d] : offsets) {
+    std::sort(d.begin(), d.end());
+    ASSERT_GT(d.size(), 20u) << name << ": too few poses arrived";
+    std::printf(
+        "%s: %zu poses seen; distance to the output trajectory: median %.3f m, max %.3f m\n",
+        name.c_str(), d.size(), d[d.size() / 2], d.back());
+    EXPECT_LT(d[d.size() / 2], 0.05) << name;
+    EXPECT_LT(d.back(), 0.25) << name;
+  }
+
+  // Paused: Robot1's truth stood still (after a second to brake) until the resume.
+  const double spread = Spread(truth["Robot1"], paused_at + 1.0, resumed_at);
+  std::printf(
+      "Robot1 paused %.1f s (sim): its truth moved %.3f m; Robot2 reached the goal %.3f m "
+      "away from its truth\n",
+      resumed_at - paused_at, spread, DistanceToPath(truth["Robot2"], *target, goal_at));
+  EXPECT_GT(resumed_at - paused_at, 3.0);
+  EXPECT_LT(spread, 0.03);
+  // The goal: Robot2's truth passed the point (the follower stops within 0.25 m).
+  EXPECT_LT(DistanceToPath(truth["Robot2"], *target, goal_at), 0.35);
+
+  // session.log: every action, in order, before the lines it caused; between pause and resume
+  // Robot1 got exactly one command, the stop.
+  auto actions = ReadSessionActions((dir / "out" / "session.log").string());
+  ASSERT_TRUE(actions.ok());
+  std::vector<std::string> recorded;
+  for (const auto& a : *actions) recorded.push_back(web::FormatAction(a.action));
+  ASSERT_EQ(recorded.size(), 6u);
+  EXPECT_EQ(recorded[0], "pause Robot1");
+  EXPECT_EQ(recorded[1].rfind("goto Robot2 ", 0), 0u);
+  EXPECT_EQ(recorded[2], "resume Robot1");
+  EXPECT_EQ(recorded[3], "drop_tag Robot1");
+  EXPECT_EQ(recorded[4], "export");
+  EXPECT_EQ(recorded[5], "end_mission");
+  const std::string log = manifold::testing::ReadText(dir / "out" / "session.log");
+  std::vector<std::string> robot1_commands;
+  {
+    // Lines between the pause and the resume comments.
+    const std::size_t p = log.find(" pause Robot1\n");
+    const std::size_t r = log.find(" resume Robot1\n");
+    ASSERT_TRUE(p != std::string::npos && r != std::string::npos && p < r);
+    std::size_t begin = log.find('\n', p) + 1;
+    while (begin < r) {
+      const std::size_t e = log.find('\n', begin);
+      const std::string line = log.substr(begin, e - begin);
+      if (line.find(" Robot1 > DRIVE") != std::string::npos) robot1_commands.push_back(line);
+      begin = e + 1;
+    }
+  }
+  ASSERT_EQ(robot1_commands.size(), 1u);
+  EXPECT_NE(robot1_commands[0].find("{Left 0"), std::string::npos) << robot1_commands[0];
+  EXPECT_NE(robot1_commands[0].find("{Right 0"), std::string::npos) << robot1_commands[0];
+  const std::size_t drop = log.find(" drop_tag Robot1\n");
+  ASSERT_NE(drop, std::string::npos);
+  const std::size_t release = log.find("Robot1 > SET {Type RFIDReleaser}", drop);
+  EXPECT_NE(release, std::string::npos);
+
+  // The actions do not disturb the replay: the same trajectories, bit for bit.
+  ReplayOptions ro;
+  ro.config = o.config.slam;
+  auto replayed = Replay((dir / "out" / "session.log").string(), (dir / "replay").string(), ro);
+  ASSERT_TRUE(replayed.ok()) << replayed.error().Message();
+  EXPECT_EQ(replayed->lines_skipped, 0u);
+  for (const char* f : {"trajectories/Robot1.tum", "trajectories/Robot2.tum"}) {
+    EXPECT_EQ(manifold::testing::ReadText(dir / "out" / f),
+              manifold::testing::ReadText(dir / "replay" / f))
+        << f;
+  }
+}
+
+}  // namespace
+}  // namespace manifold::station
