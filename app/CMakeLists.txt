@@ -8,4 +8,4 @@ target_include_directories(manifold PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(manifold PRIVATE
   manifold::common manifold::geometry manifold::io manifold::config manifold::evaluation
   manifold::station manifold::sim manifold::sim_config manifold::sim_truth manifold::sim_server
-  CLI11::CLI11 spdlog::spdlog)
+  manifold::web CLI11::CLI11 spdlog::spdlog)

@@ -34,6 +34,8 @@ struct Args {
   std::string world = "maps/office/world.yaml";
   double time_scale = 5.0;
   std::uint64_t seed = 1;
+  std::string web;
+  std::string web_token;
 };
 
 void Add(CLI::App& sub, Args& args) {
@@ -48,6 +50,10 @@ void Add(CLI::App& sub, Args& args) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   sub.add_option("--seed", args.seed, "seed of the simulator's sensor noise")->capture_default_str();
+  sub.add_option("--web", args.web,
+                 "the operator's page: [HOST:]PORT, or off (default 127.0.0.1:8080, else the next "
+                 "free port; the URL is printed)");
+  sub.add_option("--web-token", args.web_token, "the operator's token (default: generated)");
   sub.footer(
       "Writes the mission's outputs to DIR (map.png, map.pgm + map.yaml, trajectories/,\n"
       "graph.g2o, landmarks.csv, summary.yaml, session.log), the simulator's truth to\n"
@@ -80,6 +86,11 @@ int Run(const Args& args) {
   if (static_cast<std::size_t>(args.robots) > world->start_poses.size()) {
     spdlog::error("{} has {} start poses; --robots {} is too many", args.world,
                   world->start_poses.size(), args.robots);
+    return app::kExitBadInput;
+  }
+  config::WebConfig web_config = config::DefaultMissionConfig().web;
+  if (Status st = app::ApplyWebFlags(args.web, args.web_token, &web_config); !st) {
+    spdlog::error("{}", st.error().Message());
     return app::kExitBadInput;
   }
   ClearOutputs(args.out);
@@ -120,7 +131,17 @@ int Run(const Args& args) {
               static_cast<unsigned>(sim_server.port()), args.world.c_str(), args.time_scale,
               args.robots, args.duration_s, args.duration_s / args.time_scale);
   std::fflush(stdout);
+  options.config.web = web_config;
+  auto web = app::StartOperatorView(options.config.web);
+  if (!web) {
+    spdlog::error("{}", web.error().Message());
+    sim_server.Stop();
+    sim_thread.join();
+    return app::kExitFailure;
+  }
+  options.web = web->get();
   auto result = station::RunMission(options);
+  web->reset();
   sim_server.Stop();
   sim_thread.join();
   if (!result) {

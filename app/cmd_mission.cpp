@@ -1,5 +1,6 @@
 // `manifold mission [--config FILE] [--server HOST:PORT] [--robots N] [--out DIR]
-// [--duration S]`: a live mission against a USARSim-compatible server (station/mission.h).
+// [--duration S] [--web [HOST:]PORT|off] [--web-token T]`: a live mission against a
+// USARSim-compatible server (station/mission.h), with the operator's page (station/mission_web.h).
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,8 @@ struct Args {
   double duration_s = -1.0;
   bool force = false;
   double startup_timeout_s = 0.0;
+  std::string web;
+  std::string web_token;
 };
 
 void Add(CLI::App& sub, Args& args) {
@@ -43,13 +46,22 @@ void Add(CLI::App& sub, Args& args) {
                  "give up when the server has not answered after this many wall seconds "
                  "(default 0: keep retrying until Ctrl-C)")
       ->check(CLI::NonNegativeNumber);
+  sub.add_option("--web", args.web,
+                 "the operator's page: [HOST:]PORT, or off (default: the mission file's web "
+                 "section, else 127.0.0.1:8080 or the next free port; the URL is printed)");
+  sub.add_option("--web-token", args.web_token,
+                 "the operator's token, needed to act (default: generated and printed); a bind "
+                 "other than loopback needs it to view, too");
   sub.footer(
       "Connects one TCP session per robot, asks for the start poses, spawns the robots and\n"
       "explores autonomously, one SLAM thread per robot on the shared graph. Writes DIR/map.png,\n"
       "map.pgm + map.yaml, trajectories/<robot>.tum, graph.g2o, landmarks.csv, summary.yaml\n"
       "(autosaved during the mission and at its end) and session.log (every line sent and\n"
       "received; `manifold replay DIR/session.log` reproduces the mission). SIGINT/SIGTERM stop\n"
-      "the robots, write the outputs and exit 0.");
+      "the robots, write the outputs and exit 0. The page shows the map, the robots, victims,\n"
+      "tags, frontiers and loop closures live; with the token the operator can pause, resume\n"
+      "or send a robot to a point, drop a tag, export the outputs and end the mission (every\n"
+      "action is recorded in session.log).");
 }
 
 int Run(const Args& args) {
@@ -76,6 +88,10 @@ int Run(const Args& args) {
     options.config.robot_count = args.robots;
   }
   if (args.duration_s > 0) options.config.duration_s = args.duration_s;
+  if (Status st = app::ApplyWebFlags(args.web, args.web_token, &options.config.web); !st) {
+    spdlog::error("{}", st.error().Message());
+    return app::kExitBadInput;
+  }
   options.out_dir = args.out.empty() ? app::DefaultMissionOutDir() : args.out;
   options.overwrite = args.force;
   options.startup_timeout_s = args.startup_timeout_s;
@@ -87,7 +103,14 @@ int Run(const Args& args) {
               options.config.host.c_str(), static_cast<unsigned>(options.config.port),
               options.config.duration_s, options.out_dir.c_str());
   std::fflush(stdout);
+  auto web = app::StartOperatorView(options.config.web);
+  if (!web) {
+    spdlog::error("{}", web.error().Message());
+    return app::kExitFailure;
+  }
+  options.web = web->get();
   auto result = station::RunMission(options);
+  web->reset();
   if (!result) {
     spdlog::error("{}", result.error().Message());
     return app::kExitFailure;

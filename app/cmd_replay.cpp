@@ -1,4 +1,5 @@
-// `manifold replay LOG --out DIR [--config FILE]`: the SLAM on a recorded log, offline.
+// `manifold replay LOG --out DIR [--config FILE] [--web [HOST:]PORT] [--speed X]`: the SLAM on
+// a recorded log, offline, or paced and shown in the operator's page (station/replay_view.h).
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -7,7 +8,9 @@
 #include "command.h"
 #include "config/mission_config.h"
 #include "config/slam_config.h"
+#include "mission_cli.h"
 #include "progress.h"
+#include "station/operator_actions.h"
 #include "station/replay.h"
 #include "station/scan_source.h"
 
@@ -18,6 +21,9 @@ struct Args {
   std::string out;
   std::string config;
   std::string motion_prior;
+  std::string web;
+  std::string web_token;
+  double speed = -1.0;  // < 0: 1 with --web, else 0
 };
 
 void Add(CLI::App& sub, Args& args) {
@@ -34,6 +40,15 @@ void Add(CLI::App& sub, Args& args) {
                  "override slam.motion_prior (default constant_velocity: the last scan-matched\n"
                  "displacement; none: the paper's way; odometry: the log's odometry)")
       ->check(CLI::IsMember({"none", "constant_velocity", "odometry"}));
+  sub.add_option("--web", args.web,
+                 "show the replay in the operator's page at [HOST:]PORT, as a live mission "
+                 "(default: no page)");
+  sub.add_option("--web-token", args.web_token,
+                 "the page's token (default: generated); a bind other than loopback needs it");
+  sub.add_option("--speed", args.speed,
+                 "play at X times the log's own time (its scans' stamps); 0: as fast as "
+                 "possible (default: 1 with --web, else 0)")
+      ->check(CLI::NonNegativeNumber);
   sub.footer(
       "Writes DIR/trajectory.tum (or trajectories/<robot>.tum for several robots), graph.g2o,\n"
       "map.pgm + map.yaml (map_server), map.png and summary.yaml. Loops are closed before\n"
@@ -58,10 +73,24 @@ int Run(const Args& args) {
   if (!args.motion_prior.empty()) {
     options.config.slam.motion_prior = *config::ParseMotionPrior(args.motion_prior);  // CLI-checked
   }
+  config::WebConfig web;
+  web.enabled = false;
+  if (Status st = app::ApplyWebFlags(args.web, args.web_token, &web); !st) {
+    spdlog::error("{}", st.error().Message());
+    return app::kExitBadInput;
+  }
+  options.speed = args.speed >= 0 ? args.speed : (web.enabled ? 1.0 : 0.0);
+  auto view = app::StartOperatorView(web);
+  if (!view) {
+    spdlog::error("{}", view.error().Message());
+    return app::kExitFailure;
+  }
+  options.web = view->get();
   app::ProgressBar bar("replay");
   options.progress = [&bar](double f) { bar.Update(f); };
   auto result = station::Replay(args.log, args.out, options);
   bar.Finish();
+  view->reset();
   if (!result) {
     spdlog::error("{}", result.error().Message());
     return app::kExitBadInput;
@@ -84,6 +113,14 @@ int Run(const Args& args) {
   if (s.online_closings > 0) {
     std::printf("online loop closing: %zu passes added %zu links\n", s.online_closings,
                 s.online_closure_links);
+  }
+  if (station::IsSessionLog(args.log)) {
+    // The operator's actions are in the log as comments (their effects as sent lines).
+    if (auto actions = station::ReadSessionActions(args.log); actions && !actions->empty()) {
+      std::printf("the session log records %zu operator action(s), the first: %s at %.1f s\n",
+                  actions->size(), web::FormatAction(actions->front().action).c_str(),
+                  actions->front().time_s);
+    }
   }
   return app::kExitOk;
 }

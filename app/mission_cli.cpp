@@ -4,6 +4,8 @@
 #include <cstdio>
 
 #include "common/text.h"
+#include "web/auth.h"
+#include "web/endpoint.h"
 
 namespace manifold::app {
 
@@ -42,6 +44,46 @@ void PrintMissionSummary(const station::MissionSummary& s, const std::string& ou
               "landmarks.csv, summary.yaml, session.log)\n",
               out_dir.c_str());
   std::fflush(stdout);
+}
+
+Status ApplyWebFlags(const std::string& web_flag, const std::string& token_flag,
+                     config::WebConfig* web) {
+  if (web_flag == "off" || web_flag == "none" || web_flag == "no" || web_flag == "false") {
+    web->enabled = false;
+  } else if (!web_flag.empty()) {
+    auto endpoint = web::ParseEndpoint(web_flag);
+    if (!endpoint) return endpoint.error().In("--web");
+    web->enabled = true;
+    web->host = endpoint->host;
+    web->port = endpoint->port;
+    web->port_fallback = false;  // the operator named this port
+  }
+  if (!token_flag.empty()) {
+    if (Status st = config::CheckWebToken(token_flag); !st) return st.error().In("--web-token");
+    web->token = token_flag;
+  }
+  return OkStatus();
+}
+
+Result<std::unique_ptr<station::OperatorView>> StartOperatorView(const config::WebConfig& web) {
+  if (!web.enabled) return std::unique_ptr<station::OperatorView>();
+  station::OperatorViewOptions options;
+  options.server = station::ServerOptionsOf(web);
+  auto view = std::make_unique<station::OperatorView>(options);
+  if (Status st = view->Start(); !st) return st.error();
+  const web::Server& server = view->server();
+  if (web::AnonymousViewingAllowed(web.host)) {
+    std::printf("operator view: %s (view only: %s)\n", server.operator_url().c_str(),
+                server.url().c_str());
+  } else {
+    std::printf(
+        "operator view: %s\n  %s is not a loopback address: every viewer needs the "
+        "token%s: %s\n",
+        server.operator_url().c_str(), web.host.c_str(),
+        web.token.empty() ? " (generated; --web-token sets one)" : "", server.token().c_str());
+  }
+  std::fflush(stdout);
+  return view;
 }
 
 std::string DefaultMissionOutDir() { return FormatWallClockNow("out/mission-%Y%m%d-%H%M%S", false); }

@@ -1,10 +1,15 @@
-// Shared by `manifold mission` and `manifold demo`: stop signals and the end-of-mission report.
+// Shared by `manifold mission`, `manifold demo` and `manifold replay`: stop signals, the
+// operator's web view (its flags and its start), and the end-of-mission report.
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <string>
 
+#include "common/result.h"
+#include "config/mission_config.h"
 #include "station/mission.h"
+#include "station/operator_view.h"
 
 namespace manifold::app {
 
@@ -14,6 +19,16 @@ const std::atomic<bool>* InstallStopSignals();
 
 // The summary printed at the end of a mission.
 void PrintMissionSummary(const station::MissionSummary& summary, const std::string& out_dir);
+
+// `--web [HOST:]PORT | off` and `--web-token TOKEN` over `web` (a mission file's section, or the
+// defaults): a given port is taken as is (no fallback to another); "off" turns the view off.
+// An empty flag changes nothing. Errors name the flag.
+Status ApplyWebFlags(const std::string& web_flag, const std::string& token_flag,
+                     config::WebConfig* web);
+
+// Starts the operator's view when `web` enables it and prints where it is (with the token to act,
+// generated unless given; a bind other than loopback needs it to view, too). Null when off.
+Result<std::unique_ptr<station::OperatorView>> StartOperatorView(const config::WebConfig& web);
 
 // "out/mission-20261213-121500": a fresh default output folder.
 std::string DefaultMissionOutDir();

@@ -12,7 +12,9 @@
 #include <string>
 #include <thread>
 #include <vector>
+
 #include "support/files.h"
+#include "ws_client.h"
 
 namespace {
 
@@ -72,7 +74,8 @@ TEST_F(MissionCli, SigtermStopsTheRobotsWritesTheOutputsAndExitsZero) {
   const fs::path out = dir_ / "out";
   const pid_t mission =
       Spawn({"mission", "--server", "127.0.0.1:" + port.substr(0, port.find('\n')), "--robots", "2",
-             "--duration", "1000", "--out", out.string()},
+             "--duration", "1000", "--out", out.string(), "--web", "127.0.0.1:0", "--web-token",
+             "cli-token"},
             dir_, "mission");
   // Let it run until the recording has a few hundred lines, then stop it like an operator.
   for (int i = 0; i < 1000; ++i) {
@@ -82,6 +85,17 @@ TEST_F(MissionCli, SigtermStopsTheRobotsWritesTheOutputsAndExitsZero) {
     if (lines > 300) break;
     std::this_thread::sleep_for(10ms);
   }
+  // The operator's page, where the mission said it is.
+  const std::string said = manifold::testing::ReadText(dir_ / "mission.out");
+  const std::string prefix = "operator view: http://127.0.0.1:";
+  const std::size_t at = said.find(prefix);
+  ASSERT_NE(at, std::string::npos) << said;
+  const int web_port = std::stoi(said.substr(at + prefix.size()));
+  EXPECT_NE(said.find("/?token=cli-token", at), std::string::npos) << said;
+  const auto page =
+      manifold::web::testing::WsClient::Get(static_cast<std::uint16_t>(web_port), "/");
+  EXPECT_EQ(page.status, 200);
+  EXPECT_NE(page.body.find("manifold"), std::string::npos);
   ::kill(mission, SIGTERM);
   const int code = Wait(mission, 20s);
   ::kill(sim, SIGINT);
@@ -121,13 +135,42 @@ TEST_F(MissionCli, BadServerAndMissionFileAreExitTwoWithAMessage) {
   EXPECT_EQ(Wait(bad_file, 10s), 2);
   const std::string said = manifold::testing::ReadText(dir_ / "bad_file.out") + manifold::testing::ReadText(dir_ / "bad_file.err");
   EXPECT_NE(said.find("duration_s"), std::string::npos) << said;
+  // The page's flags.
+  const struct {
+    std::vector<std::string> flags;
+    const char* named;
+  } bad_web[] = {{{"--web", "127.0.0.1:99999"}, "--web"},
+                 {{"--web", "::1:8080"}, "--web"},
+                 {{"--web-token", "a&b"}, "--web-token"}};
+  int i = 0;
+  for (const auto& b : bad_web) {
+    const std::string tag = "bad_web" + std::to_string(i++);
+    std::vector<std::string> args{"mission", "--out", (dir_ / tag).string()};
+    args.insert(args.end(), b.flags.begin(), b.flags.end());
+    EXPECT_EQ(Wait(Spawn(args, dir_, tag), 10s), 2) << b.flags[1];
+    const std::string text = manifold::testing::ReadText(dir_ / (tag + ".out")) +
+                             manifold::testing::ReadText(dir_ / (tag + ".err"));
+    EXPECT_NE(text.find(b.named), std::string::npos) << text;
+  }
+}
+
+TEST_F(MissionCli, WebOffServesNoPage) {
+  const pid_t mission = Spawn({"mission", "--server", "127.0.0.1:1", "--startup-timeout", "0.5",
+                               "--web", "off", "--out", (dir_ / "out").string()},
+                              dir_, "off");
+  EXPECT_EQ(Wait(mission, 10s), 1);  // no server to map
+  const std::string text =
+      manifold::testing::ReadText(dir_ / "off.out") + manifold::testing::ReadText(dir_ / "off.err");
+  EXPECT_EQ(text.find("operator view"), std::string::npos) << text;
+  EXPECT_NE(text.find("no start poses"), std::string::npos) << text;
 }
 
 TEST_F(MissionCli, HelpNamesEveryOption) {
   const pid_t help = Spawn({"mission", "--help"}, dir_, "help");
   EXPECT_EQ(Wait(help, 10s), 0);
   const std::string text = manifold::testing::ReadText(dir_ / "help.out");
-  for (const char* o : {"--config", "--server", "--robots", "--out", "--duration", "SIGTERM"}) {
+  for (const char* o : {"--config", "--server", "--robots", "--out", "--duration", "--web",
+                        "--web-token", "SIGTERM"}) {
     EXPECT_NE(text.find(o), std::string::npos) << o;
   }
 }
