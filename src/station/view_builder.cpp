@@ -1,5 +1,7 @@
 #include "station/view_builder.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -92,6 +94,36 @@ std::vector<web::ComponentView> Components(const graph::GraphData& data,
   return out;
 }
 
+// The image cut to the cells that are not unknown and `margin` cells around them (the image
+// itself when it holds no known cell).
+web::MapImage CropToKnown(web::MapImage image, int margin) {
+  int x0 = image.width, y0 = image.height, x1 = -1, y1 = -1;
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* row = &image.cells[static_cast<std::size_t>(y) * image.width];
+    for (int x = 0; x < image.width; ++x) {
+      if (row[x] == web::kMapUnknown) continue;
+      x0 = std::min(x0, x), x1 = std::max(x1, x);
+      y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  }
+  if (x1 < 0) return image;
+  x0 = std::max(0, x0 - margin), y0 = std::max(0, y0 - margin);
+  x1 = std::min(image.width - 1, x1 + margin), y1 = std::min(image.height - 1, y1 + margin);
+  web::MapImage out;
+  out.revision = image.revision;
+  out.resolution_m = image.resolution_m;
+  out.origin_world =
+      image.origin_world + geometry::Point2{x0 * image.resolution_m, y0 * image.resolution_m};
+  out.width = x1 - x0 + 1;
+  out.height = y1 - y0 + 1;
+  out.cells.reserve(static_cast<std::size_t>(out.width) * out.height);
+  for (int y = y0; y <= y1; ++y) {
+    const auto row = image.cells.begin() + static_cast<std::ptrdiff_t>(y) * image.width;
+    out.cells.insert(out.cells.end(), row + x0, row + x1 + 1);
+  }
+  return out;
+}
+
 }  // namespace
 
 RobotState RobotStateOf(const RobotFrame& robot, std::string* detail) {
@@ -139,7 +171,9 @@ void ViewBuilder::UpdateMap(const LiveMap& map, double now_s) {
   if (map.grid().empty()) return;
   map_key_ = key;
   last_map_s_ = now_s;
-  map_ = std::make_shared<const web::MapImage>(web::MapImageFromGrid(map.grid(), ++map_revision_));
+  const int margin = static_cast<int>(std::ceil(options_.map_margin_m / map.grid().resolution_m()));
+  map_ = std::make_shared<const web::MapImage>(
+      CropToKnown(web::MapImageFromGrid(map.grid(), ++map_revision_), margin));
 }
 
 web::View ViewBuilder::Build(const ViewFrame& frame, double now_s) {

@@ -2,7 +2,9 @@
 // what it already holds: a frame per robot it fills in, the graph snapshot, the live map and the
 // planner's frontiers. The builder keeps what outlives one view: each robot's trail (a point
 // every trail_spacing_m, a fresh trail for each new session) and the map image, made again from
-// the live map only when the map changed and at most every map_period_s (2-3 ms each). Nothing
+// the live map only when the map changed and at most every map_period_s (2-3 ms each), cut to
+// the known cells and a margin (the live map's grid grows in large steps: the page fits the map
+// it gets into its pane, so unknown borders would only shrink it). Nothing
 // here waits for a SLAM thread: every input is a copy or a snapshot. Single-threaded.
 #pragma once
 
@@ -24,6 +26,7 @@ namespace manifold::station {
 
 struct ViewBuilderOptions {
   double map_period_s = 1.0;            // wall seconds between map images, at least
+  double map_margin_m = 1.0;            // unknown kept around the known cells (the rest is cut)
   double trail_spacing_m = 0.1;         // trail points at least this far apart
   std::size_t max_trail_points = 4000;  // per robot; beyond, every other point is dropped
 };

@@ -176,7 +176,13 @@ TEST(ViewBuilder, ComponentsLandmarksClosuresFrontiersAndTheMap) {
   EXPECT_NEAR(view.frontiers[0].size_m, 1.5, 1e-12);
   ASSERT_TRUE(view.map);
   EXPECT_FALSE(view.map->empty());
-  EXPECT_EQ(view.map->width, map.grid().width());
+  // Cut to the known cells (rings of 2 m around x 0..5, y 0..3) and 1 m around them.
+  const web::MapImage& m = *view.map;
+  EXPECT_NEAR(m.origin_world.x, -3.0, 0.15);
+  EXPECT_NEAR(m.origin_world.y, -3.0, 0.15);
+  EXPECT_NEAR(m.origin_world.x + m.width * m.resolution_m, 8.0, 0.15);
+  EXPECT_NEAR(m.origin_world.y + m.height * m.resolution_m, 6.0, 0.15);
+  EXPECT_LE(m.width, map.grid().width());
   EXPECT_EQ(view.map->revision, 1u);
 
   // Unchanged map: the same image is shared, no new one made.
