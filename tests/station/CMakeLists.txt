@@ -18,3 +18,9 @@ manifold_test(station_mission_test SOURCES mission_test.cpp
 manifold_test(station_mission_web_test SOURCES mission_web_test.cpp
               DEPS manifold::station manifold::web manifold::sim_server manifold::sim_truth
                    manifold::sim_config manifold::test_support web_test_support)
+# The page in headless Chromium during a real mission (skipped, saying why, where Chromium is
+# absent); about 30 s, left out of the sanitizer stage.
+manifold_test(station_mission_browser_test SOURCES mission_browser_test.cpp
+              DEPS manifold::station manifold::web manifold::sim_server manifold::sim_truth
+                   manifold::sim_config manifold::test_support web_browser_support ${OpenCV_LIBS}
+              LABELS slow)

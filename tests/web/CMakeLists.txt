@@ -18,9 +18,11 @@ target_link_libraries(web_browser_support PUBLIC web_test_support)
 manifold_test(web_server_test SOURCES server_test.cpp DEPS manifold::web web_test_support)
 add_executable(web_fake_station fake_station_main.cpp)
 target_link_libraries(web_fake_station PRIVATE web_test_support)
-# The page in headless Chromium (skipped, saying why, where Chromium is absent).
+# The page in headless Chromium (skipped, saying why, where Chromium is absent); left out of the
+# sanitizer stage (ctest -LE slow) like the live-mission browser test in tests/station.
 manifold_test(web_browser_test SOURCES browser_test.cpp
-              DEPS manifold::web web_browser_support ${OpenCV_LIBS})
+              DEPS manifold::web web_browser_support ${OpenCV_LIBS}
+              LABELS slow)
 # What the web view costs: 32 robots, two viewers (a program, not a test).
 manifold_benchmark(web_benchmark SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/web_benchmark.cpp
                    DEPS manifold::web web_test_support ${OpenCV_LIBS})
