@@ -2,7 +2,7 @@
 # operator's live view (the web server's views and actions). The only
 # module with threads (besides the servers' I/O contexts). It never sees the truth (evaluation).
 manifold_module(station
-  SOURCES action_queue.cpp autosaver.cpp exploration_control.cpp exploration_debug.cpp
+  SOURCES action_queue.cpp autosaver.cpp exploration_control.cpp exploration_debug.cpp health.cpp
           live_map.cpp mission.cpp mission_clock.cpp mission_report.cpp mission_web.cpp
           operator_actions.cpp operator_view.cpp outputs.cpp reconnection.cpp replay.cpp replay_view.cpp
           robot_tracks.cpp robot_session.cpp scan_source.cpp session_recorder.cpp startup.cpp

@@ -9,22 +9,26 @@
 
 namespace manifold::station {
 
-Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam,
-                                                    std::vector<graph::Link>* closures) {
+Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
+                                           const config::SlamConfig& slam) {
   auto output_graph = MakeOutputGraph(job.graph, job.tracks, slam, true);
   if (!output_graph) return output_graph.error();
-  if (closures != nullptr) *closures = output_graph->closures;
   const slam::LoopClosureReport& loops = output_graph->loops;
-  MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
-  if (Status st = WriteMapAndGraph(dir, *output_graph->graph, output_graph->tracks, map); !st) {
+  const MapOptions map{slam.map, slam.map_margin_m, "manifold mission",
+                       slam.map_max_megapixels * 1e6};
+  if (auto st = WriteMapAndGraph(dir, *output_graph->graph, output_graph->tracks, map); !st) {
     return st.error();
   }
   if (Status st = WriteTrajectories(dir, output_graph->tracks, false); !st) return st.error();
-  const std::string summary =
-      job.summary + LoopClosureYaml(loops, output_graph->graph->components().size());
+  HealthInputs health = job.health;
+  health.components = output_graph->graph->components().size();
+  health.closure_candidates = loops.candidates + loops.proximity_candidates;
+  health.closures_accepted = loops.links + loops.proximity_links;
+  WrittenOutputs written{loops, AssessHealth(health), output_graph->closures};
+  const std::string summary = job.summary + LoopClosureYaml(loops, health.components) +
+                              HealthYaml(written.health);
   if (Status st = io::WriteFileAtomically(dir + "/summary.yaml", summary); !st) return st.error();
-  return loops;
+  return written;
 }
 
 Autosaver::Autosaver(std::string dir, config::SlamConfig slam)
@@ -40,12 +44,11 @@ bool Autosaver::Start(OutputJob job) {
   thread_ = std::thread([this, job = std::move(job)] {
     const auto t = std::chrono::steady_clock::now();
     if (job.graph->num_nodes() > 0) {
-      std::vector<graph::Link> closures;
-      if (auto st = WriteMissionOutputs(dir_, job, slam_, &closures); !st) {
-        spdlog::warn("autosave: {}", st.error().Message());
+      if (auto written = WriteMissionOutputs(dir_, job, slam_); !written) {
+        spdlog::warn("autosave: {}", written.error().Message());
       } else {
         std::lock_guard lock(closures_mu_);
-        closures_ = std::move(closures);
+        closures_ = std::move(written->closures);
       }
     }
     time_s_ = time_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();

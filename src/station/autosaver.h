@@ -15,6 +15,7 @@
 #include "config/slam_config.h"
 #include "graph/graph_data.h"
 #include "slam/loop_closure.h"
+#include "station/health.h"
 #include "station/outputs.h"
 
 namespace manifold::station {
@@ -24,13 +25,17 @@ struct OutputJob {
   std::shared_ptr<const graph::GraphData> graph;
   std::vector<AnchoredTrajectory> tracks;
   std::string summary;  // summary.yaml without the loop-closing lines
+  HealthInputs health;  // the robots' figures; the components and closures come with the outputs
 };
 
-// Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file in dir;
-// the links loop closing added go to *closures when given.
-Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam,
-                                                    std::vector<graph::Link>* closures = nullptr);
+// Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file in dir.
+struct WrittenOutputs {
+  slam::LoopClosureReport loops;
+  Health health;
+  std::vector<graph::Link> closures;  // the links loop closing added
+};
+Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
+                                           const config::SlamConfig& slam);
 
 class Autosaver {
  public:

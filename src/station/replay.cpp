@@ -13,6 +13,7 @@
 #include "io/flat_yaml.h"
 #include "slam/loop_closure.h"
 #include "slam/robot_slam.h"
+#include "station/health.h"
 #include "station/outputs.h"
 #include "station/replay_view.h"
 #include "station/robot_tracks.h"
@@ -31,7 +32,9 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 std::string Num(double v, int decimals = 3) { return FixedDecimals(v, decimals); }
 
 std::string SummaryText(const ReplaySummary& s, const std::string& input) {
-  return io::FormatFlatYaml({{"input", "\"" + input + "\""},
+  io::YamlFields coarse;
+  if (s.map_coarsened_to_m) coarse.push_back({"map_resolution_m", Num(*s.map_coarsened_to_m)});
+  return io::FormatFlatYaml(coarse) + io::FormatFlatYaml({{"input", "\"" + input + "\""},
                             {"robots", std::to_string(s.robots)},
                             {"scans", std::to_string(s.scans)},
                             {"nodes", std::to_string(s.nodes)},
@@ -58,7 +61,8 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"data_duration_s", Num(s.data_duration_s)},
                             {"slam_time_s", Num(s.slam_time_s)},
                             {"wall_time_s", Num(s.wall_time_s)},
-                            {"real_time_factor", Num(s.real_time_factor, 1)}});
+                            {"real_time_factor", Num(s.real_time_factor, 1)}}) +
+         HealthYaml(s.health);
 }
 
 // Closes loops on the graph so far and applies the result to it: the closures become links, the
@@ -136,11 +140,15 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
 
   std::vector<AnchoredTrajectory> entries;
   ReplaySummary s;
+  std::size_t tracks_started = 0;
+  double distance_m = 0.0;
   for (const auto& [name, robot] : robots) {
     if (!robot->started()) continue;
     entries.push_back({name, robot->robot(), robot->TrajectoryEntries()});
     s.slam += robot->stats().slam;
     s.landmark_sightings += robot->stats().sightings;
+    tracks_started += robot->stats().tracks;
+    distance_m += robot->stats().distance_m;
   }
   auto output_graph = MakeOutputGraph(graph.Snapshot(), entries, options.config, (*source)->SharesWorldFrame());
   if (!output_graph) return output_graph.error();
@@ -162,11 +170,17 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   s.components = snapshot->components().size();
   s.lines_skipped = in.lines_skipped;
   s.warnings = in.warnings;
+  s.health = AssessHealth({s.scans, s.slam.failures, tracks_started, s.components, distance_m,
+                           s.loop_candidates + s.proximity_candidates,
+                           s.loop_links + s.proximity_links});
   s.data_duration_s = in.last_scan_time_s - in.first_scan_time_s;
   s.slam_time_s = Seconds(t_slam, t_slam_end);
 
-  MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay"};
-  if (Status st = WriteMapAndGraph(out_dir, *snapshot, tracks, map); !st) return st.error();
+  const MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay",
+                       options.config.map_max_megapixels * 1e6};
+  auto written = WriteMapAndGraph(out_dir, *snapshot, tracks, map);
+  if (!written) return written.error();
+  if (*written > map.grid.resolution_m) s.map_coarsened_to_m = *written;
   // A CARMEN log's one robot gets trajectory.tum; a session log's robots keep their names.
   const bool single_file = (*source)->RobotOrder().empty() && tracks.size() == 1 &&
                            tracks.front().name == "robot";
