@@ -62,6 +62,16 @@ const char* kRobotsOnScreen = R"((() => {
   return [m.viewsReceived, m.framesDrawn].concat(...at);
 })())";
 
+// The page's socket messages kept aside (its handler swapped), then handed to it in order.
+const char* kHoldMessages = R"((() => {
+  const s = manifold.socket, held = [];
+  const handler = s.onmessage;
+  s.onmessage = (e) => held.push(e);
+  manifold.testRelease = () => { s.onmessage = handler; held.forEach((e) => handler(e)); };
+  return true;
+})())";
+const char* kReleaseMessages = "(() => { manifold.testRelease(); return true; })()";
+
 class MissionBrowserTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -139,10 +149,15 @@ TEST_F(MissionBrowserTest, ThePageDrawsTheLiveMissionAndItsButtonsActOnIt) {
                        40s))
       << chromium.Log();
 
-  // A screenshot with no new view between reading the robots' places and after it.
+  // A screenshot with no new view between reading the robots' places and after it. The views
+  // come at 2 Hz and a screenshot can take longer on a loaded machine (the full suite on 2 cores
+  // made ten tries fail): the page's messages are held (kept, and given to it afterwards) while
+  // it is read and photographed.
   cv::Mat shot;
   std::vector<double> on_screen;
+  ASSERT_TRUE(chromium.Evaluate(kHoldMessages).ok());
   for (int attempt = 0; attempt < 10 && on_screen.empty(); ++attempt) {
+    std::this_thread::sleep_for(200ms);  // a frame asked for before the hold is drawn
     auto before = chromium.Evaluate(kRobotsOnScreen);
     shot = Screenshot(chromium, "mission-live");
     auto after = chromium.Evaluate(kRobotsOnScreen);
@@ -152,6 +167,7 @@ TEST_F(MissionBrowserTest, ThePageDrawsTheLiveMissionAndItsButtonsActOnIt) {
     for (const auto& v : *after->array()) b.push_back(v.number() ? *v.number() : -1);
     if (a == b && a.size() == 6) on_screen.assign(a.begin() + 2, a.end());
   }
+  ASSERT_TRUE(chromium.Evaluate(kReleaseMessages).ok());
   ASSERT_EQ(on_screen.size(), 4u) << "the page never held still for a screenshot";
   ASSERT_EQ(shot.cols, kWidth);
   ASSERT_EQ(shot.rows, kHeight);
