@@ -26,3 +26,10 @@ manifold_test(web_browser_test SOURCES browser_test.cpp
 # What the web view costs: 32 robots, two viewers (a program, not a test).
 manifold_benchmark(web_benchmark SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/web_benchmark.cpp
                    DEPS manifold::web web_test_support ${OpenCV_LIBS})
+# Viewers of a running station's page, for scripts/mission_bench.sh viewers (a program, not a
+# test).
+if(MANIFOLD_BUILD_BENCHMARKS)
+  add_executable(web_viewers ${PROJECT_SOURCE_DIR}/tests/benchmarks/web_viewers.cpp)
+  target_link_libraries(web_viewers PRIVATE web_test_support)
+  set_target_properties(web_viewers PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
+endif()
