@@ -24,7 +24,7 @@ Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJ
   health.components = output_graph->graph->components().size();
   health.closure_candidates = loops.candidates + loops.proximity_candidates;
   health.closures_accepted = loops.links + loops.proximity_links;
-  WrittenOutputs written{loops, AssessHealth(health)};
+  WrittenOutputs written{loops, AssessHealth(health), output_graph->closures};
   const std::string summary = job.summary + LoopClosureYaml(loops, health.components) +
                               HealthYaml(written.health);
   if (Status st = io::WriteFileAtomically(dir + "/summary.yaml", summary); !st) return st.error();
@@ -44,14 +44,22 @@ bool Autosaver::Start(OutputJob job) {
   thread_ = std::thread([this, job = std::move(job)] {
     const auto t = std::chrono::steady_clock::now();
     if (job.graph->num_nodes() > 0) {
-      if (auto st = WriteMissionOutputs(dir_, job, slam_); !st) {
-        spdlog::warn("autosave: {}", st.error().Message());
+      if (auto written = WriteMissionOutputs(dir_, job, slam_); !written) {
+        spdlog::warn("autosave: {}", written.error().Message());
+      } else {
+        std::lock_guard lock(closures_mu_);
+        closures_ = std::move(written->closures);
       }
     }
     time_s_ = time_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     busy_ = false;
   });
   return true;
+}
+
+std::vector<graph::Link> Autosaver::closures() const {
+  std::lock_guard lock(closures_mu_);
+  return closures_;
 }
 
 void Autosaver::Join() {

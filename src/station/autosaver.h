@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -31,6 +32,7 @@ struct OutputJob {
 struct WrittenOutputs {
   slam::LoopClosureReport loops;
   Health health;
+  std::vector<graph::Link> closures;  // the links loop closing added
 };
 Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
                                            const config::SlamConfig& slam);
@@ -50,6 +52,8 @@ class Autosaver {
   bool busy() const { return busy_.load(); }
   std::size_t started() const { return started_; }
   double time_s() const { return time_s_.load(); }  // wall time spent writing, in total
+  // The loop closures of the last outputs written (for the operator's view), a copy.
+  std::vector<graph::Link> closures() const;
 
  private:
   std::string dir_;
@@ -58,6 +62,8 @@ class Autosaver {
   std::atomic<bool> busy_{false};
   std::atomic<double> time_s_{0.0};
   std::size_t started_ = 0;
+  mutable std::mutex closures_mu_;
+  std::vector<graph::Link> closures_;  // guarded by closures_mu_
 };
 
 }  // namespace manifold::station

@@ -1,14 +1,26 @@
 manifold_test(station_replay_test SOURCES replay_test.cpp
-              DEPS manifold::station manifold::test_support)
+              DEPS manifold::station manifold::test_support web_test_support)
 manifold_test(station_stream_test SOURCES stream_decoder_test.cpp live_map_test.cpp team_mask_test.cpp
               DEPS manifold::station)
 # The mission's units, each on its own with fakes and a manual clock.
 manifold_test(station_mission_units_test
   SOURCES startup_test.cpp reconnection_test.cpp tag_drop_test.cpp mission_report_test.cpp
-          exploration_control_test.cpp autosaver_test.cpp health_test.cpp
+          exploration_control_test.cpp autosaver_test.cpp health_test.cpp action_queue_test.cpp
+          operator_actions_test.cpp view_builder_test.cpp
   DEPS manifold::station manifold::test_support)
 # Live missions over loopback TCP against the in-process simulator (threads: also run under
 # ThreadSanitizer by scripts/tsan.sh).
 manifold_test(station_mission_test SOURCES mission_test.cpp
               DEPS manifold::station manifold::sim_server manifold::sim_truth manifold::sim_config
                    manifold::evaluation manifold::test_support)
+# The operator's live view of a real mission: the tests' own WebSocket client as the operator
+# (threads: also under ThreadSanitizer).
+manifold_test(station_mission_web_test SOURCES mission_web_test.cpp
+              DEPS manifold::station manifold::web manifold::sim_server manifold::sim_truth
+                   manifold::sim_config manifold::test_support web_test_support)
+# The page in headless Chromium during a real mission (skipped, saying why, where Chromium is
+# absent); about 30 s, left out of the sanitizer stage.
+manifold_test(station_mission_browser_test SOURCES mission_browser_test.cpp
+              DEPS manifold::station manifold::web manifold::sim_server manifold::sim_truth
+                   manifold::sim_config manifold::test_support web_browser_support ${OpenCV_LIBS}
+              LABELS slow)
