@@ -1,1 +1,1 @@
-manifold_module(scan SOURCES laser_scan.cpp DEPS manifold::geometry)
+manifold_module(scan SOURCES laser_scan.cpp no_echo.cpp DEPS manifold::geometry)
