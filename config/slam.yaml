@@ -4,8 +4,10 @@
 slam:
   # none: the last estimate seeds each match (the paper's way; motion along a featureless
   # corridor is then unobservable); constant_velocity: the last displacement repeated (still
-  # laser only); odometry: the odometry increment (when the log or robot has it).
-  motion_prior: constant_velocity
+  # laser only); odometry: the odometry increment (when the log or robot has it); auto: a
+  # replayed CARMEN log is measured first and gets odometry when it has real odometry, else
+  # constant_velocity (elsewhere auto is constant_velocity).
+  motion_prior: auto
   new_node:                 # a node + link is made when the match against the current node...
     distance_m: 0.5         # ...has moved this far,
     rotation_rad: 0.35      # ...or turned this much,

@@ -62,7 +62,7 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
                 {"unsettled", &s.odometry_gate_unsettled}},
                {}};
   return Section{
-      {{"motion_prior", &prior, 0, 0, false, {"none", "constant_velocity", "odometry"}},
+      {{"motion_prior", &prior, 0, 0, false, {"auto", "none", "constant_velocity", "odometry"}},
        {"lost_after_failures", &s.lost_after_failures, 1, 100000},
        {"degenerate_keeps_prediction", &s.degenerate_keeps_prediction}},
       {{"matcher", matcher},
@@ -115,7 +115,7 @@ Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
   if (!loaded) return loaded.error();
   const YAML::Node& root = *loaded;
   SlamConfig c = DefaultSlamConfig();
-  std::string prior = PriorName(c.slam.motion_prior);
+  std::string prior = c.motion_prior_auto ? "auto" : PriorName(c.slam.motion_prior);
   slam::LoopClosureOptions& lc = c.loop_closure;
   const Section loop{{{"enabled", &c.close_loops},
                       {"min_node_gap", &lc.min_node_gap, 1, 1000000},
@@ -162,7 +162,8 @@ Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
   } catch (const YAML::Exception& e) {
     return Error{e.what(), yaml_path};
   }
-  c.slam.motion_prior = *ParseMotionPrior(prior);  // the field's choices admit only valid names
+  c.motion_prior_auto = prior == "auto";
+  if (!c.motion_prior_auto) c.slam.motion_prior = *ParseMotionPrior(prior);  // checked choices
   if (c.slam.matcher.final_gate_m > c.slam.matcher.initial_gate_m) {
     return Error{"final_gate_m must not exceed initial_gate_m", yaml_path + ": slam.matcher"};
   }

@@ -4,7 +4,7 @@
 // name the file and the key ("config/slam.yaml: slam.matcher.max_iterations").
 //
 //   slam:
-//     motion_prior: none | constant_velocity | odometry
+//     motion_prior: auto | none | constant_velocity | odometry
 //     new_node: {distance_m, rotation_rad, max_sigma_m, max_sigma_rad, min_overlap_ratio}
 //     relocalization: {enabled, radius_m, max_candidates, min_overlap_ratio, old_node_gap,
 //                      old_radius_m, old_window_m, old_window_rad, retry_after_nodes}
@@ -35,6 +35,9 @@ namespace manifold::io {
 
 struct SlamConfig {
   slam::SlamOptions slam;
+  // A replay of a CARMEN log measures it and picks slam.motion_prior: odometry when the log
+  // has real odometry, else constant_velocity (station/replay.h). False once a prior is named.
+  bool motion_prior_auto = true;
   grid::GridOptions map;
   double map_margin_m = 1.0;
   // Before outputs are written, loop closing through landmarks refits a copy of the graph
