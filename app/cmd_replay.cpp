@@ -31,9 +31,10 @@ void Add(CLI::App& sub) {
                  "config/slam.yaml; config/slam-keyframes.yaml for logs of sparse keyframes, "
                  "such as the GMapping-corrected Intel and ACES logs)");
   sub.add_option("--motion-prior", args.motion_prior,
-                 "override slam.motion_prior (default constant_velocity: the last scan-matched\n"
-                 "displacement; none: the paper's way; odometry: the log's odometry)")
-      ->check(CLI::IsMember({"none", "constant_velocity", "odometry"}));
+                 "override slam.motion_prior (default auto: a CARMEN log is measured first and\n"
+                 "gets odometry when it has real odometry, else constant_velocity, the last\n"
+                 "scan-matched displacement; none: the paper's way; odometry: the log's odometry)")
+      ->check(CLI::IsMember({"auto", "none", "constant_velocity", "odometry"}));
   sub.footer(
       "Writes DIR/trajectory.tum (or trajectories/<robot>.tum for several robots), graph.g2o,\n"
       "map.pgm + map.yaml (map_server), map.png and summary.yaml. Loops are closed before\n"
@@ -56,7 +57,10 @@ int Run() {
     options.config = io::DefaultMissionSlamConfig();  // reproduce the live mission
   }
   if (!args.motion_prior.empty()) {
-    options.config.slam.motion_prior = *io::ParseMotionPrior(args.motion_prior);  // CLI-checked
+    options.config.motion_prior_auto = args.motion_prior == "auto";
+    if (!options.config.motion_prior_auto) {
+      options.config.slam.motion_prior = *io::ParseMotionPrior(args.motion_prior);  // CLI-checked
+    }
   }
   app::ProgressBar bar("replay");
   options.progress = [&bar](double f) { bar.Update(f); };
@@ -67,17 +71,22 @@ int Run() {
     return app::kExitBadInput;
   }
   const auto& s = *result;
+  if (!s.input.empty()) std::printf("input: %s; motion prior %s\n", s.input.c_str(), s.motion_prior.c_str());
   for (const auto& w : s.warnings) spdlog::warn("{}: {}", args.log, w);
   if (s.lines_skipped > s.warnings.size()) {
     spdlog::warn("{} more lines skipped", s.lines_skipped - s.warnings.size());
   }
+  char pace[96] = "no real-time factor (time stamps unusable)";
+  if (s.times_usable) {
+    std::snprintf(pace, sizeof pace, "%.1fx real time", s.real_time_factor);
+  }
   std::printf(
-      "replayed %zu scans (%.1f s of data) in %.3f s (SLAM %.3f s): %.1fx real time\n"
+      "replayed %zu scans (%.1f s of data) in %.3f s (SLAM %.3f s): %s\n"
       "graph: %zu nodes, %zu links, %zu components; %zu relocalizations, %zu failed matches, "
       "%zu lost, %zu correlative fallbacks, %zu old-node searches; %zu lines skipped; "
       "%zu loop-closure links (landmarks), %zu (nearby nodes)\n"
       "outputs in %s\n",
-      s.scans, s.data_duration_s, s.wall_time_s, s.slam_time_s, s.real_time_factor, s.nodes,
+      s.scans, s.data_duration_s, s.wall_time_s, s.slam_time_s, pace, s.nodes,
       s.links, s.components, s.relocalizations, s.match_failures, s.lost, s.fallback_matches,
       s.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
       args.out.c_str());

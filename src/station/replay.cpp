@@ -32,6 +32,8 @@ std::string Num(double v, int decimals = 3) {
 
 std::string SummaryText(const ReplaySummary& s, const std::string& input) {
   return FormatSummaryYaml({{"input", "\"" + input + "\""},
+                            {"input_measured", "\"" + s.input + "\""},
+                            {"motion_prior", s.motion_prior},
                             {"robots", std::to_string(s.robots)},
                             {"scans", std::to_string(s.scans)},
                             {"nodes", std::to_string(s.nodes)},
@@ -58,7 +60,8 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"data_duration_s", Num(s.data_duration_s)},
                             {"slam_time_s", Num(s.slam_time_s)},
                             {"wall_time_s", Num(s.wall_time_s)},
-                            {"real_time_factor", Num(s.real_time_factor, 1)}});
+                            {"real_time_factor",
+                             s.times_usable ? Num(s.real_time_factor, 1) : "null"}});
 }
 
 // Closes loops on the graph so far and applies the result to it: the closures become links, the
@@ -76,6 +79,15 @@ Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const io::SlamConfig& 
   return closed->added_links.size();
 }
 
+const char* PriorName(slam::MotionPrior p) {
+  switch (p) {
+    case slam::MotionPrior::kNone: return "none";
+    case slam::MotionPrior::kConstantVelocity: return "constant_velocity";
+    case slam::MotionPrior::kOdometry: return "odometry";
+  }
+  return "?";
+}
+
 bool MadeANode(slam::ScanEvent e) {
   return e == slam::ScanEvent::kFirstNode || e == slam::ScanEvent::kNewNode ||
          e == slam::ScanEvent::kBridged || e == slam::ScanEvent::kLost;
@@ -88,6 +100,13 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   const auto t0 = Clock::now();
   auto source = OpenScanSource(log_path);
   if (!source) return source.error();
+  const InputFacts facts = (*source)->Facts();
+  io::SlamConfig config = options.config;
+  const bool choose_prior = facts.measured && config.motion_prior_auto;
+  if (choose_prior) {
+    config.slam.motion_prior =
+        facts.real_odometry ? slam::MotionPrior::kOdometry : slam::MotionPrior::kConstantVelocity;
+  }
 
   graph::Graph graph;
   std::map<std::string, std::unique_ptr<RobotMapper>> robots;  // by name: deterministic
@@ -96,7 +115,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     auto& slot = robots[name];
     if (!slot) {
       slot = std::make_unique<RobotMapper>(RobotId{next_id++}, name, &graph,
-                                           options.config.slam);
+                                           config.slam);
     }
     return *slot;
   };
@@ -105,7 +124,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   std::size_t events = 0;
   bool any_scan = false;
   // Online loop closing (offline logs): every close_loops_every_nodes new nodes.
-  const int every = options.config.close_loops ? options.config.close_loops_every_nodes : 0;
+  const int every = config.close_loops ? config.close_loops_every_nodes : 0;
   int new_nodes = 0;
   std::size_t online_links = 0, online_passes = 0;
   while (auto e = (*source)->Next()) {
@@ -114,7 +133,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
       any_scan = true;
       if (every > 0 && MadeANode(event) && ++new_nodes >= every) {
         new_nodes = 0;
-        auto added = CloseLoopsOnline(graph, options.config, (*source)->StartsKnown());
+        auto added = CloseLoopsOnline(graph, config, (*source)->StartsKnown());
         if (!added) return added.error();
         online_links += *added;
         ++online_passes;
@@ -145,7 +164,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     s.reloc_searches += st.reloc_searches;
     s.landmark_sightings += robot->stats().sightings;
   }
-  auto final_graph = Finalize(graph.Snapshot(), entries, options.config, (*source)->StartsKnown());
+  auto final_graph = Finalize(graph.Snapshot(), entries, config, (*source)->StartsKnown());
   if (!final_graph) return final_graph.error();
   const auto& snapshot = final_graph->graph;
   const std::vector<RobotTrack>& tracks = final_graph->tracks;
@@ -165,17 +184,21 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   s.components = snapshot->components().size();
   s.lines_skipped = in.lines_skipped;
   s.warnings = in.warnings;
-  s.data_duration_s = in.last_scan_time_s - in.first_scan_time_s;
+  s.input = facts.description;
+  s.motion_prior = std::string(PriorName(config.slam.motion_prior)) + (choose_prior ? " (measured)" : "");
+  s.times_usable = facts.times_usable;
+  s.data_duration_s = facts.times_usable ? in.last_scan_time_s - in.first_scan_time_s : 0.0;
   s.slam_time_s = Seconds(t_slam, t_slam_end);
 
-  MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay"};
+  MapOptions map{config.map, config.map_margin_m, "manifold replay"};
   if (Status st = WriteMapAndGraph(out_dir, *snapshot, tracks, map); !st) return st.error();
   // A CARMEN log's one robot gets trajectory.tum; a session log's robots keep their names.
   const bool single_file = (*source)->RobotOrder().empty() && tracks.size() == 1 &&
                            tracks.front().name == "robot";
   if (Status st = WriteTrajectories(out_dir, tracks, single_file); !st) return st.error();
   s.wall_time_s = Seconds(t0, Clock::now());
-  s.real_time_factor = s.wall_time_s > 0 ? s.data_duration_s / s.wall_time_s : 0.0;
+  s.real_time_factor =
+      s.times_usable && s.wall_time_s > 0 ? s.data_duration_s / s.wall_time_s : 0.0;
   if (Status st = io::WriteFileAtomically(out_dir + "/summary.yaml", SummaryText(s, log_path));
       !st) {
     return st.error();

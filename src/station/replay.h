@@ -28,7 +28,10 @@ struct ReplaySummary {
   // Online loop closing (io::SlamConfig::close_loops_every_nodes): passes run and the links
   // they added (the counts above are those of the last closing, before the outputs).
   std::size_t online_closings = 0, online_closure_links = 0;
-  double data_duration_s = 0.0;  // last scan time - first scan time
+  std::string input;         // what was measured of the input (ScanSource::Facts), may be empty
+  std::string motion_prior;  // the prior used, "(measured)" when chosen from the input
+  bool times_usable = true;  // else no duration and no real-time factor
+  double data_duration_s = 0.0;  // last scan time - first scan time (0 when times unusable)
   double slam_time_s = 0.0;      // wall time of the SLAM alone
   double wall_time_s = 0.0;      // wall time including reading and writing the outputs
   double real_time_factor = 0.0;  // data_duration_s / wall_time_s

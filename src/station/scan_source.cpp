@@ -5,6 +5,7 @@
 #include <map>
 
 #include "io/carmen_log.h"
+#include "io/carmen_profile.h"
 #include "io/line_reader.h"
 #include "io/session_log.h"
 
@@ -28,38 +29,35 @@ void CountScan(SourceStats& stats, double t) {
 }
 
 // A CARMEN log, read whole (the public logs are a few MB): one robot, laser records with the
-// odometry pose each carries.
+// odometry at each (io/carmen_profile.h: ODOM records chained past GMapping's resets, else the
+// FLASER odom fields; none when it is not real odometry). Measured first: no-echo placeholders
+// become no echo, and unusable time stamps are replaced by the scan order.
 class CarmenSource final : public ScanSource {
  public:
   explicit CarmenSource(io::CarmenLog log) : log_(std::move(log)) {
     for (const auto& w : log_.warnings) Warn(stats_, w.line_no, w.what);
+    profile_ = io::MeasureCarmenLog(log_);
+    if (profile_.real_odometry) odometry_ = io::ScanOdometry(log_);
+    std::size_t index = 0;
+    for (auto& record : log_.records) {
+      auto* laser = std::get_if<io::LaserRecord>(&record);
+      if (laser == nullptr) continue;
+      if (profile_.no_echo.threshold_m) scan::MarkNoEcho(laser->scan, *profile_.no_echo.threshold_m);
+      if (profile_.times != io::TimeQuality::kUsable) laser->scan.timestamp_s = index;
+      ++index;
+    }
   }
-  // The odometry of a scan: the ODOM records when the log has them, else FLASER's own odom
-  // fields (raw logs such as the Radish ones). GMapping's corrected logs write the corrected
-  // pose into FLASER's odom fields, and after each scan an ODOM record with ipc_timestamp 0
-  // that resets the raw odometry to the corrected pose; the raw ODOM records in between carry
-  // on from there. Such a reset is a jump of the odometry frame, not motion: it is skipped,
-  // and the increments of the raw records are chained, so the prior is the raw odometry.
   std::optional<StreamEvent> Next() override {
     while (next_ < log_.records.size()) {
-      auto& record = log_.records[next_++];
-      if (const auto* odom = std::get_if<io::OdomRecord>(&record)) {
-        const bool reset = odom->timestamp_s == 0.0 && last_raw_.has_value();
-        if (!last_odom_) {
-          last_odom_ = odom->pose;
-        } else if (!reset) {
-          last_odom_ = *last_odom_ * last_raw_->Inverse() * odom->pose;
-        }
-        last_raw_ = odom->pose;
-        continue;
-      }
-      auto& laser = std::get<io::LaserRecord>(record);
-      CountScan(stats_, laser.scan.timestamp_s);
-      const geometry::SE2 odom = log_.counts.odom > 0 ? last_odom_.value_or(laser.odom_pose)
-                                                      : laser.odom_pose;
+      auto* laser = std::get_if<io::LaserRecord>(&log_.records[next_++]);
+      if (laser == nullptr) continue;
+      CountScan(stats_, laser->scan.timestamp_s);
+      const std::optional<geometry::SE2> odom =
+          scan_ < odometry_.size() ? odometry_[scan_] : std::nullopt;
+      ++scan_;
       // The map is built in the log's frame: the robot starts at the first scan's pose.
-      if (!start_) start_ = laser.laser_pose * laser.scan.robot_T_laser.Inverse();
-      return ScanEventIn{"robot", std::make_shared<const scan::LaserScan>(std::move(laser.scan)),
+      if (!start_) start_ = laser->laser_pose * laser->scan.robot_T_laser.Inverse();
+      return ScanEventIn{"robot", std::make_shared<const scan::LaserScan>(std::move(laser->scan)),
                          odom, start_, false};
     }
     return std::nullopt;
@@ -68,12 +66,16 @@ class CarmenSource final : public ScanSource {
     return log_.records.empty() ? 1.0 : static_cast<double>(next_) / log_.records.size();
   }
   const SourceStats& stats() const override { return stats_; }
+  InputFacts Facts() const override {
+    return {true, profile_.real_odometry, profile_.times == io::TimeQuality::kUsable,
+            io::Describe(profile_)};
+  }
 
  private:
   io::CarmenLog log_;
-  std::size_t next_ = 0;
-  std::optional<geometry::SE2> last_odom_;  // the chained odometry
-  std::optional<geometry::SE2> last_raw_;   // the last ODOM record's pose
+  io::CarmenProfile profile_;
+  std::vector<std::optional<geometry::SE2>> odometry_;  // per scan, empty without odometry
+  std::size_t next_ = 0, scan_ = 0;
   std::optional<geometry::SE2> start_;
   SourceStats stats_;
 };

@@ -17,6 +17,14 @@
 namespace manifold::station {
 
 
+// What the source measured of its input before replaying it (a CARMEN log: io/carmen_profile.h).
+struct InputFacts {
+  bool measured = false;
+  bool real_odometry = false;  // the scans carry odometry that moves and is not a reference
+  bool times_usable = true;    // else the scans are stamped with their order (0, 1, 2, ...)
+  std::string description;     // one line: what was found
+};
+
 struct SourceStats {
   std::size_t lines_skipped = 0;  // corrupt lines and undecodable protocol lines
   std::vector<std::string> warnings;  // "line N: what", the first few hundred
@@ -39,6 +47,8 @@ class ScanSource {
   // Whether every track starts at a known world pose (a session log: the server's start poses),
   // so all components share one frame and nearby nodes may be matched across them.
   virtual bool StartsKnown() const { return false; }
+  // What was measured of the input (nothing for a session log: its stream is decoded live).
+  virtual InputFacts Facts() const { return {}; }
 };
 
 // Whether the file starts with the session log's header ("# manifold-session").

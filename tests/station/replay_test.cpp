@@ -100,15 +100,16 @@ TEST(Replay, CarmenLogGivesOutputsWithOnePosePerScanAndReportsCorruptLines) {
   EXPECT_NE(Slurp(dir / "out" / "summary.yaml").find("lines_skipped: 1"), std::string::npos);
 }
 
-// A GMapping-corrected log: after each scan an ODOM line with ipc_timestamp 0 resets the raw
-// odometry to the corrected pose; the raw lines after it go on from there. The scans' odometry
-// must chain the raw increments and skip the resets (a jump of frame, not motion).
+// A GMapping-corrected log: after each scan an ODOM line repeating the scan's corrected pose
+// resets the raw odometry to it (its ipc_timestamp is usually 0, but not always); the raw lines
+// after it go on from there. The scans' odometry must chain the raw increments and skip the
+// resets (a jump of frame, not motion).
 TEST(Replay, OdometryResetsOfCorrectedLogsAreNotMotion) {
   const fs::path dir = TempDir("resets");
   auto s = synth::Cast(Building(), SE2(), synth::LaserSpec{}, 3);
   std::string text = "ODOM 0 0 0 0 0 0 0.100000 host 0.1\n";
-  text += FlaserLine(s, SE2(), 0.2);
-  text += "ODOM 5.0 5.0 1.0 0 0 0 0 host 0\n";                 // reset to a corrected pose
+  text += FlaserLine(s, SE2(5.0, 5.0, 1.0), 0.2);             // at its corrected pose
+  text += "ODOM 5.0 5.0 1.0 0 0 0 0.250000 host 0.25\n";       // reset to it (stamped)
   text += "ODOM 5.0 5.0 1.1 0 0 0 0.300000 host 0.3\n";        // raw: turned 0.1 rad
   text += "ODOM 5.540302 5.841471 1.1 0 0 0 0.400000 host 0.4\n";  // raw: 1 m ahead at 1 rad
   text += FlaserLine(s, SE2(5.5, 5.8, 1.1), 0.4);
