@@ -1,2 +1,2 @@
-manifold_module(matching SOURCES prepared_scan.cpp weighted_scan_matcher.cpp correlative_matcher.cpp
+manifold_module(matching SOURCES prepared_scan.cpp local_map.cpp weighted_scan_matcher.cpp correlative_matcher.cpp branch_bound_matcher.cpp
                 DEPS manifold::scan manifold::geometry Eigen3::Eigen)

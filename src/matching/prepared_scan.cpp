@@ -14,6 +14,7 @@ struct LineFit {
   Point2 normal;
   Point2 tangent;
   double normal_var_rad2 = 0.0;
+  double rms_m = 0.0;  // scatter across the best line (set when there were enough neighbours)
   bool ok = false;
 };
 
@@ -46,9 +47,8 @@ LineFit FitLocalLine(const std::vector<PreparedPoint>& pts, std::size_t i, doubl
   const double disc = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
   const double lambda_min = half_trace - disc;  // scatter across the line
   const double lambda_max = half_trace + disc;  // scatter along the line
-  if (lambda_max <= 1e-12 || std::sqrt(std::max(0.0, lambda_min) / n) > o.max_line_fit_rms_m) {
-    return fit;
-  }
+  fit.rms_m = std::sqrt(std::max(0.0, lambda_min) / n);
+  if (lambda_max <= 1e-12 || fit.rms_m > o.max_line_fit_rms_m) return fit;
   // Eigenvector of lambda_max (either row of the scatter minus lambda_max gives it).
   Point2 t = sxx >= syy ? Point2{lambda_max - syy, sxy} : Point2{sxy, lambda_max - sxx};
   const double t_norm = std::sqrt(t.SquaredNorm());
@@ -225,6 +225,7 @@ PreparedScan Prepare(const scan::LaserScan& scan, const ScanModelOptions& option
     } else {
       pt.normal = b * -1.0;
       pt.tangent = {-b.y, b.x};
+      pt.roughness_m = fit.rms_m;
     }
     SetPointCovariance(pt, b, cos_alpha, dtheta, options);
   }

@@ -41,6 +41,9 @@ struct PreparedPoint {
   geometry::Point2 tangent;  // unit, along the surface (perpendicular to the beam if no fit)
   double range_m = 0.0;
   double normal_var_rad2 = 0.0;  // variance of the fitted normal's direction
+  // Without a normal: the scatter of the neighbours about their best line (0 when too few
+  // neighbours were near: a sparse point rather than a rough one).
+  double roughness_m = 0.0;
   // Per-point covariance (robot frame), the paper's range-noise + correspondence terms.
   double cov_xx = 0.0, cov_xy = 0.0, cov_yy = 0.0;
   std::uint32_t beam = 0;

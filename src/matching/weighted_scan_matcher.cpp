@@ -10,6 +10,8 @@
 #include <limits>
 #include <numbers>
 
+#include "matching/local_map.h"
+
 namespace manifold::matching {
 namespace {
 
@@ -28,8 +30,51 @@ struct Accumulator {
   Eigen::Vector3d g = Eigen::Vector3d::Zero();  // sum w J r
   double chi2 = 0.0;
   double sum_r2 = 0.0;
-  int n = 0;
+  int n = 0;     // pairs
+  int rows = 0;  // residual rows: 1 per point-to-line pair, 2 per point-to-point pair
 };
+
+// The reference of a match: one prepared scan (searched in its beam order) or a local map.
+inline int Nearest(const PreparedScan& ref, const Point2& q, double gate,
+                   const WeightedScanMatcherOptions& o) {
+  return FindNearest(ref, q, gate, o.max_window_beams);  // prepared_scan.h
+}
+inline int Nearest(const LocalMap& ref, const Point2& q, double gate,
+                   const WeightedScanMatcherOptions&) {
+  return ref.FindNearest(q, gate);
+}
+inline const std::vector<PreparedPoint>& Points(const PreparedScan& ref) { return ref.points; }
+inline const std::vector<PreparedPoint>& Points(const LocalMap& ref) { return ref.points(); }
+
+// A pair whose reference point has no fitted normal (sparse beams at long range, clutter):
+// the paper's own point-to-point form, e = u_ref - (R u_cur + p) with the full pair covariance
+// P = C_ref + R C_cur R^T and weight P^-1, J = [I | perp(lever)].
+void AddPointToPoint(const PreparedPoint& rp, const PreparedPoint& c, const Point2& q,
+                     const SE2& pose, Accumulator& acc) {
+  const double cs = pose.cos(), sn = pose.sin();
+  const double a = cs * c.cov_xx - sn * c.cov_xy, b = cs * c.cov_xy - sn * c.cov_yy;
+  const double d = sn * c.cov_xx + cs * c.cov_xy, e = sn * c.cov_xy + cs * c.cov_yy;
+  // A rough surface (clutter, a corner) is uncertain by its scatter in every direction.
+  const double rough = rp.roughness_m * rp.roughness_m + c.roughness_m * c.roughness_m;
+  Eigen::Matrix2d p;
+  p << rp.cov_xx + a * cs - b * sn + rough, rp.cov_xy + a * sn + b * cs,
+      rp.cov_xy + a * sn + b * cs, rp.cov_yy + d * sn + e * cs + rough;
+  const double det = p(0, 0) * p(1, 1) - p(0, 1) * p(1, 0);
+  if (!(det > 1e-18)) return;
+  Eigen::Matrix2d w;
+  w << p(1, 1) / det, -p(0, 1) / det, -p(1, 0) / det, p(0, 0) / det;
+  const Point2 lever = q - pose.translation();
+  Eigen::Matrix<double, 2, 3> j;
+  j << 1.0, 0.0, -lever.y, 0.0, 1.0, lever.x;
+  const Eigen::Vector2d r(q.x - rp.p.x, q.y - rp.p.y);
+  const Eigen::Matrix<double, 3, 2> jtw = j.transpose() * w;
+  acc.h += jtw * j;
+  acc.g += jtw * r;
+  acc.chi2 += r.dot(w * r);
+  acc.sum_r2 += r.squaredNorm();
+  ++acc.n;
+  acc.rows += 2;
+}
 
 // Optional along-direction extent of the matched points (for the sliding range).
 struct Extent {
@@ -43,36 +88,44 @@ struct Extent {
 // on the reference normal n: r_i = n^T (R u_cur + p - u_ref). Its variance is the projection of
 // the paper's pair covariance, n^T (C_ref + R C_cur R^T) n, plus the fitted normal's
 // uncertainty times the along-line offset; w_i = 1 / variance is the paper's weighting.
-Accumulator Pass(const PreparedScan& ref, const PreparedScan& cur, const SE2& pose, double gate,
+template <typename Ref>
+Accumulator Pass(const Ref& ref, const PreparedScan& cur, const SE2& pose, double gate,
                  const WeightedScanMatcherOptions& o, Extent* extent) {
   Accumulator acc;
   const double min_normal_dot = std::cos(o.max_normal_angle_rad);
   const Point2 t = pose.translation();
+  const std::vector<PreparedPoint>& ref_points = Points(ref);
   for (const PreparedPoint& c : cur.points) {
     const Point2 q = Transform(pose, c.p);
-    const int k = FindNearest(ref, q, gate, o.max_window_beams);  // prepared_scan.h
+    const int k = Nearest(ref, q, gate, o);
     if (k < 0) continue;
-    const PreparedPoint& rp = ref.points[k];
-    if (!rp.has_normal) continue;
-    const Point2& n = rp.normal;
-    if (c.has_normal && pose.Rotate(c.normal).Dot(n) < min_normal_dot) continue;
-    const Point2 d = q - rp.p;
-    const double r = n.Dot(d);
-    const double along = rp.tangent.Dot(d);
-    const Point2 m{pose.cos() * n.x + pose.sin() * n.y, -pose.sin() * n.x + pose.cos() * n.y};
-    const double var = n.x * n.x * rp.cov_xx + 2.0 * n.x * n.y * rp.cov_xy + n.y * n.y * rp.cov_yy +
-                       m.x * m.x * c.cov_xx + 2.0 * m.x * m.y * c.cov_xy + m.y * m.y * c.cov_yy +
-                       along * along * rp.normal_var_rad2;
-    const double w = 1.0 / std::max(var, 1e-12);
-    const Point2 lever = q - t;
-    const double jt = n.x * -lever.y + n.y * lever.x;  // J = dr/d(x, y, theta) = (n, jt)
-    const double wx = w * n.x, wy = w * n.y, wt = w * jt;
-    acc.h(0, 0) += wx * n.x, acc.h(0, 1) += wx * n.y, acc.h(0, 2) += wx * jt;
-    acc.h(1, 1) += wy * n.y, acc.h(1, 2) += wy * jt, acc.h(2, 2) += wt * jt;
-    acc.g(0) += wx * r, acc.g(1) += wy * r, acc.g(2) += wt * r;
-    acc.chi2 += w * r * r;
-    acc.sum_r2 += r * r;
-    ++acc.n;
+    const PreparedPoint& rp = ref_points[k];
+    if (!rp.has_normal) {
+      if (!o.point_to_point_without_normal) continue;
+      AddPointToPoint(rp, c, q, pose, acc);
+    } else {
+      const Point2& n = rp.normal;
+      if (c.has_normal && pose.Rotate(c.normal).Dot(n) < min_normal_dot) continue;
+      const Point2 d = q - rp.p;
+      const double r = n.Dot(d);
+      const double along = rp.tangent.Dot(d);
+      const Point2 m{pose.cos() * n.x + pose.sin() * n.y, -pose.sin() * n.x + pose.cos() * n.y};
+      const double var = n.x * n.x * rp.cov_xx + 2.0 * n.x * n.y * rp.cov_xy +
+                         n.y * n.y * rp.cov_yy + m.x * m.x * c.cov_xx +
+                         2.0 * m.x * m.y * c.cov_xy + m.y * m.y * c.cov_yy +
+                         along * along * rp.normal_var_rad2;
+      const double w = 1.0 / std::max(var, 1e-12);
+      const Point2 lever = q - t;
+      const double jt = n.x * -lever.y + n.y * lever.x;  // J = dr/d(x, y, theta) = (n, jt)
+      const double wx = w * n.x, wy = w * n.y, wt = w * jt;
+      acc.h(0, 0) += wx * n.x, acc.h(0, 1) += wx * n.y, acc.h(0, 2) += wx * jt;
+      acc.h(1, 1) += wy * n.y, acc.h(1, 2) += wy * jt, acc.h(2, 2) += wt * jt;
+      acc.g(0) += wx * r, acc.g(1) += wy * r, acc.g(2) += wt * r;
+      acc.chi2 += w * r * r;
+      acc.sum_r2 += r * r;
+      ++acc.n;
+      ++acc.rows;
+    }
     if (extent != nullptr) {
       const double s = extent->dir.Dot(q);
       extent->lo = std::min(extent->lo, s);
@@ -168,7 +221,7 @@ namespace {
 void FillCovariance(const Accumulator& acc, const Eigen::Vector3d& weak_axis, double weak_sigma,
                     int weak_count, const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& eig,
                     const WeightedScanMatcherOptions& o, MatchResult& out) {
-  const int dof = std::max(1, acc.n - 3);
+  const int dof = std::max(1, acc.rows - 3);
   const double scale = o.scale_covariance_by_residual ? std::max(1.0, acc.chi2 / dof) : 1.0;
   Eigen::Matrix3d cov_s = Eigen::Matrix3d::Zero();
   for (int i = weak_count; i < 3; ++i) {
@@ -200,7 +253,8 @@ struct IterationState {
 
 // The paper's iteration: re-pair and re-solve until the displacement settles; the gate shrinks
 // from initial_gate_m to final_gate_m, rejecting outliers ever more strictly.
-IterationState Iterate(const PreparedScan& ref, const PreparedScan& cur, const SE2& guess,
+template <typename Ref>
+IterationState Iterate(const Ref& ref, const PreparedScan& cur, const SE2& guess,
                        const WeightedScanMatcherOptions& o) {
   IterationState s;
   s.pose = guess;
@@ -278,14 +332,12 @@ MatchStatus Classify(const MatchQuality& q, const IterationState& s,
   return MatchStatus::kOk;
 }
 
-}  // namespace
-
-MatchResult WeightedScanMatcher::Match(const PreparedScan& reference, const PreparedScan& current,
-                                       const SE2& initial_guess) const {
-  const WeightedScanMatcherOptions& o = options_;
+template <typename Ref>
+MatchResult MatchImpl(const Ref& reference, const PreparedScan& current, const SE2& initial_guess,
+                      const WeightedScanMatcherOptions& o) {
   MatchResult out;
   out.reference_T_current = initial_guess;
-  if (static_cast<int>(reference.points.size()) < o.min_points ||
+  if (static_cast<int>(Points(reference).size()) < o.min_points ||
       static_cast<int>(current.points.size()) < o.min_points) {
     out.status = MatchStatus::kTooFewPoints;
     return out;
@@ -326,6 +378,18 @@ MatchResult WeightedScanMatcher::Match(const PreparedScan& reference, const Prep
   FillCovariance(fin, weak.axis, weak.sigma, q.degenerate_directions, eig, o, out);
   out.status = Classify(q, s, o);
   return out;
+}
+
+}  // namespace
+
+MatchResult WeightedScanMatcher::Match(const PreparedScan& reference, const PreparedScan& current,
+                                       const SE2& initial_guess) const {
+  return MatchImpl(reference, current, initial_guess, options_);
+}
+
+MatchResult WeightedScanMatcher::Match(const LocalMap& reference, const PreparedScan& current,
+                                       const SE2& initial_guess) const {
+  return MatchImpl(reference, current, initial_guess, options_);
 }
 
 }  // namespace manifold::matching

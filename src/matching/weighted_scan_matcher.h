@@ -24,6 +24,7 @@
 #pragma once
 
 #include "geometry/se2.h"
+#include "matching/local_map.h"
 #include "matching/match_result.h"
 #include "matching/prepared_scan.h"
 #include "scan/laser_scan.h"
@@ -55,6 +56,10 @@ struct WeightedScanMatcherOptions {
   double max_degenerate_sigma_m = 1.0;    // range (extent / sqrt(12)) clamped to these bounds
   double max_degenerate_sigma_rad = 0.5;  // widened sigma when the weak direction is rotation
   bool scale_covariance_by_residual = true;
+  // Reference points without a fitted normal (sparse beams at long range, where neighbours are
+  // too far apart for a line; clutter) pair point-to-point with the full pair covariance (the
+  // paper's own form) instead of being left out.
+  bool point_to_point_without_normal = false;
 };
 
 class WeightedScanMatcher {
@@ -68,6 +73,9 @@ class WeightedScanMatcher {
   MatchResult Match(const PreparedScan& reference, const PreparedScan& current,
                     const geometry::SE2& initial_guess) const;
   MatchResult Match(const PreparedScan& reference, const scan::LaserScan& current,
+                    const geometry::SE2& initial_guess) const;
+  // Against a local map (local_map.h): reference_T_current is then map_T_current.
+  MatchResult Match(const LocalMap& reference, const PreparedScan& current,
                     const geometry::SE2& initial_guess) const;
   MatchResult Match(const scan::LaserScan& reference, const scan::LaserScan& current,
                     const geometry::SE2& initial_guess) const;

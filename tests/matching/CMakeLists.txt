@@ -1,5 +1,6 @@
 manifold_test(matching_test
   SOURCES prepared_scan_test.cpp weighted_scan_matcher_test.cpp correlative_matcher_test.cpp
+          branch_bound_matcher_test.cpp local_map_test.cpp
           synthetic_world.cpp
   DEPS manifold::matching)
 manifold_benchmark(matching_benchmark
