@@ -66,10 +66,15 @@ std::vector<std::optional<SE2>> ScanOdometry(const CarmenLog& log, bool* resets_
   std::vector<std::optional<SE2>> out;
   std::optional<SE2> chained, last_raw;
   const LaserRecord* after = nullptr;  // the laser record the next ODOM record follows
+  bool measured = true;  // a raw ODOM record came since the last laser record
   for (const auto& record : log.records) {
     if (const auto* laser = std::get_if<LaserRecord>(&record)) {
-      out.push_back(log.counts.odom > 0 ? chained : std::optional<SE2>(laser->odom_pose));
+      // No raw record since the last scan: the odometry did not see this step (seattle turns
+      // 80 degrees in such a gap), so there is none for it.
+      if (log.counts.odom > 0) out.push_back(measured ? chained : std::nullopt);
+      else out.push_back(laser->odom_pose);
       after = laser;
+      measured = false;
       continue;
     }
     const SE2& pose = std::get<OdomRecord>(record).pose;
@@ -79,6 +84,7 @@ std::vector<std::optional<SE2>> ScanOdometry(const CarmenLog& log, bool* resets_
     } else if (!reset) {
       chained = *chained * last_raw->Inverse() * pose;
     }
+    measured = measured || !reset;
     last_raw = pose;
     after = nullptr;
   }

@@ -41,7 +41,8 @@ struct CarmenProfile {
 };
 
 // The odometry pose at each laser record of `log` (records order), per the rules above; all
-// nullopt without odometry. *resets (optional) tells whether GMapping resets were found.
+// nullopt without odometry, and nullopt for a scan that no raw ODOM record preceded since the
+// last scan (the odometry did not see that step). *resets (optional) tells whether GMapping resets were found.
 std::vector<std::optional<geometry::SE2>> ScanOdometry(const CarmenLog& log,
                                                        bool* resets = nullptr);
 
