@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "geometry/covariance.h"
+#include "slam/path_uncertainty.h"
 
 namespace manifold::slam {
 
@@ -34,16 +35,37 @@ matching::CorrelativeMatcherOptions CorrelativeOptions(
   return c;
 }
 
+matching::WeightedScanMatcherOptions MapMatcherOptions(const SlamOptions& o) {
+  matching::WeightedScanMatcherOptions m = o.matcher;
+  m.point_to_point_without_normal =
+      m.point_to_point_without_normal || o.scan_to_map_options.point_to_point;
+  return m;
+}
+
+StepNoise OdometryNoise(const SlamOptions& o) {
+  return {o.odometry_sigma_floor_m,   o.odometry_sigma_per_m,       o.odometry_sigma_floor_rad,
+          o.odometry_sigma_rad_per_rad, o.odometry_sigma_rad_per_m, o.odometry_sigma_m_per_rad};
+}
+
+// A covariance of a pose written in its parent's frame, expressed in the pose's own frame.
+Eigen::Matrix3d InPoseFrame(const SE2& pose, const Eigen::Matrix3d& cov) {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  r.topLeftCorner<2, 2>() << pose.cos(), pose.sin(), -pose.sin(), pose.cos();
+  return r * cov * r.transpose();
+}
+
 }  // namespace
 
 RobotSlam::RobotSlam(RobotId robot, graph::Graph* graph, const SlamOptions& options,
                      const SE2& world_T_start)
     : robot_(robot), graph_(graph), options_(options), matcher_(options.matcher),
+      map_matcher_(MapMatcherOptions(options)),
       fallback_(CorrelativeOptions(options.matcher, options.correlative_window_m,
                                    options.correlative_window_rad)),
       reloc_search_(CorrelativeOptions(options.matcher, options.reloc_old_window_m,
                                        options.reloc_old_window_rad)),
-      world_T_start_(world_T_start) {}
+      world_T_start_(world_T_start),
+      noise_scale_(options.prior_noise_rate) {}
 
 SE2 RobotSlam::world_T_robot() const { return world_T_current_ * node_T_robot_; }
 
@@ -57,10 +79,73 @@ SE2 RobotSlam::Predict(const std::optional<SE2>& odom) const {
     case MotionPrior::kNone: return node_T_robot_;
     case MotionPrior::kConstantVelocity: return node_T_robot_ * last_motion_;
     case MotionPrior::kOdometry:
-      if (odom && last_odom_) return node_T_robot_ * Between(*last_odom_, *odom);
-      return node_T_robot_;
+      if (auto p = OdometryPrediction(odom)) return *p;
+      return node_T_robot_ * last_motion_;  // no odometry for this step: constant velocity
   }
   return node_T_robot_;
+}
+
+std::optional<SE2> RobotSlam::OdometryPrediction(const std::optional<SE2>& odom) const {
+  if (options_.motion_prior != MotionPrior::kOdometry || !odom || !anchor_ || !last_odom_) {
+    return std::nullopt;
+  }
+  const SE2& last = *last_odom_;
+  if (odom->x() == last.x() && odom->y() == last.y() && odom->theta() == last.theta()) {
+    return std::nullopt;  // the same reading again: nothing new measured
+  }
+  SE2 node_T_anchor;
+  if (anchor_->node != *current_) {
+    const auto snapshot = graph_->Snapshot();
+    const graph::Node* a = snapshot->FindNode(anchor_->node);
+    const graph::Node* here = snapshot->FindNode(*current_);
+    if (a == nullptr || here == nullptr || a->component != here->component) return std::nullopt;
+    node_T_anchor = Between(here->world_T_node, a->world_T_node);
+  }
+  return node_T_anchor * anchor_->node_T_robot * Between(anchor_->odom, *odom);
+}
+
+StepPrior RobotSlam::MakePrior(const std::optional<SE2>& odom) const {
+  StepPrior p;
+  const std::optional<SE2> by_odometry = OdometryPrediction(odom);
+  p.from_odometry = by_odometry.has_value();
+  p.node_T_robot = by_odometry ? *by_odometry : Predict(std::nullopt);
+  p.step = Between(node_T_robot_, p.node_T_robot);
+  // The odometry's noise grows with what it measured since its anchor (several scans after a
+  // freeze); without odometry the motion model's, with the last displacement.
+  p.nominal = by_odometry
+                  ? StepCovariance(Between(anchor_->odom, *odom), OdometryNoise(options_))
+                  : StepCovariance(last_motion_, options_.motion_noise);
+  p.covariance = noise_scale_.Scaled(p.nominal, 1.0) + pending_covariance_;
+  p.search_covariance =
+      noise_scale_.Scaled(p.nominal, options_.min_noise_factor) + pending_covariance_;
+  return p;
+}
+
+bool RobotSlam::Agrees(const StepPrior& prior, const matching::MatchResult& m) const {
+  return options_.prior_gate_chi2 <= 0.0 || PriorDistance2(prior, m) <= options_.prior_gate_chi2;
+}
+
+void RobotSlam::Visit(NodeId node) {
+  recent_.erase(std::remove(recent_.begin(), recent_.end(), node), recent_.end());
+  recent_.push_front(node);
+  while (recent_.size() > static_cast<std::size_t>(std::max(1, options_.local_map_nodes))) {
+    recent_.pop_back();
+  }
+}
+
+std::vector<MapNode> RobotSlam::LocalMapNodes() {
+  std::vector<MapNode> out{{&PreparedOf(*current_), SE2()}};
+  const auto snapshot = graph_->Snapshot();
+  const graph::Node* here = snapshot->FindNode(*current_);
+  if (here == nullptr) return out;
+  for (const NodeId id : recent_) {
+    const graph::Node* n = snapshot->FindNode(id);
+    if (id == *current_ || n == nullptr || n->component != here->component) continue;
+    const SE2 rel = Between(here->world_T_node, n->world_T_node);
+    if (rel.translation().Norm() > options_.local_map_radius_m) continue;
+    out.push_back({&PreparedOf(id), rel});
+  }
+  return out;
 }
 
 // Step 3's test: has the match against the current node grown too uncertain, too far, or too
@@ -103,6 +188,8 @@ ScanEvent RobotSlam::StartComponent(std::shared_ptr<const scan::LaserScan> scan,
   assert(id.ok());  // a node without component cannot be refused
   prepared_.emplace(*id, matcher_.Prepare(*scan));
   current_ = *id;
+  recent_.clear();
+  Visit(*id);
   world_T_current_ = world_T_robot;
   node_T_robot_ = SE2();
   failures_ = 0;
@@ -119,6 +206,7 @@ ScanEvent RobotSlam::AddNodeHere(std::shared_ptr<const scan::LaserScan> scan,
   assert(id.ok());  // the current node exists: the graph cannot refuse it
   prepared_.emplace(*id, std::move(prepared));
   current_ = *id;
+  Visit(*id);
   world_T_current_ = world_T_node;
   node_T_robot_ = SE2();
   ++stats_.nodes;
@@ -134,11 +222,29 @@ bool RobotSlam::OdometryRefuses(const matching::MatchResult& m, const SE2& predi
 }
 
 Eigen::Matrix3d RobotSlam::OdometryCovariance(const SE2& d) const {
-  const double dist = d.translation().Norm(), turn = std::abs(d.theta());
-  const double s_t = options_.odometry_sigma_floor_m + options_.odometry_sigma_per_m * dist;
-  const double s_r = options_.odometry_sigma_floor_rad + options_.odometry_sigma_rad_per_rad * turn +
-                     options_.odometry_sigma_rad_per_m * dist;
-  return Eigen::Vector3d(s_t * s_t, s_t * s_t, s_r * s_r).asDiagonal();
+  return StepCovariance(d, OdometryNoise(options_));
+}
+
+bool RobotSlam::RelocalizationAgrees(const graph::GraphData& snapshot, const graph::Node& node,
+                                     const matching::MatchResult& m,
+                                     const matching::MatchResult& from_current) const {
+  if (options_.prior_gate_chi2 <= 0.0) return true;
+  const graph::Node* here = snapshot.FindNode(*current_);
+  if (here == nullptr) return false;
+  // The tracked estimate seen from `node`, uncertain by the path between the two nodes and by
+  // the tracking match itself; the relocalisation's match must agree with it.
+  const SE2 current_T_node = Between(here->world_T_node, node.world_T_node);
+  const auto paths = PathUncertainty(snapshot, *current_, {node.id});
+  const auto path = paths.find(node.id);
+  if (path == paths.end()) return false;
+  const SE2 node_T_current = current_T_node.Inverse();
+  const Eigen::Matrix3d cov = geometry::ComposeCovariance(
+      node_T_current, geometry::InverseCovariance(current_T_node, path->second),
+      from_current.reference_T_current, from_current.covariance);
+  StepPrior prior;
+  prior.node_T_robot = node_T_current * from_current.reference_T_current;
+  prior.covariance = InPoseFrame(prior.node_T_robot, cov);
+  return Agrees(prior, m);
 }
 
 // Step 4: continue from an existing node of the own component when the robot is back near it.
@@ -188,6 +294,11 @@ bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& 
       if (old) reloc_failed_at_[c->id] = current_->index;
       continue;
     }
+    if (!RelocalizationAgrees(*snapshot, *c, m, from_current)) {
+      ++stats_.prior_rejections;
+      if (old) reloc_failed_at_[c->id] = current_->index;
+      continue;
+    }
     // Link current -> candidate through the robot: current_T_robot * (cand_T_robot)^-1.
     const SE2 robot_T_cand = m.reference_T_current.Inverse();
     const Eigen::Matrix3d cov = geometry::ComposeCovariance(
@@ -197,6 +308,9 @@ bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& 
                      graph::LinkKind::kReloc};
     if (!graph_->AddLink(link)) continue;
     current_ = c->id;
+    // After a jump onto an old node the recent ones may disagree with it by the drift.
+    if (old) recent_.clear();
+    Visit(c->id);
     world_T_current_ = c->world_T_node;
     node_T_robot_ = m.reference_T_current;
     ++stats_.links;
@@ -206,36 +320,52 @@ bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& 
   return false;
 }
 
-// Step 1: the scan against the current node; on failure, the last good scan becomes a node
-// and is tried instead, then the correlative search seeds WSM. *guess follows the node.
-// Replaces the component of (estimate - guess) along the match's degenerate direction (over
-// x, y, L*theta) by zero: the prediction stands where the scans say nothing.
-static void KeepPredictionAlongWeakDirection(matching::MatchResult& m, const SE2& guess, double scale_m) {
-  const Eigen::Vector3d d = m.quality.degenerate_direction;
-  const SE2& e = m.reference_T_current;
-  Eigen::Vector3d delta(e.x() - guess.x(), e.y() - guess.y(),
-                        scale_m * geometry::AngleDiff(e.theta(), guess.theta()));
-  delta -= delta.dot(d) * d;
-  m.reference_T_current =
-      SE2(guess.x() + delta.x(), guess.y() + delta.y(), guess.theta() + delta.z() / scale_m);
-}
-
-matching::MatchResult RobotSlam::MatchCurrent(const matching::PreparedScan& prepared, SE2* guess) {
-  matching::MatchResult m = MatchWithPrior(PreparedOf(*current_), prepared, *guess);
+// Step 1, against the current node: on failure the last good scan becomes a node and is tried
+// instead, then the correlative search seeds WSM. prior->node_T_robot follows the node.
+matching::MatchResult RobotSlam::MatchNode(const matching::PreparedScan& prepared,
+                                           StepPrior* prior) {
+  SE2& guess = prior->node_T_robot;
+  matching::MatchResult m = MatchWithPrior(PreparedOf(*current_), prepared, guess);
   if (!m.ok() && last_good_) {
     // The scan may have moved out of the node's reach: the last good scan becomes a node and
     // the match is tried again from there.
     LastGood good = std::move(*last_good_);
     last_good_.reset();
     AddNodeHere(good.scan, std::move(good.prepared), good.match);
-    *guess = Between(good.match.reference_T_current, *guess);
-    m = MatchWithPrior(PreparedOf(*current_), prepared, *guess);
+    guess = Between(good.match.reference_T_current, guess);
+    m = MatchWithPrior(PreparedOf(*current_), prepared, guess);
   }
   if (!m.ok() && options_.correlative_fallback) {
-    m = fallback_.Match(PreparedOf(*current_), prepared, *guess);
+    m = fallback_.Match(PreparedOf(*current_), prepared, guess);
     if (m.ok()) ++stats_.fallbacks;
   }
   return m;
+}
+
+// Step 1: a small step is matched against the current node; a large one, or one whose match
+// against the node fails or disagrees with the prior, against the local map of recent nodes
+// from a search over the prior's window (scan_to_map.h).
+matching::MatchResult RobotSlam::MatchCurrent(const matching::PreparedScan& prepared,
+                                              StepPrior* prior) {
+  // Large: the prior may be off by more than the Weighted Scan Matcher's basin.
+  const matching::SearchWindow window =
+      WindowOf(prior->search_covariance, options_.scan_to_map_options.window);
+  const bool large = options_.scan_to_map && (window.linear_m > options_.scan_to_map_step_m ||
+                                              window.angular_rad > options_.scan_to_map_step_rad);
+  matching::MatchResult m;
+  if (!large) {
+    m = MatchNode(prepared, prior);
+    if (!options_.scan_to_map || (m.ok() && Agrees(*prior, m))) return m;
+  }
+  ++stats_.map_searches;
+  ScanToMapStats map_stats;
+  matching::MatchResult from_map = MatchToLocalMap(LocalMapNodes(), prepared, *prior, map_matcher_,
+                                                   options_.scan_to_map_options, &map_stats);
+  if (from_map.ok()) {
+    ++stats_.map_matches;
+    return from_map;
+  }
+  return large ? from_map : m;
 }
 
 matching::MatchResult RobotSlam::MatchWithPrior(const matching::PreparedScan& reference,
@@ -243,7 +373,7 @@ matching::MatchResult RobotSlam::MatchWithPrior(const matching::PreparedScan& re
                                                 const SE2& guess) {
   matching::MatchResult m = matcher_.Match(reference, current, guess);
   if (m.ok() && m.degenerate() && options_.degenerate_keeps_prediction) {
-    KeepPredictionAlongWeakDirection(m, guess, options_.matcher.rotation_scale_m);
+    KeepPriorAlongWeakDirection(m, guess, options_.matcher.rotation_scale_m);
   }
   return m;
 }
@@ -259,7 +389,27 @@ ScanEvent RobotSlam::Track(std::shared_ptr<const scan::LaserScan> scan,
   }
   last_good_.reset();
   if (TryRelocalize(prepared, world_T_robot(), m)) return ScanEvent::kRelocalized;
-  return AddNodeHere(std::move(scan), std::move(prepared), m);
+  return AddNodeHere(std::move(scan), std::move(prepared), RefinedOnLocalMap(prepared, m));
+}
+
+// The new node's link, refined against the local map of recent nodes (more surface than the
+// current node's scan alone, so less drift per link); kept only when it stays close.
+matching::MatchResult RobotSlam::RefinedOnLocalMap(const matching::PreparedScan& prepared,
+                                                   const matching::MatchResult& m) {
+  if (!options_.scan_to_map || options_.local_map_nodes < 2) return m;
+  const std::vector<MapNode> nodes = LocalMapNodes();
+  if (nodes.size() < 2) return m;
+  matching::LocalMap map;
+  for (const auto& [node_scan, map_T_node] : nodes) map.Add(*node_scan, map_T_node);
+  map.Build();
+  matching::MatchResult r = matcher_.Match(map, prepared, m.reference_T_current);
+  if (!r.ok() || r.quality.degenerate_directions > m.quality.degenerate_directions) return m;
+  const SE2 shift = Between(m.reference_T_current, r.reference_T_current);
+  if (shift.translation().Norm() > options_.refine_max_shift_m ||
+      std::abs(shift.theta()) > options_.refine_max_shift_rad) {
+    return m;
+  }
+  return r;
 }
 
 ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
@@ -270,15 +420,24 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     event = StartComponent(scan, world_T_start_, ScanEvent::kFirstNode);
   } else {
     const SE2 before = world_T_robot();
-    SE2 guess = Predict(odom);
+    StepPrior prior = MakePrior(odom);
     matching::PreparedScan prepared = matcher_.Prepare(*scan);
-    matching::MatchResult m = MatchCurrent(prepared, &guess);
-    const bool with_odometry = options_.motion_prior == MotionPrior::kOdometry && odom && last_odom_;
+    matching::MatchResult m = MatchCurrent(prepared, &prior);
+    const SE2 guess = prior.node_T_robot;  // relative to the node the match is against
+    const bool with_odometry = prior.from_odometry;
     if (m.ok() && with_odometry && OdometryRefuses(m, guess)) {
       m.status = matching::MatchStatus::kDiverged;  // the odometry stands against the match
       ++stats_.odometry_rejections;
     }
+    if (m.ok() && options_.prior_noise_rate > 0.0) {
+      noise_scale_.Observe(Between(prior.node_T_robot, m.reference_T_current), prior.nominal);
+    }
+    if (m.ok() && !Agrees(prior, m)) {
+      m.status = matching::MatchStatus::kDiverged;  // farther from the prior than both allow
+      ++stats_.prior_rejections;
+    }
     if (m.ok()) {
+      pending_covariance_.setZero();
       event = Track(scan, std::move(prepared), m);
     } else {
       ++stats_.failures;
@@ -304,11 +463,26 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
         event = StartComponent(scan, world_T_robot(), ScanEvent::kLost);
       }
     }
-    last_motion_ = (event == ScanEvent::kRelocalized || event == ScanEvent::kLost)
-                       ? SE2()
-                       : Between(before, world_T_robot());
+    // A failed scan leaves the robot where the prior put it: the next prior adds this one's.
+    pending_covariance_ = event == ScanEvent::kMatchFailed ? prior.covariance
+                                                           : Eigen::Matrix3d::Zero();
+    // A relocalisation or a new component moves the estimate, not the robot: its last
+    // displacement stays the one before.
+    if (event != ScanEvent::kRelocalized && event != ScanEvent::kLost) {
+      last_motion_ = Between(before, world_T_robot());
+    }
   }
-  if (odom) last_odom_ = odom;
+  if (odom) {
+    const bool fresh = !last_odom_ || odom->x() != last_odom_->x() ||
+                       odom->y() != last_odom_->y() || odom->theta() != last_odom_->theta();
+    if (fresh || !anchor_ || event == ScanEvent::kFirstNode || event == ScanEvent::kLost) {
+      anchor_ = OdometryAnchor{*current_, node_T_robot_, *odom};
+    }
+    last_odom_ = odom;
+  } else if (last_odom_) {
+    // No reading for this step (a gap in the log's odometry): its next increments start here.
+    anchor_ = OdometryAnchor{*current_, node_T_robot_, *last_odom_};
+  }
   Record(scan->timestamp_s);
   return event;
 }

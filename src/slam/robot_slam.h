@@ -11,6 +11,7 @@
 // Single-threaded and synchronous: one RobotSlam per robot; the Graph is shared.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <unordered_map>
@@ -22,6 +23,8 @@
 #include "matching/correlative_matcher.h"
 #include "matching/weighted_scan_matcher.h"
 #include "scan/laser_scan.h"
+#include "slam/scan_to_map.h"
+#include "slam/step_prior.h"
 
 namespace manifold::slam {
 
@@ -70,12 +73,16 @@ struct SlamOptions {
   // lost: the scan (when it has enough points to anchor matches) becomes a node linked by the
   // odometry increment, with a covariance that grows with the motion
   // (sigma = floor + per-metre * distance + per-radian * |turn|). The component stays whole
-  // and loop closing can later tie the bridged stretch back to the map.
+  // and loop closing can later tie the bridged stretch back to the map. The same figures are the
+  // odometry prior's uncertainty (step_prior.h); they cover the odometry of the public keyframe
+  // logs (GMapping's ODOM records against its corrected poses: at most 1-4 steps in 1000 of
+  // intel, aces, acapulco, fhw, seattle, csail beyond the prior gate) and of the simulator.
   bool odometry_bridges_failures = false;
-  double odometry_sigma_floor_m = 0.02;
+  double odometry_sigma_floor_m = 0.03;
   double odometry_sigma_per_m = 0.1;
-  double odometry_sigma_floor_rad = 0.01;
-  double odometry_sigma_rad_per_rad = 0.1;
+  double odometry_sigma_m_per_rad = 0.15;
+  double odometry_sigma_floor_rad = 0.02;
+  double odometry_sigma_rad_per_rad = 0.15;
   double odometry_sigma_rad_per_m = 0.05;
   // With the odometry prior: a match that lands farther than this from the odometry's
   // prediction (translation, rotation; 0 = no gate) is not believed and the scan counts as
@@ -88,6 +95,33 @@ struct SlamOptions {
   // iterations ran out, which it accepts when they are small) is refused too. Seen live: a
   // nearly degenerate match crept 0.26 m along its weak direction in 30 steps of < 2 cm.
   bool odometry_gate_unsettled = false;
+  // The prior of each step (step_prior.h): with odometry the odometry_sigma_* model of the
+  // odometry's step; without (constant velocity, none) this one, of the last displacement.
+  StepNoise motion_noise{0.05, 0.5, 0.03, 0.5, 0.1};
+  // The sanity test of every accepted match (tracking, the retry from the last good scan,
+  // scan-to-map, relocalisation): it lands within this squared Mahalanobis distance of the prior
+  // given both uncertainties (chi-square, 3 dof, 0.999: 16.3); 0 = no test.
+  double prior_gate_chi2 = 16.3;
+  // The prior's noise is scaled by what the log shows (step_prior.h, NoiseScale): the running
+  // means of the matches' errors from the nominal prior, at this rate per match (0 = fixed);
+  // the gate keeps the model at least, the search may shrink to min_noise_factor of it.
+  double prior_noise_rate = 0.05;
+  double min_noise_factor = 0.05;
+  // Scan-to-map matching (scan_to_map.h): when the prior's search window (its learnt
+  // uncertainty) exceeds these, beyond the basin of a match from the prior, or the match
+  // against the current node fails or disagrees with the prior, the scan is matched against the
+  // local map of the robot's last local_map_nodes nodes within local_map_radius_m, seeded by a
+  // branch-and-bound search over the prior's window.
+  bool scan_to_map = true;
+  double scan_to_map_step_m = 0.3;
+  double scan_to_map_step_rad = 0.2;
+  int local_map_nodes = 8;
+  double local_map_radius_m = 15.0;
+  ScanToMapOptions scan_to_map_options;
+  // A new node's link is refined against the same local map (from the match against the current
+  // node), and kept when it moves the match by less than these.
+  double refine_max_shift_m = 0.1;
+  double refine_max_shift_rad = 0.035;
 };
 
 // What one scan did.
@@ -115,6 +149,9 @@ struct SlamStats {
   std::size_t reloc_searches = 0;  // correlative searches against old nodes
   std::size_t bridges = 0;         // nodes linked by odometry alone (odometry_bridges_failures)
   std::size_t odometry_rejections = 0;  // matches refused by the odometry gate
+  std::size_t prior_rejections = 0;     // matches refused by the prior's sanity test
+  std::size_t map_searches = 0;         // scan-to-map searches, and how many gave the match
+  std::size_t map_matches = 0;
 };
 
 class RobotSlam {
@@ -141,8 +178,18 @@ class RobotSlam {
 
  private:
   geometry::SE2 Predict(const std::optional<geometry::SE2>& odom) const;
+  // node_T_robot by the odometry, when it read something new for this scan.
+  std::optional<geometry::SE2> OdometryPrediction(const std::optional<geometry::SE2>& odom) const;
+  StepPrior MakePrior(const std::optional<geometry::SE2>& odom) const;
+  bool Agrees(const StepPrior& prior, const matching::MatchResult& m) const;
   bool NeedsNewNode(const matching::MatchResult& m) const;
-  matching::MatchResult MatchCurrent(const matching::PreparedScan& scan, geometry::SE2* guess);
+  matching::MatchResult MatchCurrent(const matching::PreparedScan& scan, StepPrior* prior);
+  matching::MatchResult MatchNode(const matching::PreparedScan& scan, StepPrior* prior);
+  // The current node first, then the recent nodes within reach, in the current node's frame.
+  std::vector<MapNode> LocalMapNodes();
+  matching::MatchResult RefinedOnLocalMap(const matching::PreparedScan& prepared,
+                                          const matching::MatchResult& m);
+  void Visit(NodeId node);
   // WSM from `guess`, keeping the guess along a degenerate direction when so configured.
   matching::MatchResult MatchWithPrior(const matching::PreparedScan& reference,
                                        const matching::PreparedScan& current,
@@ -154,6 +201,11 @@ class RobotSlam {
                            ScanEvent event);
   bool TryRelocalize(const matching::PreparedScan& current, const geometry::SE2& world_T_robot,
                      const matching::MatchResult& from_current);
+  // The sanity test of a relocalisation onto `node`: m (node_T_robot) against the tracked
+  // estimate, given the uncertainty of the path between the current node and `node`.
+  bool RelocalizationAgrees(const graph::GraphData& snapshot, const graph::Node& node,
+                            const matching::MatchResult& m,
+                            const matching::MatchResult& from_current) const;
   ScanEvent AddNodeHere(std::shared_ptr<const scan::LaserScan> scan, matching::PreparedScan prepared,
                         const matching::MatchResult& m);
   // The odometry gate: m lands too far from the odometry's prediction, or never settled.
@@ -166,6 +218,7 @@ class RobotSlam {
   graph::Graph* graph_;
   SlamOptions options_;
   matching::WeightedScanMatcher matcher_;
+  matching::WeightedScanMatcher map_matcher_;  // scan-to-map: with point-to-point pairs
   matching::CorrelativeMatcher fallback_;
   matching::CorrelativeMatcher reloc_search_;
   geometry::SE2 world_T_start_;
@@ -175,7 +228,21 @@ class RobotSlam {
   geometry::SE2 node_T_robot_;     // the estimate, relative to the current node
   geometry::SE2 last_motion_;      // robot displacement between the last two scans
   std::optional<geometry::SE2> last_odom_;
+  // The odometry at the last scan where it was read afresh, with the estimate then (relative to
+  // a node, so refits move it too). An odometry that repeats its reading while the robot moves
+  // (frozen, then catching up at once: MIT CSAIL) tells nothing of the steps it missed; when it
+  // moves again, its increment since the anchor is what it measured.
+  struct OdometryAnchor {
+    NodeId node;
+    geometry::SE2 node_T_robot;
+    geometry::SE2 odom;
+  };
+  std::optional<OdometryAnchor> anchor_;
   int failures_ = 0;
+  // The prior's covariance of the steps since the last accepted match (the robot is where the
+  // prior put it, no better): the next prior is as uncertain as all of them together.
+  Eigen::Matrix3d pending_covariance_ = Eigen::Matrix3d::Zero();
+  NoiseScale noise_scale_;
   // The last scan tracked against the current node, kept so that a failed match can fall back
   // to it: it becomes a node and the failed scan is matched again against it.
   struct LastGood {
@@ -186,6 +253,7 @@ class RobotSlam {
   std::optional<LastGood> last_good_;
   std::unordered_map<NodeId, matching::PreparedScan> prepared_;  // own nodes' match models
   std::unordered_map<NodeId, std::uint32_t> reloc_failed_at_;  // old node -> current index then
+  std::deque<NodeId> recent_;  // nodes the robot was last at, newest first (the local map)
   std::vector<TrajectoryEntry> trajectory_;
   SlamStats stats_;
 };

@@ -204,13 +204,15 @@ TEST(RobotSlam, OdometryBridgesAScanThatDoesNotMatch) {
   EXPECT_EQ(plain_graph.Snapshot()->components().size(), 2u);
 }
 
-// The odometry prior with a translation gate of gate_m, no correlative fallback (the gate
-// tests look at WSM's answer alone).
+// The odometry prior with a translation gate of gate_m, no correlative fallback and no prior
+// gate or scan-to-map search (the gate tests look at WSM's answer and this gate alone).
 SlamOptions GatedOdometryOptions(double gate_m) {
   SlamOptions options;
   options.motion_prior = MotionPrior::kOdometry;
   options.correlative_fallback = false;
   options.odometry_gate_m = gate_m;
+  options.prior_gate_chi2 = 0.0;
+  options.scan_to_map = false;
   return options;
 }
 

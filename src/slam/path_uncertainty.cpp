@@ -1,0 +1,104 @@
+#include "slam/path_uncertainty.h"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <unordered_set>
+
+#include "geometry/covariance.h"
+
+namespace manifold::slam {
+
+namespace {
+
+using geometry::SE2;
+
+struct Step {
+  std::size_t link = 0;
+  bool forward = true;  // traversed from -> to
+};
+
+// The link as seen walking it: its delta and floored covariance in the frame of where it starts.
+void Walk(const graph::Link& link, bool forward, const PathUncertaintyOptions& o, SE2* delta,
+          Eigen::Matrix3d* cov) {
+  const Eigen::Vector3d floor(o.floor_m * o.floor_m, o.floor_m * o.floor_m,
+                              o.floor_rad * o.floor_rad);
+  const Eigen::Matrix3d c = link.covariance + Eigen::Matrix3d(floor.asDiagonal());
+  if (forward) {
+    *delta = link.from_T_to;
+    *cov = c;
+  } else {
+    *delta = link.from_T_to.Inverse();
+    *cov = geometry::InverseCovariance(link.from_T_to, c);
+  }
+}
+
+}  // namespace
+
+std::unordered_map<NodeId, Eigen::Matrix3d> PathUncertainty(const graph::GraphData& data,
+                                                            NodeId from,
+                                                            const std::vector<NodeId>& targets,
+                                                            const PathUncertaintyOptions& o) {
+  std::unordered_map<NodeId, std::vector<Step>> adjacent;
+  const auto& links = data.links();
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    adjacent[links[k].from].push_back({k, true});
+    adjacent[links[k].to].push_back({k, false});
+  }
+  auto cost_of = [&](const graph::Link& l) {
+    return l.covariance(0, 0) + l.covariance(1, 1) + o.lever_m * o.lever_m * l.covariance(2, 2) +
+           2.0 * o.floor_m * o.floor_m + o.lever_m * o.lever_m * o.floor_rad * o.floor_rad;
+  };
+  std::unordered_set<NodeId> wanted(targets.begin(), targets.end());
+  wanted.erase(from);
+  std::unordered_map<NodeId, double> cost{{from, 0.0}};
+  std::unordered_map<NodeId, std::pair<NodeId, Step>> previous;
+  using Entry = std::pair<double, NodeId>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  queue.push({0.0, from});
+  std::unordered_set<NodeId> done;
+  while (!queue.empty() && !wanted.empty()) {
+    const auto [c, node] = queue.top();
+    queue.pop();
+    if (!done.insert(node).second) continue;
+    wanted.erase(node);
+    for (const Step& s : adjacent[node]) {
+      const graph::Link& l = links[s.link];
+      const NodeId next = s.forward ? l.to : l.from;
+      const double nc = c + cost_of(l);
+      const auto it = cost.find(next);
+      if (it != cost.end() && it->second <= nc) continue;
+      cost[next] = nc;
+      previous[next] = {node, s};
+      queue.push({nc, next});
+    }
+  }
+  std::unordered_map<NodeId, Eigen::Matrix3d> out;
+  for (const NodeId target : targets) {
+    if (target == from) {
+      out[target] = Eigen::Matrix3d::Zero();
+      continue;
+    }
+    if (done.count(target) == 0) continue;
+    std::vector<Step> path;
+    for (NodeId at = target; at != from;) {
+      const auto& [prev, step] = previous.at(at);
+      path.push_back(step);
+      at = prev;
+    }
+    SE2 pose;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (auto it = path.rbegin(); it != path.rend(); ++it) {
+      SE2 delta;
+      Eigen::Matrix3d link_cov;
+      Walk(links[it->link], it->forward, o, &delta, &link_cov);
+      cov = geometry::ComposeCovariance(pose, cov, delta, link_cov);
+      pose = pose * delta;
+    }
+    out[target] = cov;
+  }
+  return out;
+}
+
+}  // namespace manifold::slam

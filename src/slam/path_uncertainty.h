@@ -1,0 +1,33 @@
+// How uncertain the relative pose of two nodes of the manifold is: the covariance of from_T_node
+// composed link by link (geometry/covariance.h) along the least uncertain path of links between
+// them (Dijkstra over the links, each link's cost the trace of its covariance with the rotation
+// weighted by a lever). Every link's covariance is floored first: the Weighted Scan Matcher's
+// own is over-confident along its strong directions. It grows with the drift accumulated since
+// the other node (a long way round a loop: metres) and stays small where closures or
+// relocalisations tie the two nodes closely; it sizes the windows and gates of relocalisation
+// and loop closing (ROBUST-SLAM.md, section 3: "candidate windows that grow with the
+// uncertainty accumulated since the candidate node").
+#pragma once
+
+#include <Eigen/Core>
+#include <unordered_map>
+#include <vector>
+
+#include "common/ids.h"
+#include "graph/graph_data.h"
+
+namespace manifold::slam {
+
+struct PathUncertaintyOptions {
+  double floor_m = 0.01;    // added to every link's sigma (translation)...
+  double floor_rad = 0.003;  // ...and rotation
+  double lever_m = 2.0;      // a radian of rotation costs like this many metres (the path cost)
+};
+
+// Covariance of from_T_target in `from`'s frame for each target reachable from `from` through
+// links (targets not reachable are absent). Stops once every target is reached.
+std::unordered_map<NodeId, Eigen::Matrix3d> PathUncertainty(
+    const graph::GraphData& data, NodeId from, const std::vector<NodeId>& targets,
+    const PathUncertaintyOptions& options = {});
+
+}  // namespace manifold::slam

@@ -1,0 +1,66 @@
+#include "slam/scan_to_map.h"
+
+#include <cmath>
+
+#include "matching/local_map.h"
+
+namespace manifold::slam {
+
+using geometry::SE2;
+
+void KeepPriorAlongWeakDirection(matching::MatchResult& m, const SE2& prior, double scale_m) {
+  const Eigen::Vector3d d = m.quality.degenerate_direction;
+  const SE2& e = m.reference_T_current;
+  Eigen::Vector3d delta(e.x() - prior.x(), e.y() - prior.y(),
+                        scale_m * geometry::AngleDiff(e.theta(), prior.theta()));
+  delta -= delta.dot(d) * d;
+  m.reference_T_current =
+      SE2(prior.x() + delta.x(), prior.y() + delta.y(), prior.theta() + delta.z() / scale_m);
+}
+
+matching::MatchResult MatchToLocalMap(const std::vector<MapNode>& nodes,
+                                      const matching::PreparedScan& current,
+                                      const StepPrior& prior,
+                                      const matching::WeightedScanMatcher& matcher,
+                                      const ScanToMapOptions& o, ScanToMapStats* stats) {
+  matching::MatchResult failed;
+  failed.status = matching::MatchStatus::kTooFewPoints;
+  failed.reference_T_current = prior.node_T_robot;
+  if (nodes.empty() || current.points.empty()) return failed;
+  matching::LocalMap map;
+  for (const auto& [scan, map_T_node] : nodes) map.Add(*scan, map_T_node);
+  map.Build();
+  std::vector<geometry::Point2> reference, points;
+  reference.reserve(map.points().size());
+  for (const auto& p : map.points()) reference.push_back(p.p);
+  points.reserve(current.points.size());
+  for (const auto& p : current.points) points.push_back(p.p);
+  const matching::SearchWindow window = WindowOf(prior.search_covariance, o.window);
+  geometry::Point2 lo, hi;
+  matching::SearchRegion(points, prior.node_T_robot, window, &lo, &hi);
+  const matching::BranchBoundMatcher search(reference, lo, hi, o.search);
+  ++stats->searches;
+  const matching::BranchBoundResult found =
+      search.Match(points, prior.node_T_robot, window, o.min_score);
+  if (!found.found) {
+    failed.status = matching::MatchStatus::kLowOverlap;
+    return failed;
+  }
+  ++stats->found;
+  matching::MatchResult m = matcher.Match(map, current, found.pose);
+  if (!m.ok()) return m;
+  if (m.degenerate()) {
+    KeepPriorAlongWeakDirection(m, prior.node_T_robot, matcher.options().rotation_scale_m);
+  } else {
+    const SE2 shift = geometry::Between(found.pose, m.reference_T_current);
+    if (shift.translation().Norm() > o.max_refine_shift_m ||
+        std::abs(shift.theta()) > o.max_refine_shift_rad) {
+      m.status = matching::MatchStatus::kDiverged;  // the refinement slid off the searched pose
+      return m;
+    }
+  }
+  ++stats->refined;
+  return m;
+}
+
+}  // namespace manifold::slam
