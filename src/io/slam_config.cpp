@@ -28,7 +28,8 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
                    {"max_usable_range_m", &m.model.filter.max_usable_range_m, 0.0, 1000.0},
                    {"min_range_m", &m.model.filter.min_range_m, 0.0, 100.0},
                    {"drop_blobs_narrower_than_m", &m.model.drop_blobs_narrower_than_m, 0.0, 10.0},
-                   {"blob_jump_m", &m.model.blob_jump_m, 0.0, 10.0, true}},
+                   {"blob_jump_m", &m.model.blob_jump_m, 0.0, 10.0, true},
+                   {"point_to_point_without_normal", &m.point_to_point_without_normal}},
                   {}};
   Section new_node{{{"distance_m", &s.new_node_distance_m, 0.0, 100.0, true},
                     {"rotation_rad", &s.new_node_rotation_rad, 0.0, kPi, true},
@@ -53,6 +54,7 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
   Section bridge{{{"enabled", &s.odometry_bridges_failures},
                   {"sigma_floor_m", &s.odometry_sigma_floor_m, 0.0, 10.0, true},
                   {"sigma_per_m", &s.odometry_sigma_per_m, 0.0, 10.0},
+                  {"sigma_m_per_rad", &s.odometry_sigma_m_per_rad, 0.0, 10.0},
                   {"sigma_floor_rad", &s.odometry_sigma_floor_rad, 0.0, kPi, true},
                   {"sigma_rad_per_rad", &s.odometry_sigma_rad_per_rad, 0.0, 10.0},
                   {"sigma_rad_per_m", &s.odometry_sigma_rad_per_m, 0.0, 10.0}},
@@ -61,6 +63,29 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
                 {"rotation_rad", &s.odometry_gate_rad, 0.0, kPi},
                 {"unsettled", &s.odometry_gate_unsettled}},
                {}};
+  auto& mn = s.motion_noise;
+  Section prior_section{{{"gate_chi2", &s.prior_gate_chi2, 0.0, 1e6},
+                 {"noise_rate", &s.prior_noise_rate, 0.0, 1.0},
+                 {"motion_sigma_floor_m", &mn.floor_m, 0.0, 10.0, true},
+                 {"motion_sigma_per_m", &mn.per_m, 0.0, 10.0},
+                 {"motion_sigma_m_per_rad", &mn.m_per_rad, 0.0, 10.0},
+                 {"motion_sigma_floor_rad", &mn.floor_rad, 0.0, kPi, true},
+                 {"motion_sigma_rad_per_rad", &mn.rad_per_rad, 0.0, 10.0},
+                 {"motion_sigma_rad_per_m", &mn.rad_per_m, 0.0, 10.0}},
+                {}};
+  auto& sm = s.scan_to_map_options;
+  Section scan_to_map{{{"enabled", &s.scan_to_map},
+                       {"step_m", &s.scan_to_map_step_m, 0.0, 100.0},
+                       {"step_rad", &s.scan_to_map_step_rad, 0.0, kPi},
+                       {"nodes", &s.local_map_nodes, 1, 1000},
+                       {"radius_m", &s.local_map_radius_m, 0.0, 1000.0},
+                       {"resolution_m", &sm.search.resolution_m, 0.01, 1.0},
+                       {"min_score", &sm.min_score, 0.0, 1.0},
+                       {"point_to_point", &sm.point_to_point},
+                       {"sigmas", &sm.window.sigmas, 0.5, 100.0},
+                       {"max_window_m", &sm.window.max_m, 0.0, 100.0},
+                       {"max_window_rad", &sm.window.max_rad, 0.0, 3.15}},
+                      {}};
   return Section{
       {{"motion_prior", &prior, 0, 0, false, {"auto", "none", "constant_velocity", "odometry"}},
        {"lost_after_failures", &s.lost_after_failures, 1, 100000},
@@ -70,7 +95,9 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
        {"relocalization", reloc},
        {"correlative_fallback", fallback},
        {"odometry_bridge", bridge},
-       {"odometry_gate", gate}}};
+       {"odometry_gate", gate},
+       {"prior", prior_section},
+       {"scan_to_map", scan_to_map}}};
 }
 
 Section MapSection(SlamConfig& c) {
