@@ -69,3 +69,18 @@ for name in intel aces; do
     printf '%-34s %-25s %10s %8s %9s %s, %s component(s)\n' "$name-corrected (gfs keyframes)" "$label" "$wall" "$rtf" "$nodes" "$acc" "$comps"
   done
 done
+
+# The defaults only, every public keyframe log and MIT CSAIL: aligned ATE against the GMapping
+# poses, components, accepted loop closures and how many are > 0.3 m off the reference's
+# relative pose; CSAIL relations without and with loop closing (tests/benchmarks/slam_log_benchmark.cpp).
+table="$root/build/benchmarks/slam_log_benchmark"
+if [ -x "$table" ]; then
+  echo
+  "$table" --runs "$runs" --out "$out/table" \
+    "$data/intel/intel-corrected.log.gz" "$data/aces/aces-corrected.log.gz" \
+    "$data/gfs-corrected/acapulco-corrected.log.gz" "$data/gfs-corrected/fhw-corrected.log.gz" \
+    "$data/gfs-corrected/seattle-corrected.log.gz" \
+    "$data/mit-csail/mit-csail.clf:$data/mit-csail/mit-csail.relations"
+else
+  echo "slam_log_benchmark: skipped: $table is absent (cmake --build build --target slam_log_benchmark)"
+fi

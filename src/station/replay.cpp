@@ -167,6 +167,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   auto final_graph = Finalize(graph.Snapshot(), entries, config, (*source)->StartsKnown());
   if (!final_graph) return final_graph.error();
   const auto& snapshot = final_graph->graph;
+  s.graph = snapshot;
   const std::vector<RobotTrack>& tracks = final_graph->tracks;
   s.online_closure_links = online_links;
   s.online_closings = online_passes;

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "common/result.h"
+#include "graph/graph_data.h"
 #include "io/slam_config.h"
 
 namespace manifold::station {
@@ -36,6 +38,8 @@ struct ReplaySummary {
   double wall_time_s = 0.0;      // wall time including reading and writing the outputs
   double real_time_factor = 0.0;  // data_duration_s / wall_time_s
   std::vector<std::string> warnings;
+  // The graph the outputs were written from (after loop closing), for benchmarks that score it.
+  std::shared_ptr<const graph::GraphData> graph;
 };
 
 // Runs the SLAM on `log_path` and writes out_dir/{trajectory.tum (a CARMEN log) |

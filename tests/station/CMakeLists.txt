@@ -10,3 +10,7 @@ if(TARGET manifold_sim_server)
   manifold_test(station_mission_test SOURCES mission_test.cpp
     DEPS manifold::station manifold::sim_server)
 endif()
+# The SLAM table on the public logs (scripts/bench.sh runs it; a program, not a test).
+manifold_benchmark(slam_log_benchmark
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/slam_log_benchmark.cpp
+  DEPS manifold::station manifold::io manifold::slam)
