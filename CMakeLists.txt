@@ -32,6 +32,14 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TIFF REQUIRED)
+# libgeotiff (Debian libgeotiff-dev) ships neither a CMake config nor a pkg-config file.
+find_path(GEOTIFF_INCLUDE_DIR geotiffio.h PATH_SUFFIXES geotiff REQUIRED)
+find_library(GEOTIFF_LIBRARY NAMES geotiff REQUIRED)
+add_library(GeoTIFF::GeoTIFF UNKNOWN IMPORTED)
+set_target_properties(GeoTIFF::GeoTIFF PROPERTIES IMPORTED_LOCATION ${GEOTIFF_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${GEOTIFF_INCLUDE_DIR}
+                      INTERFACE_LINK_LIBRARIES TIFF::TIFF)
 
 # manifold_module(NAME SOURCES ... DEPS ...): one library per src/ folder; it links only
 # what it may use (ARCHITECTURE.md), so a wrong include fails to build.
@@ -43,12 +51,12 @@ function(manifold_module name)
   target_link_libraries(manifold_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-# Modules, bottom to top. A folder without CMakeLists.txt is not built yet.
+# Modules. Each folder declares the modules it links (DEPS), so a wrong include fails to build;
+# scripts/check_layers.py checks the #include lines against the DEPS and refuses cycles. The
+# order below is only the order CMake reads them in.
 foreach(module common geometry scan grid matching graph optimization slam mapping exploration
-               usarsim sim io station)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
-    add_subdirectory(src/${module})
-  endif()
+               usarsim sim io config evaluation web station)
+  add_subdirectory(src/${module})
 endforeach()
 
 add_subdirectory(app)

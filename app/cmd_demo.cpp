@@ -2,7 +2,6 @@
 // the simulator in this process on a free loopback port with the default world, runs a team
 // mission against it (station/mission.h) at a time-scale that makes 300 simulated seconds take
 // about a minute, then scores the map and the trajectories against the simulator's truth.
-#ifdef MANIFOLD_HAVE_SIM_SERVER
 
 #include <spdlog/spdlog.h>
 
@@ -14,14 +13,17 @@
 #include <thread>
 
 #include "command.h"
+#include "common/text.h"
 #include "io/atomic_file.h"
-#include "io/mission_config.h"
-#include "io/world_file.h"
+#include "io/flat_yaml.h"
+#include "config/mission_config.h"
+#include "config/world_config.h"
 #include "mission_cli.h"
 #include "sim/server/host_impl.h"
 #include "sim/server/server.h"
+#include "sim/truth_files.h"
 #include "station/mission.h"
-#include "station/scoring.h"
+#include "evaluation/scoring.h"
 
 namespace {
 
@@ -32,9 +34,9 @@ struct Args {
   std::string world = "maps/office/world.yaml";
   double time_scale = 5.0;
   std::uint64_t seed = 1;
-} args;
+};
 
-void Add(CLI::App& sub) {
+void Add(CLI::App& sub, Args& args) {
   sub.add_option("--robots", args.robots, "team size")->check(CLI::Range(1, 8))->capture_default_str();
   sub.add_option("--duration", args.duration_s, "simulated seconds")
       ->check(CLI::PositiveNumber)
@@ -65,11 +67,11 @@ void ClearOutputs(const std::string& dir) {
   fs::remove_all(fs::path(dir) / "truth", ec);
 }
 
-int Run() {
+int Run(const Args& args) {
   using namespace manifold;
   namespace server = sim::server;
   sim::SimOptions sim_options;
-  auto world = io::LoadWorld(args.world, &sim_options);
+  auto world = config::LoadWorld(args.world, &sim_options);
   if (!world) {
     spdlog::error("{} (run the demo from the manifold checkout, or pass --world)",
                   world.error().Message());
@@ -88,7 +90,9 @@ int Run() {
   so.port = 0;
   so.time_scale = args.time_scale;
   so.physics_step_s = sim_options.physics_step_s;
-  so.truth_out_dir = truth_dir;
+  so.write_truth = [truth_dir](const sim::Truth& truth) {
+    return sim::WriteTruthFiles(truth_dir, truth);
+  };
   server::Server sim_server(std::make_unique<server::SimHost>(std::move(*world), sim_options,
                                                               args.seed),
                             so);
@@ -100,7 +104,7 @@ int Run() {
   std::thread sim_thread([&] { served = sim_server.Run(); });
 
   station::MissionOptions options;
-  options.config = io::DefaultMissionConfig();
+  options.config = config::DefaultMissionConfig();
   options.config.host = "127.0.0.1";
   options.config.port = sim_server.port();
   options.config.robots.clear();
@@ -126,28 +130,28 @@ int Run() {
   if (!served) spdlog::warn("simulator: {}", served.error().Message());
   app::PrintMissionSummary(*result, args.out);
 
-  auto score = station::ScoreMission(args.out, args.world, truth_dir);
+  auto score = evaluation::ScoreMission(args.out, args.world, truth_dir);
   if (!score) {
     spdlog::error("scoring: {}", score.error().Message());
     return app::kExitFailure;
   }
-  std::string yaml = "world: \"" + args.world + "\"\n";
-  char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "coverage: %.4f\nprecision: %.4f\nwall_recall: %.4f\nwall_tolerance_m: 0.10\n"
-                "worst_trajectory_rmse_m: %.4f\ntrajectory_rmse_m:\n",
-                score->map.coverage, score->map.precision, score->map.wall_recall,
-                score->worst_rmse_m);
-  yaml += buf;
+  io::YamlFields per_robot_rmse;
   std::string per_robot;
   for (const auto& r : score->robots) {
     if (!r.has_truth) continue;
-    std::snprintf(buf, sizeof buf, "  %s: %.4f\n", r.name.c_str(), r.agreement.ate_rmse_m);
-    yaml += buf;
-    std::snprintf(buf, sizeof buf, "%s%s %.3f m", per_robot.empty() ? "" : ", ", r.name.c_str(),
-                  r.agreement.ate_rmse_m);
-    per_robot += buf;
+    per_robot_rmse.push_back({r.name, FixedDecimals(r.agreement.ate_rmse_m, 4)});
+    per_robot += (per_robot.empty() ? "" : ", ") + r.name + " " +
+                 FixedDecimals(r.agreement.ate_rmse_m, 3) + " m";
   }
+  const std::string yaml =
+      io::FormatFlatYaml({{"world", "\"" + args.world + "\""},
+                          {"coverage", FixedDecimals(score->map.coverage, 4)},
+                          {"precision", FixedDecimals(score->map.precision, 4)},
+                          {"wall_recall", FixedDecimals(score->map.wall_recall, 4)},
+                          {"wall_tolerance_m", "0.10"},
+                          {"worst_trajectory_rmse_m", FixedDecimals(score->worst_rmse_m, 4)},
+                          {"trajectory_rmse_m", ""}}) +
+      io::FormatFlatYaml(per_robot_rmse, 2);
   if (Status st = io::WriteFileAtomically(args.out + "/score.yaml", yaml); !st) {
     spdlog::warn("{}", st.error().Message());
   }
@@ -163,8 +167,7 @@ int Run() {
 }
 
 const bool kRegistered = manifold::app::RegisterCommand(
-    {"demo", "Simulator + 4-robot mission + scoring, in one command", Add, Run, 5});
+    {"demo", "Simulator + 4-robot mission + scoring, in one command", manifold::app::WithArgs(Add, Run), 5});
 
 }  // namespace
 
-#endif  // MANIFOLD_HAVE_SIM_SERVER

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "command.h"
-#include "io/mission_config.h"
+#include "config/mission_config.h"
 #include "mission_cli.h"
 #include "station/mission.h"
 
@@ -21,9 +21,9 @@ struct Args {
   double duration_s = -1.0;
   bool force = false;
   double startup_timeout_s = 0.0;
-} args;
+};
 
-void Add(CLI::App& sub) {
+void Add(CLI::App& sub, Args& args) {
   sub.add_option("--config", args.config,
                  "mission file, e.g. config/missions/office-4.yaml (default: built-in "
                  "defaults, 2 robots at 127.0.0.1:3000)");
@@ -52,12 +52,12 @@ void Add(CLI::App& sub) {
       "the robots, write the outputs and exit 0.");
 }
 
-int Run() {
+int Run(const Args& args) {
   using namespace manifold;
   station::MissionOptions options;
-  options.config = io::DefaultMissionConfig();
+  options.config = config::DefaultMissionConfig();
   if (!args.config.empty()) {
-    auto c = io::LoadMissionConfig(args.config);
+    auto c = config::LoadMissionConfig(args.config);
     if (!c) {
       spdlog::error("{}", c.error().Message());
       return app::kExitBadInput;
@@ -65,7 +65,7 @@ int Run() {
     options.config = *c;
   }
   if (!args.server.empty()) {
-    if (Status st = io::ParseHostPort(args.server, &options.config.host, &options.config.port);
+    if (Status st = config::ParseHostPort(args.server, &options.config.host, &options.config.port);
         !st) {
       spdlog::error("--server: {}", st.error().Message());
       return app::kExitBadInput;
@@ -97,6 +97,6 @@ int Run() {
 }
 
 const bool kRegistered = manifold::app::RegisterCommand(
-    {"mission", "Run a live multi-robot mission against a simulator", Add, Run, 10});
+    {"mission", "Run a live multi-robot mission against a simulator", manifold::app::WithArgs(Add, Run), 10});
 
 }  // namespace

@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "command.h"
-#include "io/mission_config.h"
-#include "io/slam_config.h"
+#include "config/mission_config.h"
+#include "config/slam_config.h"
 #include "progress.h"
 #include "station/replay.h"
 #include "station/scan_source.h"
@@ -18,9 +18,9 @@ struct Args {
   std::string out;
   std::string config;
   std::string motion_prior;
-} args;
+};
 
-void Add(CLI::App& sub) {
+void Add(CLI::App& sub, Args& args) {
   sub.add_option("LOG", args.log,
                  "CARMEN log (FLASER/ROBOTLASER1/ODOM, plain or .gz) or manifold session.log")
       ->required();
@@ -43,23 +43,23 @@ void Add(CLI::App& sub) {
       "reported with their line number and skipped.");
 }
 
-int Run() {
+int Run(const Args& args) {
   using namespace manifold;
   station::ReplayOptions options;
   if (!args.config.empty()) {
-    auto c = io::LoadSlamConfig(args.config);
+    auto c = config::LoadSlamConfig(args.config);
     if (!c) {
       spdlog::error("{}", c.error().Message());
       return app::kExitBadInput;
     }
     options.config = *c;
   } else if (station::IsSessionLog(args.log)) {
-    options.config = io::DefaultMissionSlamConfig();  // reproduce the live mission
+    options.config = config::DefaultMissionSlamConfig();  // reproduce the live mission
   }
   if (!args.motion_prior.empty()) {
     options.config.motion_prior_auto = args.motion_prior == "auto";
     if (!options.config.motion_prior_auto) {
-      options.config.slam.motion_prior = *io::ParseMotionPrior(args.motion_prior);  // CLI-checked
+      options.config.slam.motion_prior = *config::ParseMotionPrior(args.motion_prior);  // checked
     }
   }
   app::ProgressBar bar("replay");
@@ -87,9 +87,17 @@ int Run() {
       "%zu loop-closure links (landmarks), %zu (nearby nodes)\n"
       "outputs in %s\n",
       s.scans, s.data_duration_s, s.wall_time_s, s.slam_time_s, pace, s.nodes,
-      s.links, s.components, s.relocalizations, s.match_failures, s.lost, s.fallback_matches,
-      s.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
+      s.links, s.components, s.slam.relocalizations, s.slam.failures, s.slam.lost,
+      s.slam.fallbacks, s.slam.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
       args.out.c_str());
+  std::printf("%s\n", manifold::station::HealthLine(s.health).c_str());
+  for (const auto& w : s.health.warnings) std::printf("%s\n", w.c_str());
+  if (s.map_coarsened_to_m) {
+    std::printf("note: the map is written at %.2f m per pixel, not %.2f: finer it would be over "
+                "%.0f Mpx (map.max_megapixels)\n",
+                *s.map_coarsened_to_m, options.config.map.resolution_m,
+                options.config.map_max_megapixels);
+  }
   if (s.online_closings > 0) {
     std::printf("online loop closing: %zu passes added %zu links\n", s.online_closings,
                 s.online_closure_links);
@@ -98,6 +106,6 @@ int Run() {
 }
 
 const bool kRegistered = manifold::app::RegisterCommand(
-    {"replay", "Run the SLAM offline on a CARMEN log or a session log", Add, Run, 20});
+    {"replay", "Run the SLAM offline on a CARMEN log or a session log", manifold::app::WithArgs(Add, Run), 20});
 
 }  // namespace

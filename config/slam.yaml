@@ -37,6 +37,7 @@ slam:
     enabled: false          # node linked by the odometry increment instead (never lost);
     sigma_floor_m: 0.02     # its sigma = floor + per_m * distance (+ per_rad * |turn|)
     sigma_per_m: 0.1
+    sigma_m_per_rad: 0.15   # translation sigma per radian turned (turns on the spot slip)
     sigma_floor_rad: 0.01
     sigma_rad_per_rad: 0.1
     sigma_rad_per_m: 0.05
@@ -47,6 +48,28 @@ slam:
     final_gate_m: 0.12
     min_correspondences: 20
     min_overlap_ratio: 0.25
+    point_to_point_without_normal: false  # pair reference points with no fitted normal too
+  prior:                    # every step's prior and its uncertainty (slam/step_prior.h)
+    gate_chi2: 16.3         # an accepted match lands within this squared Mahalanobis distance
+    noise_rate: 0.05        # the prior's noise scale is learnt from the log at this rate
+    motion_sigma_floor_m: 0.05  # the constant-velocity model's noise (without odometry):
+    motion_sigma_per_m: 0.5     # floor + per metre + per radian of the last displacement
+    motion_sigma_m_per_rad: 0.0
+    motion_sigma_floor_rad: 0.03
+    motion_sigma_rad_per_rad: 0.5
+    motion_sigma_rad_per_m: 0.1
+  scan_to_map:              # when the prior's window exceeds the matcher's basin or the match
+    enabled: true           # fails: branch-and-bound search against the local map of recent
+    step_m: 0.3             # nodes, refined by WSM (slam/scan_to_map.h)
+    step_rad: 0.2
+    nodes: 8
+    radius_m: 15.0
+    resolution_m: 0.1
+    min_score: 0.2
+    point_to_point: true
+    sigmas: 4.0             # the window: this many sigmas of the prior, at most max_window_*
+    max_window_m: 2.0
+    max_window_rad: 3.15
 loop_closure:               # before the outputs, on a copy of the graph (slam/loop_closure.h)
   enabled: true
   min_node_gap: 30          # landmark pairs on one track: nodes at least this far apart
@@ -77,4 +100,5 @@ map:
   resolution_m: 0.05
   max_range_m: 30.0
   margin_m: 1.0
+  max_megapixels: 50.0     # a larger map is written coarser (resolution doubled until it fits)
   clear_no_echo_beams: false

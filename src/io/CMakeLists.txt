@@ -1,12 +1,11 @@
-# io: files in and out. Several people add readers/writers here; every .cpp in this folder is
-# part of the library.
-file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(io_deps manifold::common manifold::geometry manifold::scan yaml-cpp ZLIB::ZLIB ${OpenCV_LIBS})
-foreach(module grid matching graph optimization slam sim mapping exploration)
-  if(TARGET manifold_${module})
-    list(APPEND io_deps manifold::${module})
-  endif()
-endforeach()
-if(io_sources)
-  manifold_module(io SOURCES ${io_sources} DEPS ${io_deps})
-endif()
+# io: file formats only (session log, CARMEN log, g2o, TUM, relations, map_server, images,
+# GeoTIFF + world files, atomic writes) and the judges' report bundle (GeoJSON, CSV, victims.txt,
+# report.yaml, written from mapping's layers). Configuration is the config module's.
+manifold_module(io
+  SOURCES atomic_file.cpp carmen_log.cpp flat_yaml.cpp g2o.cpp geotiff.cpp image_file.cpp
+          landmarks_csv.cpp line_reader.cpp map_server.cpp
+          relations.cpp session_log.cpp tum.cpp carmen_profile.cpp
+          mission_report.cpp geojson.cpp report_bundle.cpp mission_folder.cpp
+  DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph
+       manifold::mapping
+       yaml-cpp ZLIB::ZLIB ${OpenCV_LIBS} GeoTIFF::GeoTIFF TIFF::TIFF)

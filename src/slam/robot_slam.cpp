@@ -9,6 +9,23 @@
 
 namespace manifold::slam {
 
+SlamStats& SlamStats::operator+=(const SlamStats& o) {
+  scans += o.scans;
+  nodes += o.nodes;
+  links += o.links;
+  relocalizations += o.relocalizations;
+  failures += o.failures;
+  lost += o.lost;
+  fallbacks += o.fallbacks;
+  reloc_searches += o.reloc_searches;
+  bridges += o.bridges;
+  odometry_rejections += o.odometry_rejections;
+  prior_rejections += o.prior_rejections;
+  map_searches += o.map_searches;
+  map_matches += o.map_matches;
+  return *this;
+}
+
 using geometry::SE2;
 
 const char* ToString(ScanEvent e) {

@@ -152,6 +152,9 @@ struct SlamStats {
   std::size_t prior_rejections = 0;     // matches refused by the prior's sanity test
   std::size_t map_searches = 0;         // scan-to-map searches, and how many gave the match
   std::size_t map_matches = 0;
+
+  // Sums another track's counts into these (a robot's tracks, a replay's robots).
+  SlamStats& operator+=(const SlamStats& other);
 };
 
 class RobotSlam {

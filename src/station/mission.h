@@ -19,15 +19,18 @@
 
 #include "common/result.h"
 #include "grid/occupancy_grid.h"
-#include "io/mission_config.h"
+#include "config/mission_config.h"
+#include "station/health.h"
+#include "station/mission_clock.h"
 
 namespace manifold::station {
 
 struct MissionOptions {
-  io::MissionConfig config;
+  config::MissionConfig config;
   std::string out_dir;
   bool overwrite = false;                   // an existing DIR/session.log is replaced
   const std::atomic<bool>* stop = nullptr;  // e.g. set by a signal handler
+  MissionClock* clock = nullptr;            // wall time; null = the steady clock
   double startup_timeout_s = 0.0;           // wall s without start poses -> error; 0 = none
   double control_period_s = 0.02;           // wall
   double plan_period_sim_s = 0.1;           // drive commands at most this often (sim time)
@@ -69,15 +72,11 @@ struct MissionSummary {
   double explored_area_m2 = 0.0;  // free cells of the final map
   double max_lag_s = 0.0;
   std::vector<RobotSummary> robots;
+  Health health;  // what the result's own figures say of it (health.h)
 };
 
 // Runs a mission to its end. Errors: the output folder or session log cannot be made, a
 // configured start tag the server does not have, no start poses within startup_timeout_s.
 Result<MissionSummary> RunMission(const MissionOptions& options);
-
-// The robots a config spawns: its `robots`, or robot_count robots named Robot1.. at the first
-// start poses. Spawns without tag or location take the next unused tag of `start_tags`.
-Result<std::vector<io::MissionRobot>> ResolveRobots(const io::MissionConfig& config,
-                                                    const std::vector<std::string>& start_tags);
 
 }  // namespace manifold::station

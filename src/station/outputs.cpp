@@ -2,12 +2,15 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
 #include "io/atomic_file.h"
 #include "io/g2o.h"
 #include "io/image_file.h"
+#include "io/landmarks_csv.h"
 #include "io/map_server.h"
 #include "mapping/map_image.h"
 #include "mapping/render.h"
@@ -16,43 +19,52 @@
 namespace manifold::station {
 
 std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
-  std::map<LandmarkId, LandmarkEstimate> by_id;
-  std::map<LandmarkId, geometry::Point2> sums;
+  std::map<LandmarkId, std::vector<const graph::LandmarkObservation*>> by_id;
   data.observations().ForEach([&](const graph::LandmarkObservation& o) {
-    const graph::Node* node = data.FindNode(o.node);
-    if (node == nullptr) return;
-    LandmarkEstimate& e = by_id[o.landmark];
-    e.id = o.landmark;
-    ++e.observations;
-    if (!o.info.empty()) e.info = o.info;
-    sums[o.landmark] = sums[o.landmark] + node->world_T_node * o.node_p_landmark;
+    if (data.FindNode(o.node) != nullptr) by_id[o.landmark].push_back(&o);
   });
   std::vector<LandmarkEstimate> out;
   out.reserve(by_id.size());
-  for (auto& [id, e] : by_id) {
-    e.world_p = sums[id] * (1.0 / static_cast<double>(e.observations));
+  for (auto& [id, observations] : by_id) {
+    LandmarkEstimate e;
+    e.id = id;
+    e.observations = observations.size();
+    // A canonical order (live and replay add them in different orders): the sums, and the
+    // info (victim name and status) of the last one with any.
+    std::sort(observations.begin(), observations.end(), graph::ObservedBefore);
+    for (const auto* o : observations) {
+      if (!o->info.empty()) e.info = o->info;
+    }
+    std::vector<geometry::Point2> seen;
+    for (const auto* o : observations) {
+      seen.push_back(data.FindNode(o->node)->world_T_node * o->node_p_landmark);
+    }
+    geometry::Point2 sum;
+    for (const auto& p : seen) sum = sum + p;
+    e.world_p = sum * (1.0 / static_cast<double>(seen.size()));
+    double sq = 0.0;
+    for (const auto& p : seen) sq += (p - e.world_p).SquaredNorm();
+    e.spread_m = std::sqrt(sq / static_cast<double>(seen.size()));
     out.push_back(e);
   }
   return out;
 }
 
 std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks) {
-  std::string out = "type,id,x,y\n";
-  char buf[160];
+  std::vector<io::LandmarkRow> rows;
+  rows.reserve(landmarks.size());
   for (const auto& l : landmarks) {
-    std::snprintf(buf, sizeof buf, "%s,%lld,%.3f,%.3f\n", ToString(l.id.type).c_str(),
-                  static_cast<long long>(l.id.id), l.world_p.x, l.world_p.y);
-    out += buf;
+    rows.push_back({ToString(l.id.type), l.id.id, l.world_p, l.observations, l.spread_m});
   }
-  return out;
+  return io::FormatLandmarksCsv(rows, 3, true);
 }
 
 grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& options,
-                              const std::vector<RobotTrack>& tracks) {
-  std::vector<TeamTrack> team;
+                              const std::vector<RobotTrajectory>& tracks) {
+  std::vector<TeammatePositions> team;
   for (const auto& t : tracks) {
     if (!t.robot) continue;
-    TeamTrack tt{*t.robot, {}};
+    TeammatePositions tt{*t.robot, {}};
     tt.positions.reserve(t.poses.size());
     for (const auto& p : t.poses) tt.positions.push_back({p.timestamp_s, p.pose.translation()});
     team.push_back(std::move(tt));
@@ -66,29 +78,32 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
     scans.push_back({n.world_T_node, s.get()});
     if (s != n.scan) keep.push_back(std::move(s));
   });
-  return mapping::RenderGrid(scans, options.grid, options.margin_m);
+  grid::GridOptions g = options.grid;
+  g.resolution_m = mapping::ResolutionWithin(mapping::ScansBounds(scans, g, options.margin_m),
+                                             g.resolution_m, options.max_cells);
+  return mapping::RenderGrid(scans, g, options.margin_m);
 }
 
-slam::LoopClosureOptions LoopClosureOptionsOf(const io::SlamConfig& config, bool starts_known) {
+slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool shares_world_frame) {
   slam::LoopClosureOptions lc = config.loop_closure;
   lc.matcher = config.slam.matcher;
-  lc.components_share_frame = starts_known;
+  lc.shares_world_frame = shares_world_frame;
   return lc;
 }
 
-Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snapshot,
-                            const std::vector<TrackEntries>& tracks, const io::SlamConfig& config,
-                            bool starts_known) {
-  FinalGraph out;
+Result<OutputGraph> MakeOutputGraph(const std::shared_ptr<const graph::GraphData>& snapshot,
+                            const std::vector<AnchoredTrajectory>& tracks, const config::SlamConfig& config,
+                            bool shares_world_frame) {
+  OutputGraph out;
   out.graph = snapshot;
   if (config.close_loops) {
-    auto closed = slam::CloseLoops(*snapshot, LoopClosureOptionsOf(config, starts_known));
+    auto closed = slam::CloseLoops(*snapshot, LoopClosureOptionsOf(config, shares_world_frame));
     if (!closed) return closed.error();
     out.graph = closed->graph;
     out.loops = closed->report;
   }
   for (const auto& t : tracks) {
-    RobotTrack track{t.name, {}, t.robot};
+    RobotTrajectory track{t.name, {}, t.robot};
     for (const auto& [time, pose] : slam::WorldTrajectory(t.entries, *out.graph)) {
       track.poses.push_back({time, pose});
     }
@@ -97,10 +112,11 @@ Result<FinalGraph> Finalize(const std::shared_ptr<const graph::GraphData>& snaps
   return out;
 }
 
-Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
-                        const std::vector<RobotTrack>& tracks, const MapOptions& options) {
+Result<double> WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
+                                const std::vector<RobotTrajectory>& tracks,
+                                const MapOptions& options) {
   const grid::OccupancyGrid grid = RenderMap(data, options, tracks);
-  if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s;
+  if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s.error();
   mapping::Annotations annotations;
   annotations.title = options.title;
   for (const auto& t : tracks) {
@@ -119,14 +135,15 @@ Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
          l.world_p});
   }
   const cv::Mat image = mapping::RenderAnnotated(grid, annotations);
-  if (Status s = io::WritePng(image, dir + "/map.png"); !s) return s;
+  if (Status s = io::WritePng(image, dir + "/map.png"); !s) return s.error();
   if (Status s = io::WriteFileAtomically(dir + "/landmarks.csv", LandmarksCsv(landmarks)); !s) {
-    return s;
+    return s.error();
   }
-  return io::WriteGraphG2o(dir + "/graph.g2o", data);
+  if (Status s = io::WriteGraphG2o(dir + "/graph.g2o", data); !s) return s.error();
+  return grid.resolution_m();
 }
 
-Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrack>& tracks,
+Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrajectory>& tracks,
                          bool single_file) {
   for (const auto& track : tracks) {
     std::string path = dir;
@@ -142,14 +159,8 @@ Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrack>& 
   return OkStatus();
 }
 
-Status WriteTrajectory(const std::string& path, const RobotTrack& track) {
+Status WriteTrajectory(const std::string& path, const RobotTrajectory& track) {
   return io::WriteTum(path, track.poses);
-}
-
-std::string FormatSummaryYaml(const std::vector<std::pair<std::string, std::string>>& fields) {
-  std::string out;
-  for (const auto& [k, v] : fields) out += k + ": " + v + "\n";
-  return out;
 }
 
 }  // namespace manifold::station

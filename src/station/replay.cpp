@@ -6,11 +6,14 @@
 #include <memory>
 #include <unordered_map>
 
+#include "io/flat_yaml.h"
+#include "station/health.h"
+#include "common/text.h"
 #include "graph/graph.h"
 #include "io/atomic_file.h"
 #include "slam/loop_closure.h"
 #include "slam/robot_slam.h"
-#include "station/robot_mapper.h"
+#include "station/robot_tracks.h"
 #include "station/outputs.h"
 #include "station/scan_source.h"
 
@@ -24,14 +27,12 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-std::string Num(double v, int decimals = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
+std::string Num(double v, int decimals = 3) { return FixedDecimals(v, decimals); }
 
 std::string SummaryText(const ReplaySummary& s, const std::string& input) {
-  return FormatSummaryYaml({{"input", "\"" + input + "\""},
+  io::YamlFields coarse;
+  if (s.map_coarsened_to_m) coarse.push_back({"map_resolution_m", Num(*s.map_coarsened_to_m)});
+  return io::FormatFlatYaml(coarse) + io::FormatFlatYaml({{"input", "\"" + input + "\""},
                             {"input_measured", "\"" + s.input + "\""},
                             {"motion_prior", s.motion_prior},
                             {"robots", std::to_string(s.robots)},
@@ -39,13 +40,13 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"nodes", std::to_string(s.nodes)},
                             {"links", std::to_string(s.links)},
                             {"components", std::to_string(s.components)},
-                            {"relocalizations", std::to_string(s.relocalizations)},
-                            {"match_failures", std::to_string(s.match_failures)},
-                            {"lost", std::to_string(s.lost)},
-                            {"fallback_matches", std::to_string(s.fallback_matches)},
-                            {"odometry_bridges", std::to_string(s.odometry_bridges)},
-                            {"odometry_rejections", std::to_string(s.odometry_rejections)},
-                            {"reloc_searches", std::to_string(s.reloc_searches)},
+                            {"relocalizations", std::to_string(s.slam.relocalizations)},
+                            {"match_failures", std::to_string(s.slam.failures)},
+                            {"lost", std::to_string(s.slam.lost)},
+                            {"fallback_matches", std::to_string(s.slam.fallbacks)},
+                            {"odometry_bridges", std::to_string(s.slam.bridges)},
+                            {"odometry_rejections", std::to_string(s.slam.odometry_rejections)},
+                            {"reloc_searches", std::to_string(s.slam.reloc_searches)},
                             {"landmarks", std::to_string(s.landmarks)},
                             {"loop_closure_landmarks", std::to_string(s.loop_landmarks)},
                             {"loop_closure_candidates", std::to_string(s.loop_candidates)},
@@ -61,14 +62,15 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"slam_time_s", Num(s.slam_time_s)},
                             {"wall_time_s", Num(s.wall_time_s)},
                             {"real_time_factor",
-                             s.times_usable ? Num(s.real_time_factor, 1) : "null"}});
+                             s.times_usable ? Num(s.real_time_factor, 1) : "null"}}) +
+         HealthYaml(s.health);
 }
 
 // Closes loops on the graph so far and applies the result to it: the closures become links, the
 // refitted poses the nodes' poses. Returns the number of links added.
-Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const io::SlamConfig& config,
-                                     bool starts_known) {
-  auto closed = slam::CloseLoops(*graph.Snapshot(), LoopClosureOptionsOf(config, starts_known));
+Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const config::SlamConfig& config,
+                                     bool shares_world_frame) {
+  auto closed = slam::CloseLoops(*graph.Snapshot(), LoopClosureOptionsOf(config, shares_world_frame));
   if (!closed) return closed.error();
   for (const auto& link : closed->added_links) {
     if (Status st = graph.AddLink(link); !st) return st.error();
@@ -101,7 +103,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   auto source = OpenScanSource(log_path);
   if (!source) return source.error();
   const InputFacts facts = (*source)->Facts();
-  io::SlamConfig config = options.config;
+  config::SlamConfig config = options.config;
   const bool choose_prior = facts.measured && config.motion_prior_auto;
   if (choose_prior) {
     config.slam.motion_prior =
@@ -109,31 +111,30 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   }
 
   graph::Graph graph;
-  std::map<std::string, std::unique_ptr<RobotMapper>> robots;  // by name: deterministic
+  std::map<std::string, std::unique_ptr<RobotTracks>> robots;  // by name: deterministic
   std::uint32_t next_id = 0;
-  auto mapper = [&](const std::string& name) -> RobotMapper& {
+  auto tracks_of = [&](const std::string& name) -> RobotTracks& {
     auto& slot = robots[name];
     if (!slot) {
-      slot = std::make_unique<RobotMapper>(RobotId{next_id++}, name, &graph,
-                                           config.slam);
+      slot = std::make_unique<RobotTracks>(RobotId{next_id++}, name, &graph, config.slam);
     }
     return *slot;
   };
-  for (const auto& name : (*source)->RobotOrder()) mapper(name);
+  for (const auto& name : (*source)->RobotOrder()) tracks_of(name);
   const auto t_slam = Clock::now();
   std::size_t events = 0;
   bool any_scan = false;
-  // Online loop closing (offline logs): every close_loops_every_nodes new nodes.
-  const int every = config.close_loops ? config.close_loops_every_nodes : 0;
+  // Online loop closing (offline logs): every online_every_nodes new nodes.
+  const int every = config.close_loops ? config.online_every_nodes : 0;
   int new_nodes = 0;
   std::size_t online_links = 0, online_passes = 0;
   while (auto e = (*source)->Next()) {
-    if (const auto* scan = std::get_if<ScanEventIn>(&*e)) {
-      const slam::ScanEvent event = mapper(scan->robot).OnScan(*scan);
+    if (const auto* scan = std::get_if<ScanInput>(&*e)) {
+      const slam::ScanEvent event = tracks_of(scan->robot).OnScan(*scan);
       any_scan = true;
       if (every > 0 && MadeANode(event) && ++new_nodes >= every) {
         new_nodes = 0;
-        auto added = CloseLoopsOnline(graph, config, (*source)->StartsKnown());
+        auto added = CloseLoopsOnline(graph, config, (*source)->SharesWorldFrame());
         if (!added) return added.error();
         online_links += *added;
         ++online_passes;
@@ -141,41 +142,39 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
         for (auto& [name, robot] : robots) robot->Resync(*refitted);
       }
     } else {
-      const auto& sighting = std::get<SightingIn>(*e);
-      mapper(sighting.robot).OnSighting(sighting);
+      const auto& sighting = std::get<SightingInput>(*e);
+      tracks_of(sighting.robot).OnSighting(sighting);
     }
     if (options.progress && (++events % 64) == 0) options.progress((*source)->Progress());
   }
   const auto t_slam_end = Clock::now();
   if (!any_scan) return Error{"no laser scans to replay", log_path};
 
-  std::vector<TrackEntries> entries;
+  std::vector<AnchoredTrajectory> entries;
   ReplaySummary s;
+  std::size_t tracks_started = 0;
+  double distance_m = 0.0;
   for (const auto& [name, robot] : robots) {
     if (!robot->started()) continue;
     entries.push_back({name, robot->robot(), robot->TrajectoryEntries()});
-    const slam::SlamStats& st = robot->stats().slam;
-    s.relocalizations += st.relocalizations;
-    s.match_failures += st.failures;
-    s.lost += st.lost;
-    s.fallback_matches += st.fallbacks;
-    s.odometry_bridges += st.bridges;
-    s.odometry_rejections += st.odometry_rejections;
-    s.reloc_searches += st.reloc_searches;
+    s.slam += robot->stats().slam;
     s.landmark_sightings += robot->stats().sightings;
+    tracks_started += robot->stats().tracks;
+    distance_m += robot->stats().distance_m;
   }
-  auto final_graph = Finalize(graph.Snapshot(), entries, config, (*source)->StartsKnown());
-  if (!final_graph) return final_graph.error();
-  const auto& snapshot = final_graph->graph;
+  auto output_graph =
+      MakeOutputGraph(graph.Snapshot(), entries, config, (*source)->SharesWorldFrame());
+  if (!output_graph) return output_graph.error();
+  const auto& snapshot = output_graph->graph;
   s.graph = snapshot;
-  const std::vector<RobotTrack>& tracks = final_graph->tracks;
+  const std::vector<RobotTrajectory>& tracks = output_graph->tracks;
   s.online_closure_links = online_links;
   s.online_closings = online_passes;
-  s.loop_links = final_graph->loops.links;
-  s.loop_candidates = final_graph->loops.candidates;
-  s.loop_landmarks = final_graph->loops.landmarks;
-  s.proximity_candidates = final_graph->loops.proximity_candidates;
-  s.proximity_links = final_graph->loops.proximity_links;
+  s.loop_links = output_graph->loops.links;
+  s.loop_candidates = output_graph->loops.candidates;
+  s.loop_landmarks = output_graph->loops.landmarks;
+  s.proximity_candidates = output_graph->loops.proximity_candidates;
+  s.proximity_links = output_graph->loops.proximity_links;
   const SourceStats& in = (*source)->stats();
   s.robots = tracks.size();
   s.landmarks = EstimateLandmarks(*snapshot).size();
@@ -185,14 +184,21 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   s.components = snapshot->components().size();
   s.lines_skipped = in.lines_skipped;
   s.warnings = in.warnings;
+  s.health = AssessHealth({s.scans, s.slam.failures, tracks_started, s.components, distance_m,
+                           s.loop_candidates + s.proximity_candidates,
+                           s.loop_links + s.proximity_links});
   s.input = facts.description;
-  s.motion_prior = std::string(PriorName(config.slam.motion_prior)) + (choose_prior ? " (measured)" : "");
+  s.motion_prior =
+      std::string(PriorName(config.slam.motion_prior)) + (choose_prior ? " (measured)" : "");
   s.times_usable = facts.times_usable;
   s.data_duration_s = facts.times_usable ? in.last_scan_time_s - in.first_scan_time_s : 0.0;
   s.slam_time_s = Seconds(t_slam, t_slam_end);
 
-  MapOptions map{config.map, config.map_margin_m, "manifold replay"};
-  if (Status st = WriteMapAndGraph(out_dir, *snapshot, tracks, map); !st) return st.error();
+  const MapOptions map{config.map, config.map_margin_m, "manifold replay",
+                       config.map_max_megapixels * 1e6};
+  auto written = WriteMapAndGraph(out_dir, *snapshot, tracks, map);
+  if (!written) return written.error();
+  if (*written > map.grid.resolution_m) s.map_coarsened_to_m = *written;
   // A CARMEN log's one robot gets trajectory.tum; a session log's robots keep their names.
   const bool single_file = (*source)->RobotOrder().empty() && tracks.size() == 1 &&
                            tracks.front().name == "robot";

@@ -47,7 +47,10 @@ class CarmenSource final : public ScanSource {
       ++index;
     }
   }
-  std::optional<StreamEvent> Next() override {
+  // The odometry of a scan (io::ScanOdometry, measured in the constructor): the ODOM records'
+  // increments chained past GMapping's resets when the log has them, else FLASER's own odom
+  // fields; none for a scan no ODOM record preceded since the last scan.
+  std::optional<StreamInput> Next() override {
     while (next_ < log_.records.size()) {
       auto* laser = std::get_if<io::LaserRecord>(&log_.records[next_++]);
       if (laser == nullptr) continue;
@@ -57,7 +60,7 @@ class CarmenSource final : public ScanSource {
       ++scan_;
       // The map is built in the log's frame: the robot starts at the first scan's pose.
       if (!start_) start_ = laser->laser_pose * laser->scan.robot_T_laser.Inverse();
-      return ScanEventIn{"robot", std::make_shared<const scan::LaserScan>(std::move(laser->scan)),
+      return ScanInput{"robot", std::make_shared<const scan::LaserScan>(std::move(laser->scan)),
                          odom, start_, false};
     }
     return std::nullopt;
@@ -88,7 +91,7 @@ class SessionSource final : public ScanSource {
   SessionSource(io::SessionLogReader reader, std::uintmax_t file_bytes)
       : reader_(std::move(reader)), total_(file_bytes) {}
 
-  std::optional<StreamEvent> Next() override {
+  std::optional<StreamInput> Next() override {
     while (pending_.empty()) {
       auto rec = reader_.Next();
       if (!rec) {
@@ -106,7 +109,7 @@ class SessionSource final : public ScanSource {
       TakeDecoded();
     }
     if (!pending_.empty()) {
-      StreamEvent e = std::move(pending_.front());
+      StreamInput e = std::move(pending_.front());
       pending_.pop_front();
       return e;
     }
@@ -120,7 +123,7 @@ class SessionSource final : public ScanSource {
     return total_ == 0 ? 1.0 : std::min(1.0, static_cast<double>(done_) / total_);
   }
   const SourceStats& stats() const override { return stats_; }
-  bool StartsKnown() const override { return true; }
+  bool SharesWorldFrame() const override { return true; }
   std::vector<std::string> RobotOrder() const override {
     std::vector<std::string> out;
     for (const auto& [key, value] : reader_.metadata()) {
@@ -144,7 +147,7 @@ class SessionSource final : public ScanSource {
   // Moves what the decoder yielded into pending_, counting the scans.
   void TakeDecoded() {
     for (auto& e : decoded_) {
-      if (const auto* scan = std::get_if<ScanEventIn>(&e)) CountScan(stats_, scan->scan->timestamp_s);
+      if (const auto* scan = std::get_if<ScanInput>(&e)) CountScan(stats_, scan->scan->timestamp_s);
       pending_.push_back(std::move(e));
     }
     decoded_.clear();
@@ -152,8 +155,8 @@ class SessionSource final : public ScanSource {
 
   StreamDecoder decoder_;
   bool flushed_ = false;
-  std::vector<StreamEvent> decoded_;
-  std::deque<StreamEvent> pending_;
+  std::vector<StreamInput> decoded_;
+  std::deque<StreamInput> pending_;
   SourceStats stats_;
 };
 

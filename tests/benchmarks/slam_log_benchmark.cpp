@@ -21,9 +21,9 @@
 #include "io/carmen_log.h"
 #include "io/carmen_profile.h"
 #include "io/relations.h"
-#include "io/slam_config.h"
+#include "config/slam_config.h"
 #include "io/tum.h"
-#include "slam/evaluation.h"
+#include "evaluation/trajectory_metrics.h"
 #include "station/replay.h"
 
 namespace {
@@ -69,7 +69,7 @@ void ScoreTrajectory(const std::string& tum, const Reference& ref, Row& row) {
     a.push_back((*traj)[k].pose.translation());
     b.push_back(ref.poses[k].translation());
   }
-  const SE2 t = slam::AlignPoints(a, b);
+  const SE2 t = evaluation::AlignPoints(a, b);
   double sum = 0.0;
   row.ate_max_m = 0.0;
   for (std::size_t k = 0; k < a.size(); ++k) {
@@ -99,23 +99,23 @@ void ScoreRelations(const std::string& tum, const std::string& relations, Row& r
   auto traj = io::ReadTum(tum);
   auto rel = io::ReadRelations(relations);
   if (!traj || !rel) return;
-  std::vector<slam::TimedPose> t;
+  std::vector<evaluation::TimedPose> t;
   for (const auto& p : *traj) t.push_back({p.timestamp_s, p.pose});
-  std::vector<slam::PoseRelation> r;
+  std::vector<evaluation::PoseRelation> r;
   for (const auto& x : *rel) r.push_back({x.t1_s, x.t2_s, x.t1_T_t2});
-  const auto result = slam::EvaluateRelations(t, r);
+  const auto result = evaluation::EvaluateRelations(t, r);
   row.trans_m = result.kummerle.trans_m.mean;
   row.rot_deg = result.kummerle.rot_deg.mean;
 }
 
-bool Run(const std::string& log, const std::string& out, const io::SlamConfig& config, int runs,
+bool Run(const std::string& log, const std::string& out, const config::SlamConfig& settings, int runs,
          Row& row) {
   std::vector<double> walls;
   station::ReplaySummary s;
   for (int k = 0; k < runs; ++k) {
     std::filesystem::remove_all(out);
     station::ReplayOptions options;
-    options.config = config;
+    options.config = settings;
     auto r = station::Replay(log, out, options);
     if (!r) {
       std::fprintf(stderr, "%s: %s\n", log.c_str(), r.error().Message().c_str());
@@ -148,14 +148,14 @@ int main(int argc, char** argv) {
     else if (a == "--config" && i + 1 < argc) config_path = argv[++i];
     else logs.push_back(a);
   }
-  io::SlamConfig config = io::DefaultSlamConfig();
+  config::SlamConfig settings = config::DefaultSlamConfig();
   if (!config_path.empty()) {
-    auto c = io::LoadSlamConfig(config_path);
+    auto c = config::LoadSlamConfig(config_path);
     if (!c) {
       std::fprintf(stderr, "%s\n", c.error().Message().c_str());
       return 2;
     }
-    config = *c;
+    settings = *c;
   }
   std::printf("%-26s %-14s %6s %5s %5s %8s %7s %s\n", "log", "settings", "scans", "nodes",
               "comps", "wall (s)", "x real", "accuracy");
@@ -168,9 +168,9 @@ int main(int argc, char** argv) {
       std::printf("%-26s skipped: %s is absent\n", name.c_str(), log.c_str());
       continue;
     }
-    std::vector<std::pair<std::string, io::SlamConfig>> variants{{"defaults", config}};
+    std::vector<std::pair<std::string, config::SlamConfig>> variants{{"defaults", settings}};
     if (!relations.empty()) {
-      io::SlamConfig no_loops = config;
+      config::SlamConfig no_loops = settings;
       no_loops.close_loops = false;
       variants.insert(variants.begin(), {"no loop closing", no_loops});
     }

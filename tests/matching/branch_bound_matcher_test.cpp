@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "matching/prepared_scan.h"
-#include "synthetic_world.h"
+#include "support/synthetic_world.h"
 
 namespace manifold::matching {
 namespace {

@@ -11,8 +11,11 @@
 #include <thread>
 
 #include "server_fixture.h"
+#include "sim/truth_files.h"
 #include "test_client.h"
 #include "usarsim/frames.h"
+#include "support/files.h"
+#include "usarsim/messages.h"
 
 namespace manifold::sim::server::testing {
 namespace {
@@ -66,12 +69,6 @@ int CountLasers(TestClient& client, std::chrono::milliseconds window) {
   return n;
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class SimServerTest : public ::testing::Test {
  protected:
@@ -191,11 +188,12 @@ TEST_F(SimServerTest, LeftSlowerThanRightTurnsLeft) {
 TEST_F(SimServerTest, GetConfAndGetGeoDescribeRobotAndSensors) {
   RunningServer server(FastOptions());
   TestClient client;
-  ASSERT_TRUE(client.Connect(server.port()));
-  const std::pair<const char*, const char*> expected[] = {{"Robot", "{Type GroundVehicle}"},
-                                                          {"RangeScanner", "{Type RangeScanner}"},
-                                                          {"RFID", "{Type RFID}"},
-                                                          {"VictRFID", "{Type VictRFID}"}};
+  ASSERT_TRUE(Spawn(client, server.port(), "R1", server.world().start_poses.at(0).tag));
+  const std::pair<const char*, const char*> expected[] = {
+      {"Robot", "{Type GroundVehicle}"},     {"RangeScanner", "{Type RangeScanner}"},
+      {"Odometry", "{Type Odometry}"},       {"INS", "{Type INS}"},
+      {"GroundTruth", "{Type GroundTruth}"}, {"RFID", "{Type RFID}"},
+      {"VictRFID", "{Type VictRFID}"}};
   for (const auto& [type, marker] : expected) {
     for (const char* command : {"CONF", "GEO"}) {
       client.SendLine(std::string("GET") + command + " {Type " + type + "}");
@@ -211,11 +209,9 @@ TEST_F(SimServerTest, GetConfAndGetGeoDescribeRobotAndSensors) {
 }
 
 TEST_F(SimServerTest, RfidReleaserAnswersOkAndTagIsInTruth) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("sim_server_rfid_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const auto dir = manifold::testing::FreshTestDir("sim_server");
   ServerOptions options = FastOptions();
-  options.truth_out_dir = dir.string();
+  options.write_truth = [d = dir.string()](const Truth& t) { return sim::WriteTruthFiles(d, t); };
   RunningServer server(options);
   TestClient client;
   const auto pose = Spawn(client, server.port(), "R1", server.world().start_poses.at(0).tag);
@@ -227,7 +223,7 @@ TEST_F(SimServerTest, RfidReleaserAnswersOkAndTagIsInTruth) {
   EXPECT_EQ(Segment(*res, "Type"), "RFIDReleaser");
   client.Close();
   ASSERT_TRUE(server.Stop().ok());
-  const std::string csv = ReadText((dir / "landmarks.csv").string());
+  const std::string csv = manifold::testing::ReadText((dir / "landmarks.csv").string());
   // Released ids start at 10000 (ReleaserOptions); the tag lies under the robot (world frame).
   const auto at = csv.find("rfid,10000,");
   ASSERT_NE(at, std::string::npos) << csv;
@@ -347,18 +343,16 @@ TEST_F(SimServerTest, DisconnectRobotCutsOnlyThatRobotsConnection) {
 }
 
 TEST_F(SimServerTest, WritesTruthFilesWhenStopped) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("sim_server_truth_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const auto dir = manifold::testing::FreshTestDir("sim_server");
   ServerOptions options = FastOptions();
-  options.truth_out_dir = dir.string();
+  options.write_truth = [d = dir.string()](const Truth& t) { return sim::WriteTruthFiles(d, t); };
   RunningServer server(options);
   TestClient client;
   ASSERT_TRUE(Spawn(client, server.port(), "Truthy", server.world().start_poses.at(0).tag));
   const int lasers = CountLasers(client, 300ms);
   client.Close();
   ASSERT_TRUE(server.Stop().ok());
-  const std::string tum = ReadText((dir / "Truthy.tum").string());
+  const std::string tum = manifold::testing::ReadText((dir / "Truthy.tum").string());
   const auto poses = std::count(tum.begin(), tum.end(), '\n');
   EXPECT_GE(poses, lasers);
   EXPECT_LE(poses, lasers + 20);
@@ -367,7 +361,7 @@ TEST_F(SimServerTest, WritesTruthFilesWhenStopped) {
   ASSERT_EQ(std::sscanf(tum.c_str(), "%lf %lf %lf", &t, &x, &y), 3);
   EXPECT_NEAR(x, start.x(), 0.02);  // world frame
   EXPECT_NEAR(y, start.y(), 0.02);
-  const std::string csv = ReadText((dir / "landmarks.csv").string());
+  const std::string csv = manifold::testing::ReadText((dir / "landmarks.csv").string());
   EXPECT_TRUE(csv.starts_with("type,id,x,y\n"));
   const auto lines = std::count(csv.begin(), csv.end(), '\n');
   EXPECT_EQ(static_cast<std::size_t>(lines),
@@ -386,6 +380,74 @@ TEST_F(SimServerTest, StopsByItselfAfterDuration) {
   ASSERT_TRUE(server.Run().ok());
   EXPECT_LT(Clock::now() - start, 2s);
   EXPECT_NEAR(server.sim_time_s(), 2.0, 0.02);
+}
+
+}  // namespace
+}  // namespace manifold::sim::server::testing
+
+namespace manifold::sim::server::testing {
+namespace {
+
+// Issue 13: beyond max_connections a connection is refused; the ones inside are served.
+TEST_F(SimServerTest, RefusesConnectionsBeyondTheCap) {
+  ServerOptions options = FastOptions();
+  options.max_connections = 2;
+  RunningServer server(options);
+  TestClient a, b, c;
+  ASSERT_TRUE(a.Connect(server.port()));
+  ASSERT_TRUE(a.WaitForPrefix("NFO"));
+  ASSERT_TRUE(b.Connect(server.port()));
+  ASSERT_TRUE(b.WaitForPrefix("NFO"));
+  ASSERT_TRUE(c.Connect(server.port()));  // the handshake completes; then the server closes it
+  EXPECT_TRUE(c.WaitForClose(2s));
+  EXPECT_EQ(server.server().connection_count(), 2u);
+  a.Close();
+  // A place is free again.
+  const auto deadline = Clock::now() + 2s;
+  while (server.server().connection_count() > 1 && Clock::now() < deadline) {
+    std::this_thread::sleep_for(5ms);
+  }
+  TestClient d;
+  ASSERT_TRUE(d.Connect(server.port()));
+  EXPECT_TRUE(d.WaitForPrefix("NFO"));
+}
+
+// Issue 13: a connection that never spawns a robot is dropped after idle_timeout_s; one that
+// did stays.
+TEST_F(SimServerTest, DropsConnectionsThatNeverInit) {
+  ServerOptions options = FastOptions();
+  options.idle_timeout_s = 0.4;
+  RunningServer server(options);
+  TestClient idle, busy;
+  ASSERT_TRUE(idle.Connect(server.port()));
+  ASSERT_TRUE(Spawn(busy, server.port(), "R1", server.world().start_poses.at(0).tag));
+  const auto start = Clock::now();
+  idle.SendLine("GETSTARTPOSES");  // talking is not spawning
+  EXPECT_TRUE(idle.WaitForClose(3s));
+  const double waited = std::chrono::duration<double>(Clock::now() - start).count();
+  EXPECT_GT(waited, 0.3);
+  EXPECT_LT(waited, 1.5);
+  EXPECT_TRUE(GroundTruth(busy).has_value()) << "the robot's connection stays";
+}
+
+// USARSim writes each line on its own (SendLine); with write_per_line the stream stays whole.
+TEST_F(SimServerTest, OneWritePerLineKeepsEveryLine) {
+  ServerOptions options = FastOptions();
+  options.write_per_line = true;
+  RunningServer server(options);
+  TestClient client;
+  ASSERT_TRUE(Spawn(client, server.port(), "R1", server.world().start_poses.at(0).tag));
+  int lasers = 0, decoded = 0, lines = 0;
+  const auto end = Clock::now() + 1s;
+  while (Clock::now() < end) {
+    const auto line = client.ReadLine(500ms);
+    if (!line) break;
+    ++lines;
+    decoded += usarsim::Decode(*line).ok();
+    lasers += IsLaser(*line);
+  }
+  EXPECT_GT(lasers, 10);  // 1 s wall at time-scale 20: about 100 scans
+  EXPECT_EQ(decoded, lines);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/result.h"
+#include "sim/truth.h"
 
 namespace manifold::sim::server {
 
@@ -34,6 +35,8 @@ class Host {
   virtual void HandleLine(ClientId client, std::string_view line, std::string* reply) = 0;
   // The client is gone: its robot is removed.
   virtual void Disconnect(ClientId client) = 0;
+  // True once the client's INIT spawned a robot (and until that robot is removed).
+  virtual bool Spawned(ClientId client) const = 0;
   // The clients whose robot was spawned under `name` (INIT {Name name}); empty when none.
   virtual std::vector<ClientId> ClientsOfRobot(const std::string& name) const = 0;
   // Advances the simulation by dt_s; appends each client's new lines to `outputs`.
@@ -41,8 +44,8 @@ class Host {
   virtual double time_s() const = 0;
   virtual std::string world_name() const = 0;
   virtual std::size_t robot_count() const = 0;
-  // Writes <dir>/<robot>.tum and <dir>/landmarks.csv atomically.
-  virtual Status WriteTruth(const std::string& dir) const = 0;
+  // The truth so far: every robot's pose at each of its laser scans, the tags and victims.
+  virtual Truth truth() const = 0;
 };
 
 }  // namespace manifold::sim::server

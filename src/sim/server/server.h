@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -29,7 +30,20 @@ struct ServerOptions {
   std::size_t max_queued_bytes = 1 << 20;  // per connection; a client beyond it is cut off
   int socket_send_buffer_bytes = 0;        // SO_SNDBUF of accepted sockets; 0 = system default
   bool handle_signals = false;             // stop on SIGINT / SIGTERM
-  std::string truth_out_dir;               // when set, Run() writes truth files there at the end
+  // When set, Run() hands it the truth at the end (e.g. sim::WriteTruthFiles) and returns its
+  // status.
+  std::function<Status(const Truth&)> write_truth;
+  // Connections beyond this many are refused (accepted, logged and closed); 0 = no cap.
+  int max_connections = 64;
+  // A connection that has not spawned a robot this many wall seconds after connecting is
+  // dropped (logged); 0 = never.
+  double idle_timeout_s = 120.0;
+  // One socket write per protocol line, as USARSim's SendLine does, instead of one per tick.
+  bool write_per_line = false;
+  // After a failed accept (e.g. no file descriptors left) the next one waits this long,
+  // doubling up to max_accept_backoff_s, so the loop never spins.
+  double accept_backoff_s = 0.01;
+  double max_accept_backoff_s = 1.0;
 };
 
 class Server {
@@ -45,7 +59,7 @@ class Server {
   // The bound port (after Listen()).
   std::uint16_t port() const;
   // Serves until Stop(), a signal or the duration; then closes every connection and, when
-  // truth_out_dir is set, writes the truth files. Blocks the calling thread.
+  // write_truth is set, hands it the truth. Blocks the calling thread.
   Status Run();
   // Asks Run() to return; thread-safe, idempotent.
   void Stop();
