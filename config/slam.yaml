@@ -35,11 +35,11 @@ slam:
     unsettled: false        # also refuse a match that never settled (live missions: true)
   odometry_bridge:          # with the odometry prior: a scan that does not match becomes a
     enabled: false          # node linked by the odometry increment instead (never lost);
-    sigma_floor_m: 0.02     # its sigma = floor + per_m * distance (+ per_rad * |turn|)
+    sigma_floor_m: 0.03     # its sigma = floor + per_m * distance (+ per_rad * |turn|)
     sigma_per_m: 0.1
     sigma_m_per_rad: 0.15   # translation sigma per radian turned (turns on the spot slip)
-    sigma_floor_rad: 0.01
-    sigma_rad_per_rad: 0.1
+    sigma_floor_rad: 0.02
+    sigma_rad_per_rad: 0.15
     sigma_rad_per_m: 0.05
   matcher:                  # Weighted Scan Matcher (Pfister et al. 2002)
     range_sigma_m: 0.01
