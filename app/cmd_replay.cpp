@@ -37,9 +37,10 @@ void Add(CLI::App& sub, Args& args) {
                  "config/slam.yaml; config/slam-keyframes.yaml for logs of sparse keyframes, "
                  "such as the GMapping-corrected Intel and ACES logs)");
   sub.add_option("--motion-prior", args.motion_prior,
-                 "override slam.motion_prior (default constant_velocity: the last scan-matched\n"
-                 "displacement; none: the paper's way; odometry: the log's odometry)")
-      ->check(CLI::IsMember({"none", "constant_velocity", "odometry"}));
+                 "override slam.motion_prior (default auto: a CARMEN log is measured first and\n"
+                 "gets odometry when it has real odometry, else constant_velocity, the last\n"
+                 "scan-matched displacement; none: the paper's way; odometry: the log's odometry)")
+      ->check(CLI::IsMember({"auto", "none", "constant_velocity", "odometry"}));
   sub.add_option("--web", args.web,
                  "show the replay in the operator's page at [HOST:]PORT, as a live mission "
                  "(default: no page)");
@@ -71,7 +72,10 @@ int Run(const Args& args) {
     options.config = config::DefaultMissionSlamConfig();  // reproduce the live mission
   }
   if (!args.motion_prior.empty()) {
-    options.config.slam.motion_prior = *config::ParseMotionPrior(args.motion_prior);  // CLI-checked
+    options.config.motion_prior_auto = args.motion_prior == "auto";
+    if (!options.config.motion_prior_auto) {
+      options.config.slam.motion_prior = *config::ParseMotionPrior(args.motion_prior);  // checked
+    }
   }
   config::WebConfig web;
   web.enabled = false;
@@ -96,17 +100,22 @@ int Run(const Args& args) {
     return app::kExitBadInput;
   }
   const auto& s = *result;
+  if (!s.input.empty()) std::printf("input: %s; motion prior %s\n", s.input.c_str(), s.motion_prior.c_str());
   for (const auto& w : s.warnings) spdlog::warn("{}: {}", args.log, w);
   if (s.lines_skipped > s.warnings.size()) {
     spdlog::warn("{} more lines skipped", s.lines_skipped - s.warnings.size());
   }
+  char pace[96] = "no real-time factor (time stamps unusable)";
+  if (s.times_usable) {
+    std::snprintf(pace, sizeof pace, "%.1fx real time", s.real_time_factor);
+  }
   std::printf(
-      "replayed %zu scans (%.1f s of data) in %.3f s (SLAM %.3f s): %.1fx real time\n"
+      "replayed %zu scans (%.1f s of data) in %.3f s (SLAM %.3f s): %s\n"
       "graph: %zu nodes, %zu links, %zu components; %zu relocalizations, %zu failed matches, "
       "%zu lost, %zu correlative fallbacks, %zu old-node searches; %zu lines skipped; "
       "%zu loop-closure links (landmarks), %zu (nearby nodes)\n"
       "outputs in %s\n",
-      s.scans, s.data_duration_s, s.wall_time_s, s.slam_time_s, s.real_time_factor, s.nodes,
+      s.scans, s.data_duration_s, s.wall_time_s, s.slam_time_s, pace, s.nodes,
       s.links, s.components, s.slam.relocalizations, s.slam.failures, s.slam.lost,
       s.slam.fallbacks, s.slam.reloc_searches, s.lines_skipped, s.loop_links, s.proximity_links,
       args.out.c_str());

@@ -4,8 +4,10 @@
 slam:
   # none: the last estimate seeds each match (the paper's way; motion along a featureless
   # corridor is then unobservable); constant_velocity: the last displacement repeated (still
-  # laser only); odometry: the odometry increment (when the log or robot has it).
-  motion_prior: constant_velocity
+  # laser only); odometry: the odometry increment (when the log or robot has it); auto: a
+  # replayed CARMEN log is measured first and gets odometry when it has real odometry, else
+  # constant_velocity (elsewhere auto is constant_velocity).
+  motion_prior: auto
   new_node:                 # a node + link is made when the match against the current node...
     distance_m: 0.5         # ...has moved this far,
     rotation_rad: 0.35      # ...or turned this much,
@@ -33,10 +35,11 @@ slam:
     unsettled: false        # also refuse a match that never settled (live missions: true)
   odometry_bridge:          # with the odometry prior: a scan that does not match becomes a
     enabled: false          # node linked by the odometry increment instead (never lost);
-    sigma_floor_m: 0.02     # its sigma = floor + per_m * distance (+ per_rad * |turn|)
+    sigma_floor_m: 0.03     # its sigma = floor + per_m * distance (+ per_rad * |turn|)
     sigma_per_m: 0.1
-    sigma_floor_rad: 0.01
-    sigma_rad_per_rad: 0.1
+    sigma_m_per_rad: 0.15   # translation sigma per radian turned (turns on the spot slip)
+    sigma_floor_rad: 0.02
+    sigma_rad_per_rad: 0.15
     sigma_rad_per_m: 0.05
   matcher:                  # Weighted Scan Matcher (Pfister et al. 2002)
     range_sigma_m: 0.01
@@ -45,6 +48,28 @@ slam:
     final_gate_m: 0.12
     min_correspondences: 20
     min_overlap_ratio: 0.25
+    point_to_point_without_normal: false  # pair reference points with no fitted normal too
+  prior:                    # every step's prior and its uncertainty (slam/step_prior.h)
+    gate_chi2: 16.3         # an accepted match lands within this squared Mahalanobis distance
+    noise_rate: 0.05        # the prior's noise scale is learnt from the log at this rate
+    motion_sigma_floor_m: 0.05  # the constant-velocity model's noise (without odometry):
+    motion_sigma_per_m: 0.5     # floor + per metre + per radian of the last displacement
+    motion_sigma_m_per_rad: 0.0
+    motion_sigma_floor_rad: 0.03
+    motion_sigma_rad_per_rad: 0.5
+    motion_sigma_rad_per_m: 0.1
+  scan_to_map:              # when the prior's window exceeds the matcher's basin or the match
+    enabled: true           # fails: branch-and-bound search against the local map of recent
+    step_m: 0.3             # nodes, refined by WSM (slam/scan_to_map.h)
+    step_rad: 0.2
+    nodes: 8
+    radius_m: 15.0
+    resolution_m: 0.1
+    min_score: 0.2
+    point_to_point: true
+    sigmas: 4.0             # the window: this many sigmas of the prior, at most max_window_*
+    max_window_m: 2.0
+    max_window_rad: 3.15
 loop_closure:               # before the outputs, on a copy of the graph (slam/loop_closure.h)
   enabled: true
   min_node_gap: 30          # landmark pairs on one track: nodes at least this far apart

@@ -74,6 +74,7 @@ struct RfidDropPolicy {
 // nodes back (the heading error of a lone robot's chain was behind the worst maps).
 inline SlamConfig DefaultMissionSlamConfig() {
   SlamConfig c = DefaultSlamConfig();
+  c.motion_prior_auto = false;  // live robots name their prior
   c.slam.motion_prior = slam::MotionPrior::kOdometry;
   c.slam.matcher.model.drop_blobs_narrower_than_m = 0.8;
   c.slam.degenerate_keeps_prediction = true;

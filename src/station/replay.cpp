@@ -35,6 +35,8 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
   io::YamlFields coarse;
   if (s.map_coarsened_to_m) coarse.push_back({"map_resolution_m", Num(*s.map_coarsened_to_m)});
   return io::FormatFlatYaml(coarse) + io::FormatFlatYaml({{"input", "\"" + input + "\""},
+                            {"input_measured", "\"" + s.input + "\""},
+                            {"motion_prior", s.motion_prior},
                             {"robots", std::to_string(s.robots)},
                             {"scans", std::to_string(s.scans)},
                             {"nodes", std::to_string(s.nodes)},
@@ -61,7 +63,8 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"data_duration_s", Num(s.data_duration_s)},
                             {"slam_time_s", Num(s.slam_time_s)},
                             {"wall_time_s", Num(s.wall_time_s)},
-                            {"real_time_factor", Num(s.real_time_factor, 1)}}) +
+                            {"real_time_factor",
+                             s.times_usable ? Num(s.real_time_factor, 1) : "null"}}) +
          HealthYaml(s.health);
 }
 
@@ -80,6 +83,15 @@ Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const config::SlamConf
   return closed->added_links.size();
 }
 
+const char* PriorName(slam::MotionPrior p) {
+  switch (p) {
+    case slam::MotionPrior::kNone: return "none";
+    case slam::MotionPrior::kConstantVelocity: return "constant_velocity";
+    case slam::MotionPrior::kOdometry: return "odometry";
+  }
+  return "?";
+}
+
 bool MadeANode(slam::ScanEvent e) {
   return e == slam::ScanEvent::kFirstNode || e == slam::ScanEvent::kNewNode ||
          e == slam::ScanEvent::kBridged || e == slam::ScanEvent::kLost;
@@ -92,6 +104,13 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   const auto t0 = Clock::now();
   auto source = OpenScanSource(log_path);
   if (!source) return source.error();
+  const InputFacts facts = (*source)->Facts();
+  config::SlamConfig config = options.config;
+  const bool choose_prior = facts.measured && config.motion_prior_auto;
+  if (choose_prior) {
+    config.slam.motion_prior =
+        facts.real_odometry ? slam::MotionPrior::kOdometry : slam::MotionPrior::kConstantVelocity;
+  }
 
   graph::Graph graph;
   std::map<std::string, std::unique_ptr<RobotTracks>> robots;  // by name: deterministic
@@ -99,8 +118,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   auto tracks_of = [&](const std::string& name) -> RobotTracks& {
     auto& slot = robots[name];
     if (!slot) {
-      slot = std::make_unique<RobotTracks>(RobotId{next_id++}, name, &graph,
-                                           options.config.slam);
+      slot = std::make_unique<RobotTracks>(RobotId{next_id++}, name, &graph, config.slam);
     }
     return *slot;
   };
@@ -109,7 +127,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   std::size_t events = 0;
   bool any_scan = false;
   // Online loop closing (offline logs): every online_every_nodes new nodes.
-  const int every = options.config.close_loops ? options.config.online_every_nodes : 0;
+  const int every = config.close_loops ? config.online_every_nodes : 0;
   int new_nodes = 0;
   std::size_t online_links = 0, online_passes = 0;
   const bool watched = options.web != nullptr || options.speed > 0.0;
@@ -121,7 +139,7 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
       any_scan = true;
       if (every > 0 && MadeANode(event) && ++new_nodes >= every) {
         new_nodes = 0;
-        auto added = CloseLoopsOnline(graph, options.config, (*source)->SharesWorldFrame());
+        auto added = CloseLoopsOnline(graph, config, (*source)->SharesWorldFrame());
         if (!added) return added.error();
         online_links += *added;
         ++online_passes;
@@ -150,9 +168,11 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     tracks_started += robot->stats().tracks;
     distance_m += robot->stats().distance_m;
   }
-  auto output_graph = MakeOutputGraph(graph.Snapshot(), entries, options.config, (*source)->SharesWorldFrame());
+  auto output_graph =
+      MakeOutputGraph(graph.Snapshot(), entries, config, (*source)->SharesWorldFrame());
   if (!output_graph) return output_graph.error();
   const auto& snapshot = output_graph->graph;
+  s.graph = snapshot;
   const std::vector<RobotTrajectory>& tracks = output_graph->tracks;
   s.online_closure_links = online_links;
   s.online_closings = online_passes;
@@ -173,11 +193,15 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   s.health = AssessHealth({s.scans, s.slam.failures, tracks_started, s.components, distance_m,
                            s.loop_candidates + s.proximity_candidates,
                            s.loop_links + s.proximity_links});
-  s.data_duration_s = in.last_scan_time_s - in.first_scan_time_s;
+  s.input = facts.description;
+  s.motion_prior =
+      std::string(PriorName(config.slam.motion_prior)) + (choose_prior ? " (measured)" : "");
+  s.times_usable = facts.times_usable;
+  s.data_duration_s = facts.times_usable ? in.last_scan_time_s - in.first_scan_time_s : 0.0;
   s.slam_time_s = Seconds(t_slam, t_slam_end);
 
-  const MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay",
-                       options.config.map_max_megapixels * 1e6};
+  const MapOptions map{config.map, config.map_margin_m, "manifold replay",
+                       config.map_max_megapixels * 1e6};
   auto written = WriteMapAndGraph(out_dir, *snapshot, tracks, map);
   if (!written) return written.error();
   if (*written > map.grid.resolution_m) s.map_coarsened_to_m = *written;
@@ -186,7 +210,8 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
                            tracks.front().name == "robot";
   if (Status st = WriteTrajectories(out_dir, tracks, single_file); !st) return st.error();
   s.wall_time_s = Seconds(t0, Clock::now());
-  s.real_time_factor = s.wall_time_s > 0 ? s.data_duration_s / s.wall_time_s : 0.0;
+  s.real_time_factor =
+      s.times_usable && s.wall_time_s > 0 ? s.data_duration_s / s.wall_time_s : 0.0;
   if (Status st = io::WriteFileAtomically(out_dir + "/summary.yaml", SummaryText(s, log_path));
       !st) {
     return st.error();

@@ -5,11 +5,13 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "common/result.h"
 #include "config/slam_config.h"
+#include "graph/graph_data.h"
 #include "slam/robot_slam.h"
 #include "station/health.h"
 #include "station/operator_view.h"
@@ -37,7 +39,10 @@ struct ReplaySummary {
   // Online loop closing (config::SlamConfig::online_every_nodes): passes run and the links
   // they added (the counts above are those of the last closing, before the outputs).
   std::size_t online_closings = 0, online_closure_links = 0;
-  double data_duration_s = 0.0;  // last scan time - first scan time
+  std::string input;         // what was measured of the input (ScanSource::Facts), may be empty
+  std::string motion_prior;  // the prior used, "(measured)" when chosen from the input
+  bool times_usable = true;  // else no duration and no real-time factor
+  double data_duration_s = 0.0;  // last scan time - first scan time (0 when times unusable)
   double slam_time_s = 0.0;      // wall time of the SLAM alone
   double wall_time_s = 0.0;      // wall time including reading and writing the outputs
   double real_time_factor = 0.0;  // data_duration_s / wall_time_s
@@ -46,6 +51,8 @@ struct ReplaySummary {
   // Set when the map was too large for map.max_megapixels at its resolution: the coarser
   // resolution it was written at.
   std::optional<double> map_coarsened_to_m;
+  // The graph the outputs were written from (after loop closing), for benchmarks that score it.
+  std::shared_ptr<const graph::GraphData> graph;
 };
 
 // Runs the SLAM on `log_path` and writes out_dir/{trajectory.tum (a CARMEN log) |

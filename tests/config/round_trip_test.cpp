@@ -67,9 +67,10 @@ std::vector<std::string> SameLines(const std::string& a, const std::string& b) {
 
 TEST(RoundTrip, EverySlamKeyReadsBackTheValueWritten) {
   SlamConfig c = DefaultSlamConfig();
-  std::string prior = "constant_velocity";
+  std::string prior = "auto";  // the default (motion_prior_auto)
   PerturbAll(SlamConfigSection(c, prior));
-  c.slam.motion_prior = *ParseMotionPrior(prior);
+  c.motion_prior_auto = prior == "auto";
+  if (!c.motion_prior_auto) c.slam.motion_prior = *ParseMotionPrior(prior);
   const std::string written = WriteSlamConfig(c);
   EXPECT_TRUE(SameLines(written, WriteSlamConfig(DefaultSlamConfig())).empty())
       << "keys the test did not change: " << ::testing::PrintToString(

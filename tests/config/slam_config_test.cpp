@@ -30,6 +30,18 @@ TEST(SlamConfig, KeyframeLogSettingsLoad) {
   EXPECT_EQ(c->slam.motion_prior, DefaultSlamConfig().slam.motion_prior);
 }
 
+// A replayed log is measured and gets its prior chosen unless a file names one.
+TEST(SlamConfig, MotionPriorAutoIsTheDefaultUntilAPriorIsNamed) {
+  EXPECT_TRUE(DefaultSlamConfig().motion_prior_auto);
+  auto named = LoadSlamConfig(Write("named", "slam: {motion_prior: odometry}\n"));
+  ASSERT_TRUE(named.ok()) << named.error().Message();
+  EXPECT_FALSE(named->motion_prior_auto);
+  EXPECT_EQ(named->slam.motion_prior, slam::MotionPrior::kOdometry);
+  auto automatic = LoadSlamConfig(Write("auto", "slam: {motion_prior: auto}\n"));
+  ASSERT_TRUE(automatic.ok()) << automatic.error().Message();
+  EXPECT_TRUE(automatic->motion_prior_auto);
+}
+
 TEST(SlamConfig, ReadsValuesAndChoices) {
   auto c = LoadSlamConfig(Write("ok", "slam:\n  motion_prior: odometry\n  new_node: {distance_m: 1.5}\n"
                                       "map: {resolution_m: 0.1}\n"));

@@ -24,3 +24,7 @@ manifold_test(station_mission_browser_test SOURCES mission_browser_test.cpp
               DEPS manifold::station manifold::web manifold::sim_server manifold::sim_truth
                    manifold::sim_config manifold::test_support web_browser_support ${OpenCV_LIBS}
               LABELS slow)
+# The SLAM table on the public logs (scripts/bench.sh runs it; a program, not a test).
+manifold_benchmark(slam_log_benchmark
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/slam_log_benchmark.cpp
+  DEPS manifold::station manifold::config manifold::evaluation manifold::io manifold::slam)
