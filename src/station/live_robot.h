@@ -19,6 +19,7 @@
 #include "geometry/se2.h"
 #include "scan/laser_scan.h"
 #include "slam/robot_slam.h"
+#include "station/reading_validator.h"
 #include "station/robot_tracks.h"
 #include "usarsim/client/connection.h"
 #include "usarsim/messages.h"
@@ -38,6 +39,8 @@ struct LiveRobotStatus {
   int sessions = 0;
   std::uint64_t connect_attempts = 0;  // of the current session
   std::size_t lines_received = 0, malformed_lines = 0;
+  std::size_t server_commands = 0;  // client commands the server sent (recorded, not decoded)
+  ValidationStats validation;       // readings refused by the edge check (reading_validator.h)
   std::size_t scans_received = 0, scans_processed = 0, scans_dropped = 0;
   std::size_t queue_depth = 0, max_queue_depth = 0;
   std::size_t tags_released = 0, releases_failed = 0;

@@ -109,7 +109,11 @@ void RobotSession::OnLine(std::string_view line) {
   if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kReceived, line);
   decoded_.clear();
   auto message = usarsim::Decode(line);
-  Status st = message ? decoder_.Feed(spawn_.name, *message, &decoded_) : Status(message.error());
+  const bool command = message && IsClientCommand(*message);  // from a server: not decoded
+  Status st = !message  ? Status(message.error())
+              : command ? OkStatus()
+                        : decoder_.Feed(spawn_.name, *message, &decoded_);
+  const ValidationStats* validation = decoder_.validation(spawn_.name);
   bool res_ok = false, res_failed = false;
   if (message) {
     if (const auto* res = std::get_if<usarsim::Res>(&*message); res && res->type == "RFIDReleaser") {
@@ -119,15 +123,33 @@ void RobotSession::OnLine(std::string_view line) {
   {
     std::lock_guard lock(mu_);
     ++status_.lines_received;
-    if (!st) {
+    status_.server_commands += command ? 1 : 0;
+    if (!st && !IsRejection(st.error())) {
       if (status_.malformed_lines++ < 5) {
         spdlog::warn("{}: skipped a malformed line: {}", spawn_.name, st.error().Message());
       }
     }
+    if (validation != nullptr) NoteValidation(*validation, now);
     status_.tags_released += res_ok ? 1 : 0;
     status_.releases_failed += res_failed ? 1 : 0;
   }
   for (auto& e : decoded_) Push(std::move(e), now);
+}
+
+void RobotSession::NoteValidation(const ValidationStats& v, double now) {
+  const ValidationStats& before = status_.validation;
+  if (v.rejected == before.rejected && v.reanchors == before.reanchors) return;
+  const std::size_t rejected = v.rejected - before.rejected;
+  status_.validation = v;
+  // At most one line every few seconds per robot, saying how many were refused meanwhile.
+  unlogged_rejections_ += rejected;
+  if (now - last_validation_log_s_ < kValidationLogPeriodS && rejected > 0) return;
+  last_validation_log_s_ = now;
+  spdlog::warn("{}: {}{}", spawn_.name, v.last_problem,
+               unlogged_rejections_ > 1
+                   ? " (" + std::to_string(unlogged_rejections_) + " readings refused)"
+                   : std::string());
+  unlogged_rejections_ = 0;
 }
 
 void RobotSession::Push(StreamInput event, double receive_s) {

@@ -81,6 +81,9 @@ class RobotSession final : public LiveRobot {
   void OnLine(std::string_view line);
   void OnState(usarsim::client::ConnectionState state);
   void Push(StreamInput event, double receive_s);
+  // Takes the decoder's validation counts into the status and logs refusals (rate-limited);
+  // under mu_.
+  void NoteValidation(const ValidationStats& validation, double now);
   // Releases the decoder's held readings of this robot into the queue (end of a session).
   void FlushDecoder();
   // The session clock (the recorder's), 0 without a recorder.
@@ -106,6 +109,9 @@ class RobotSession final : public LiveRobot {
   bool session_ended_ = true;  // no more input for the SLAM thread
   bool connection_ended_ = true;
   LiveRobotStatus status_;
+  static constexpr double kValidationLogPeriodS = 5.0;
+  double last_validation_log_s_ = -1e300;  // session clock, under mu_
+  std::size_t unlogged_rejections_ = 0;
   std::vector<slam::TrajectoryEntry> trajectory_;
 };
 

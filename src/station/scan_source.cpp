@@ -7,6 +7,8 @@
 #include "io/carmen_log.h"
 #include "io/line_reader.h"
 #include "io/session_log.h"
+#include "station/reading_validator.h"
+#include "usarsim/messages.h"
 
 namespace manifold::station {
 
@@ -97,7 +99,14 @@ class SessionSource final : public ScanSource {
         continue;
       }
       done_ += rec->robot.size() + rec->line.size() + kRecordOverheadBytes;
-      if (Status st = decoder_.Feed(rec->robot, rec->line, &decoded_); !st) {
+      auto message = usarsim::Decode(rec->line);
+      // What only a client sends is not decoded when the server sent it (reading_validator.h).
+      if (message && rec->direction == io::Direction::kReceived && IsClientCommand(*message)) {
+        continue;
+      }
+      if (Status st =
+              message ? decoder_.Feed(rec->robot, *message, &decoded_) : Status(message.error());
+          !st) {
         Warn(stats_, reader_.line_no(), rec->robot + ": " + st.error().Message());
         continue;
       }

@@ -1,6 +1,7 @@
 #include "station/stream_decoder.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "usarsim/frames.h"
 #include "usarsim/laser.h"
@@ -23,6 +24,7 @@ struct StreamDecoder::Robot {
   bool conf_pending = false;   // a GETCONF {Type RangeScanner} sent and not answered yet
   bool geo_pending = false;    // the same for GETGEO
   std::vector<usarsim::Message> waiting;  // readings that came while a reply was pending
+  ReadingValidator validator;  // reading_validator.h: every reading is checked before decoding
 };
 
 StreamDecoder::StreamDecoder() = default;
@@ -31,6 +33,10 @@ StreamDecoder::StreamDecoder(StreamDecoder&&) noexcept = default;
 StreamDecoder& StreamDecoder::operator=(StreamDecoder&&) noexcept = default;
 
 namespace {
+
+// ToLaserScan's beam-count check is off: the validator allows what the printed FOV and
+// Resolution allow (reading_validator.h), which a fixed +-2 cannot (a 0.25 degree laser).
+constexpr int kBeamCountChecked = std::numeric_limits<int>::max() / 2;
 
 // A robot-relative location on the wire (x forward, y right) in the REP-103 robot frame.
 geometry::Point2 RobotPoint(const usarsim::Vec3& wire) {
@@ -66,6 +72,8 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
   auto& slot = robots_[robot_name];
   if (!slot) slot = std::make_unique<Robot>();
   Robot& robot = *slot;
+  robot.laser.max_count_mismatch = kBeamCountChecked;
+  if (Status admitted = robot.validator.Admit(m); !admitted) return admitted;
 
   if (const auto* get = std::get_if<usarsim::GetConf>(&m); get && get->type == "RangeScanner") {
     robot.conf_pending = true;
@@ -119,6 +127,11 @@ void StreamDecoder::Release(const std::string& robot_name, Robot& robot,
   for (const auto& m : waiting) static_cast<void>(Decode(robot_name, robot, m, out));
 }
 
+const ValidationStats* StreamDecoder::validation(const std::string& robot) const {
+  const auto it = robots_.find(robot);
+  return it == robots_.end() ? nullptr : &it->second->validator.stats();
+}
+
 void StreamDecoder::Flush(std::vector<StreamInput>* out) {
   for (auto& [name, robot] : robots_) Flush(name, out);
 }
@@ -152,7 +165,8 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
     if (robot.scanned) robot.pending_new_track = true;
     robot.scanned = false;
   } else if (const auto* odo = std::get_if<usarsim::OdometryReading>(&m)) {
-    const geometry::SE2 pose = usarsim::WireToWorldSE2(odo->x_m, odo->y_m, odo->theta_rad);
+    const geometry::SE2 pose = robot.validator.CorrectOdometry(
+        usarsim::WireToWorldSE2(odo->x_m, odo->y_m, odo->theta_rad));
     if (robot.scan_held) {
       const double t = robot.scan_held->scan->timestamp_s;
       if (!odo->time_s || *odo->time_s >= t) {
@@ -172,6 +186,7 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
       const geometry::SE2 mount = robot.laser.robot_T_laser;
       robot.laser = usarsim::LaserOptionsFrom(conf->items.front());
       robot.laser.robot_T_laser = mount;
+      robot.laser.max_count_mismatch = kBeamCountChecked;
     }
   } else if (const auto* geo = std::get_if<usarsim::SensorGeo>(&m)) {
     if (geo->type == "RangeScanner" && !geo->items.empty()) {

@@ -33,6 +33,7 @@
 #include "common/result.h"
 #include "geometry/se2.h"
 #include "scan/laser_scan.h"
+#include "station/reading_validator.h"
 #include "usarsim/messages.h"
 
 namespace manifold::station {
@@ -65,7 +66,8 @@ class StreamDecoder {
   StreamDecoder& operator=(StreamDecoder&&) noexcept;
 
   // Decodes one protocol line of `robot` (either direction) and appends what it yields to
-  // `out`. An undecodable line is an Error (what only) and changes nothing.
+  // `out`. An undecodable line is an Error (what only) and changes nothing; so is a reading the
+  // robot's ReadingValidator refuses (IsRejection; counted in validation()).
   Status Feed(const std::string& robot, std::string_view line, std::vector<StreamInput>* out);
   // The same for a line already decoded (the live station decodes once and looks at RES too).
   Status Feed(const std::string& robot, const usarsim::Message& message,
@@ -78,6 +80,9 @@ class StreamDecoder {
 
   // Readings held for an unanswered GETCONF / GETGEO at most (5 s of a 5 Hz laser).
   static constexpr int kMaxHeldScans = 25;
+
+  // What the robot's reading validator refused and reported so far; null before its first line.
+  const ValidationStats* validation(const std::string& robot) const;
 
   // Start poses learnt elsewhere (the live station asks on one robot's connection only).
   void SetStartPoses(const std::map<std::string, geometry::SE2>& poses) { start_poses_ = poses; }

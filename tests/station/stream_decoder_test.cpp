@@ -114,7 +114,10 @@ TEST(StreamDecoder, ASecondInitStartsANewTrackAtItsOwnPose) {
   EXPECT_NEAR(again.world_T_start->y(), 6.0, 1e-9);
   EXPECT_NEAR(again.world_T_start->theta(), -1.0, 1e-9);
   EXPECT_FALSE(again.odom_T_robot.has_value());  // the old odometry belonged to the old track
-  EXPECT_FALSE(std::get<ScanInput>(ScanWithOdometry(d, "A")[0]).new_track);
+  EXPECT_TRUE(Feed(d, "A", ScanAt("1.9")).empty());  // (the clock goes on: no earlier Time)
+  const auto next = Feed(d, "A", "SEN {Time 1.9} {Type Odometry} {Name Odometry} {Pose 0,0,0}");
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_FALSE(std::get<ScanInput>(next[0]).new_track);
 }
 
 TEST(StreamDecoder, TagsAndVictimsAreSightingsInTheRobotFrame) {
