@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <string>
 
 namespace manifold::grid {
 
@@ -27,13 +28,51 @@ OccupancyGrid::OccupancyGrid(const GridOptions& options, geometry::Point2 origin
   Resize(origin_world, width, height);
 }
 
+namespace {
+
+bool FiniteBounds(const Bounds& b) { return std::isfinite(b.min.x + b.min.y + b.max.x + b.max.y); }
+
+// Cells along one axis from `from` (on the lattice) to `to`, as a double (no overflow).
+double Cells(double from, double to, double res) {
+  return std::max(1.0, std::ceil((to - from) / res - 1e-9));
+}
+
+std::string CellsText(double w, double h) {
+  return std::to_string(static_cast<long long>(std::min(w, 1e15))) + " x " +
+         std::to_string(static_cast<long long>(std::min(h, 1e15)));
+}
+
+}  // namespace
+
+Status OccupancyGrid::CheckSize(const Bounds& b, const GridOptions& options) {
+  if (!FiniteBounds(b)) return Error{"the bounds are not finite", "grid"};
+  const double res = options.resolution_m;
+  const double w = Cells(std::floor(b.min.x / res) * res, b.max.x, res);
+  const double h = Cells(std::floor(b.min.y / res) * res, b.max.y, res);
+  if (w * h > static_cast<double>(options.max_cells)) {
+    return Error{"a grid of " + CellsText(w, h) + " cells (" +
+                     std::to_string(static_cast<long long>(std::min(b.max.x - b.min.x, 1e15))) +
+                     " x " +
+                     std::to_string(static_cast<long long>(std::min(b.max.y - b.min.y, 1e15))) +
+                     " m) is more than max_cells " + std::to_string(options.max_cells),
+                 "grid"};
+  }
+  return OkStatus();
+}
+
 OccupancyGrid OccupancyGrid::FromBounds(const Bounds& bounds, const GridOptions& options) {
   const double res = options.resolution_m;
+  if (!FiniteBounds(bounds)) return OccupancyGrid(options, {0.0, 0.0}, 1, 1);
   const double x0 = std::floor(bounds.min.x / res) * res;
   const double y0 = std::floor(bounds.min.y / res) * res;
-  const int w = std::max(1, static_cast<int>(std::ceil((bounds.max.x - x0) / res - 1e-9)));
-  const int h = std::max(1, static_cast<int>(std::ceil((bounds.max.y - y0) / res - 1e-9)));
-  return OccupancyGrid(options, {x0, y0}, w, h);
+  const double cap = static_cast<double>(std::max<std::size_t>(options.max_cells, 1));
+  double w = Cells(x0, bounds.max.x, res), h = Cells(y0, bounds.max.y, res);
+  if (w * h > cap) {  // cut: keep the aspect where possible
+    const double side = std::floor(std::sqrt(cap));
+    w = std::min(w, std::max(side, std::floor(cap / std::min(h, side))));
+    h = std::min(h, std::floor(cap / w));
+  }
+  return OccupancyGrid(options, {x0, y0}, static_cast<int>(w), static_cast<int>(h));
 }
 
 Bounds OccupancyGrid::WorldBounds() const {
@@ -93,13 +132,13 @@ bool OccupancyGrid::UpdateOnce(CellIndex c, float delta) {
   return true;
 }
 
-void OccupancyGrid::EnsureContains(const Bounds& b) {
-  if (!growable_) return;
-  if (!std::isfinite(b.min.x + b.min.y + b.max.x + b.max.y)) return;
+Status OccupancyGrid::EnsureContains(const Bounds& b) {
+  if (!growable_) return OkStatus();
+  if (!FiniteBounds(b)) return Error{"the bounds are not finite", "grid"};
   const Bounds have = WorldBounds();
   if (!empty() && b.min.x >= have.min.x && b.min.y >= have.min.y && b.max.x < have.max.x &&
       b.max.y < have.max.y) {
-    return;
+    return OkStatus();
   }
   const double m = options_.growth_margin_m;
   Bounds want{{b.min.x - m, b.min.y - m}, {b.max.x + m, b.max.y + m}};
@@ -112,9 +151,15 @@ void OccupancyGrid::EnsureContains(const Bounds& b) {
   const geometry::Point2 anchor = empty() ? geometry::Point2{0.0, 0.0} : origin_;
   const double x0 = anchor.x + std::floor((want.min.x - anchor.x) / res) * res;
   const double y0 = anchor.y + std::floor((want.min.y - anchor.y) / res) * res;
-  const int w = static_cast<int>(std::ceil((want.max.x - x0) / res));
-  const int h = static_cast<int>(std::ceil((want.max.y - y0) / res));
-  Resize({x0, y0}, w, h);
+  const double w = std::ceil((want.max.x - x0) / res);
+  const double h = std::ceil((want.max.y - y0) / res);
+  if (w * h > static_cast<double>(options_.max_cells)) {
+    return Error{"growing to " + CellsText(w, h) + " cells is more than max_cells " +
+                     std::to_string(options_.max_cells),
+                 "grid"};
+  }
+  Resize({x0, y0}, static_cast<int>(w), static_cast<int>(h));
+  return OkStatus();
 }
 
 void OccupancyGrid::Resize(geometry::Point2 new_origin, int new_width, int new_height) {

@@ -9,9 +9,11 @@
 // empty and grows when scans are inserted; FromBounds() makes a fixed-size grid instead.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "common/result.h"
 #include "geometry/se2.h"
 
 namespace manifold::grid {
@@ -32,6 +34,10 @@ struct GridOptions {
   double free_probability = 0.35;
   // A growable grid pads each growth by this much so that growth is rare.
   double growth_margin_m = 5.0;
+  // A grid never holds more cells than this (8 bytes each: 268 MB; 290 m square at 5 cm): a
+  // growth beyond is refused (an Error) and FromBounds is cut to it, so that no input can make
+  // a grid exhaust memory.
+  std::size_t max_cells = std::size_t{1} << 25;
 };
 
 struct CellIndex {
@@ -54,8 +60,12 @@ class OccupancyGrid {
   explicit OccupancyGrid(const GridOptions& options = {});
   // A fixed grid of width x height cells with its lower-left corner at origin_world.
   OccupancyGrid(const GridOptions& options, geometry::Point2 origin_world, int width, int height);
-  // A fixed grid covering `bounds` (snapped outward to whole cells).
+  // A fixed grid covering `bounds` (snapped outward to whole cells). Bounds that need more than
+  // max_cells (see CheckSize) or are not finite give a grid cut to max_cells from bounds.min (or
+  // one cell at the origin): callers that may see such bounds check first.
   static OccupancyGrid FromBounds(const Bounds& bounds, const GridOptions& options = {});
+  // OK when a grid covering `bounds` fits options.max_cells; else an Error naming its size.
+  static Status CheckSize(const Bounds& bounds, const GridOptions& options);
 
   const GridOptions& options() const { return options_; }
   double resolution_m() const { return options_.resolution_m; }
@@ -91,9 +101,9 @@ class OccupancyGrid {
   // Update() unless the cell was already updated in this batch; true when applied.
   bool UpdateOnce(CellIndex c, float delta);
 
-  // Grows a growable grid (with margin) so it contains `bounds`; no-op for a fixed grid or
-  // non-finite bounds.
-  void EnsureContains(const Bounds& bounds);
+  // Grows a growable grid (with margin) so it contains `bounds`; no-op for a fixed grid. An
+  // Error, the grid unchanged, for non-finite bounds or a growth beyond max_cells.
+  Status EnsureContains(const Bounds& bounds);
 
   // Row-major log-odds, row 0 = lowest y.
   const std::vector<float>& cells() const { return cells_; }

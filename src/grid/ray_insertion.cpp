@@ -69,14 +69,19 @@ std::vector<CellIndex> TraceCells(const OccupancyGrid& grid, geometry::Point2 fr
   return cells;
 }
 
-void InsertRay(OccupancyGrid& grid, geometry::Point2 from_world, geometry::Point2 to_world,
-               bool hit) {
+Status InsertRay(OccupancyGrid& grid, geometry::Point2 from_world, geometry::Point2 to_world,
+                 bool hit) {
   const GridOptions& o = grid.options();
-  grid.EnsureContains({{std::min(from_world.x, to_world.x), std::min(from_world.y, to_world.y)},
-                       {std::max(from_world.x, to_world.x), std::max(from_world.y, to_world.y)}});
+  if (Status st = grid.EnsureContains(
+          {{std::min(from_world.x, to_world.x), std::min(from_world.y, to_world.y)},
+           {std::max(from_world.x, to_world.x), std::max(from_world.y, to_world.y)}});
+      !st) {
+    return st;
+  }
   const CellIndex end =
       Traverse(grid, from_world, to_world, [&](CellIndex c) { grid.Update(c, o.log_odds_miss); });
   grid.Update(end, hit ? o.log_odds_hit : o.log_odds_miss);
+  return OkStatus();
 }
 
 Beam ClassifyBeam(const scan::LaserScan& scan, std::size_t i, const GridOptions& o) {
@@ -112,10 +117,12 @@ Bounds ScanBounds(const scan::LaserScan& scan, const geometry::SE2& world_T_robo
   return b;
 }
 
-void InsertScan(OccupancyGrid& grid, const scan::LaserScan& scan,
-                const geometry::SE2& world_T_robot) {
+Status InsertScan(OccupancyGrid& grid, const scan::LaserScan& scan,
+                  const geometry::SE2& world_T_robot) {
   const GridOptions& o = grid.options();
-  if (grid.growable()) grid.EnsureContains(ScanBounds(scan, world_T_robot, o));
+  if (grid.growable()) {
+    if (Status st = grid.EnsureContains(ScanBounds(scan, world_T_robot, o)); !st) return st;
+  }
   const geometry::SE2 world_T_laser = world_T_robot * scan.robot_T_laser;
   const geometry::Point2 origin = world_T_laser.translation();
   std::vector<Beam> beams(scan.ranges_m.size());
@@ -135,6 +142,7 @@ void InsertScan(OccupancyGrid& grid, const scan::LaserScan& scan,
     const CellIndex end = Traverse(grid, origin, beam.end_laser, miss);
     if (beam.use == BeamUse::kFreeOnly) miss(end);
   }
+  return OkStatus();
 }
 
 }  // namespace manifold::grid

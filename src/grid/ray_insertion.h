@@ -20,9 +20,10 @@ std::vector<CellIndex> TraceCells(const OccupancyGrid& grid, geometry::Point2 fr
                                   geometry::Point2 to_world);
 
 // Updates the cells of one beam: misses before the end cell, then a hit at the end cell when
-// `hit`, or a miss there too when not. Grows a growable grid to hold the beam.
-void InsertRay(OccupancyGrid& grid, geometry::Point2 from_world, geometry::Point2 to_world,
-               bool hit);
+// `hit`, or a miss there too when not. Grows a growable grid to hold the beam; when it may not
+// grow (OccupancyGrid::EnsureContains) nothing changes and the Error is returned.
+Status InsertRay(OccupancyGrid& grid, geometry::Point2 from_world, geometry::Point2 to_world,
+                 bool hit);
 
 // What a beam contributes: a hit at `end_laser`, free space up to it only, or nothing.
 enum class BeamUse { kIgnore, kHit, kFreeOnly };
@@ -41,8 +42,10 @@ Beam ClassifyBeam(const scan::LaserScan& scan, std::size_t i, const GridOptions&
 Bounds ScanBounds(const scan::LaserScan& scan, const geometry::SE2& world_T_robot,
                   const GridOptions& options);
 
-// Inserts a whole scan taken at world_T_robot, as one batch. Grows a growable grid first.
-void InsertScan(OccupancyGrid& grid, const scan::LaserScan& scan,
-                const geometry::SE2& world_T_robot);
+// Inserts a whole scan taken at world_T_robot, as one batch. Grows a growable grid first; when
+// it may not grow, the scan is not inserted and the Error is returned (a fixed grid takes the
+// part of the scan inside it).
+Status InsertScan(OccupancyGrid& grid, const scan::LaserScan& scan,
+                  const geometry::SE2& world_T_robot);
 
 }  // namespace manifold::grid

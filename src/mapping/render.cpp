@@ -31,7 +31,8 @@ grid::OccupancyGrid RenderGrid(std::span<const PosedScan> scans, const grid::Gri
   grid::OccupancyGrid grid =
       grid::OccupancyGrid::FromBounds(ScansBounds(scans, options, margin_m), options);
   for (const PosedScan& s : scans) {
-    if (s.scan != nullptr) grid::InsertScan(grid, *s.scan, s.world_T_robot);
+    // A fixed grid takes the part of each scan inside it: no error to handle.
+    if (s.scan != nullptr) static_cast<void>(grid::InsertScan(grid, *s.scan, s.world_T_robot));
   }
   return grid;
 }

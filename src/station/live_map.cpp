@@ -19,6 +19,13 @@ bool Moved(const geometry::SE2& a, const geometry::SE2& b) {
 
 LiveMap::LiveMap(const grid::GridOptions& options) : options_(options), grid_(options) {}
 
+void LiveMap::Insert(const scan::LaserScan& scan, const geometry::SE2& world_T_robot) {
+  if (Status st = grid::InsertScan(grid_, scan, world_T_robot); !st) {
+    ++scans_refused_;
+    last_error_ = st.error().Message();
+  }
+}
+
 bool LiveMap::Update(const graph::GraphData& data,
                      const std::vector<std::pair<RobotId, geometry::Point2>>& robots_now) {
   if (any_ && data.version() == version_) return false;
@@ -40,7 +47,7 @@ bool LiveMap::Update(const graph::GraphData& data,
     if (it != inserted_.end()) {
       if (!moved) return;
       it->second.pose = n.world_T_node;  // render again at the new pose, same masked scan
-      grid::InsertScan(grid_, *it->second.scan, n.world_T_node);
+      Insert(*it->second.scan, n.world_T_node);
       return;
     }
     std::vector<geometry::Point2> others;
@@ -48,7 +55,7 @@ bool LiveMap::Update(const graph::GraphData& data,
       if (robot != n.id.robot) others.push_back(p);
     }
     auto scan = MaskTeammates(n.scan, n.world_T_node, others);
-    grid::InsertScan(grid_, *scan, n.world_T_node);
+    Insert(*scan, n.world_T_node);
     inserted_.emplace(n.id, Inserted{n.world_T_node, std::move(scan)});
     changed = true;
   });

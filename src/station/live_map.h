@@ -1,11 +1,13 @@
 // The map the exploration plans on during a mission: an occupancy grid kept up to date from
 // graph snapshots by inserting only the nodes not inserted yet (the paper: "only new nodes and
 // links need sharing"); when a node it holds has moved (an optimisation refit) it renders again
-// from scratch. Coarser than the exported map (default 0.1 m), growable. Pure, single-threaded.
+// from scratch. Coarser than the exported map (default 0.1 m), growable up to its max_cells (a
+// node beyond is left out and counted). Pure, single-threaded.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -31,8 +33,12 @@ class LiveMap {
   const grid::OccupancyGrid& grid() const { return grid_; }
   std::size_t nodes_inserted() const { return inserted_.size(); }
   std::size_t full_renders() const { return full_renders_; }
+  // Scans the grid refused (it would have grown beyond options.max_cells), and why.
+  std::size_t scans_refused() const { return scans_refused_; }
+  const std::string& last_error() const { return last_error_; }
 
  private:
+  void Insert(const scan::LaserScan& scan, const geometry::SE2& world_T_robot);
   grid::GridOptions options_;
   grid::OccupancyGrid grid_;
   struct Inserted {
@@ -43,6 +49,8 @@ class LiveMap {
   std::uint64_t version_ = 0;
   bool any_ = false;
   std::size_t full_renders_ = 0;
+  std::size_t scans_refused_ = 0;
+  std::string last_error_;
 };
 
 }  // namespace manifold::station

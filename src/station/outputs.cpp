@@ -94,8 +94,31 @@ Result<OutputGraph> MakeOutputGraph(const std::shared_ptr<const graph::GraphData
   return out;
 }
 
+namespace {
+
+// The map's size before it is rendered: a node far from the others (a server's nonsense that
+// got past the checks) must not make a grid exhaust memory.
+Status CheckMapSize(const graph::GraphData& data, const MapOptions& options) {
+  std::vector<mapping::PosedScan> scans;
+  data.ForEachNode([&](const graph::Node& n) { scans.push_back({n.world_T_node, n.scan.get()}); });
+  const grid::Bounds bounds = mapping::ScansBounds(scans, options.grid, options.margin_m);
+  if (Status st = grid::OccupancyGrid::CheckSize(bounds, options.grid); !st) {
+    return Error{"map not written: " + st.error().what, "map.pgm"};
+  }
+  return OkStatus();
+}
+
+}  // namespace
+
 Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
                         const std::vector<RobotTrajectory>& tracks, const MapOptions& options) {
+  if (Status st = CheckMapSize(data, options); !st) {
+    // The rest is still written; the error says why the map is missing.
+    static_cast<void>(
+        io::WriteFileAtomically(dir + "/landmarks.csv", LandmarksCsv(EstimateLandmarks(data))));
+    static_cast<void>(io::WriteGraphG2o(dir + "/graph.g2o", data));
+    return st.error().In(dir);
+  }
   const grid::OccupancyGrid grid = RenderMap(data, options, tracks);
   if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s;
   mapping::Annotations annotations;

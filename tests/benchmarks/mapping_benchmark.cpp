@@ -63,7 +63,7 @@ void BM_InsertScan(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const PosedScan& p = office.posed[i++ % office.posed.size()];
-    grid::InsertScan(g, *p.scan, p.world_T_robot);
+    benchmark::DoNotOptimize(grid::InsertScan(g, *p.scan, p.world_T_robot).ok());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }

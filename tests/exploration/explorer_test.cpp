@@ -73,7 +73,9 @@ MissionResult RunMission(const World& world, std::vector<SE2> poses, geometry::P
     std::vector<const scan::LaserScan*> scan_ptrs;
     for (const SE2& pose : poses) scans.push_back(testing::SimulateScan(world, pose));
     for (std::size_t r = 0; r < poses.size(); ++r) {
-      if (step % 2 == 0) grid::InsertScan(map, scans[r], poses[r]);
+      if (step % 2 == 0) {
+        EXPECT_TRUE(grid::InsertScan(map, scans[r], poses[r]).ok());
+      }
       scan_ptrs.push_back(&scans[r]);
     }
     const auto commands = planner.Update(map, poses, scan_ptrs, t);

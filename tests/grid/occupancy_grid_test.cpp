@@ -82,14 +82,59 @@ TEST(OccupancyGrid, UpdateOnceChangesACellOncePerBatch) {
   EXPECT_NEAR(grid.LogOdds({1, 1}), 0.2, 1e-6);
 }
 
+// No input may make a grid exhaust memory (issue 13: a robot reported 1e6 m away aborted the
+// station with bad_alloc): a growth beyond max_cells is an Error that leaves the grid as it was,
+// FromBounds is cut to max_cells, and CheckSize says so first.
+TEST(OccupancyGrid, GrowingBeyondMaxCellsIsRefusedAndLeavesTheGridAsItWas) {
+  OccupancyGrid grid;  // the default cap
+  ASSERT_TRUE(InsertRay(grid, {0.0, 0.0}, {1.0, 0.5}, true).ok());
+  const int w = grid.width(), h = grid.height();
+  const std::vector<float> before = grid.cells();
+  const Status far = InsertRay(grid, {0.0, 0.0}, {1e6, 1e6}, true);
+  ASSERT_FALSE(far.ok());
+  EXPECT_NE(far.error().what.find("max_cells"), std::string::npos) << far.error().what;
+  EXPECT_EQ(grid.width(), w);
+  EXPECT_EQ(grid.height(), h);
+  EXPECT_TRUE(grid.cells() == before);
+  EXPECT_EQ(grid.StateAt({1.0, 0.5}), CellState::kOccupied);
+  // A small cap: 100 x 100 cells of 5 cm hold 5 m, not 6.
+  GridOptions small;
+  small.max_cells = 10000;
+  small.growth_margin_m = 0.0;
+  OccupancyGrid g(small);
+  EXPECT_TRUE(g.EnsureContains({{0.0, 0.0}, {4.9, 4.9}}).ok());
+  EXPECT_FALSE(g.EnsureContains({{0.0, 0.0}, {6.0, 6.0}}).ok());
+  EXPECT_LE(static_cast<std::size_t>(g.width()) * g.height(), small.max_cells);
+  EXPECT_FALSE(g.EnsureContains({{0.0, 0.0}, {std::nan(""), 1.0}}).ok());
+}
+
+TEST(OccupancyGrid, FromBoundsBeyondMaxCellsIsCutAndCheckSizeSaysSoFirst) {
+  GridOptions o;
+  o.max_cells = 10000;
+  const Bounds huge{{-1e6, -1e6}, {1e6, 1e6}};
+  const Status st = OccupancyGrid::CheckSize(huge, o);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().what.find("40000000 x 40000000 cells"), std::string::npos)
+      << st.error().what;
+  const OccupancyGrid cut = OccupancyGrid::FromBounds(huge, o);
+  EXPECT_GT(cut.width(), 0);
+  EXPECT_LE(static_cast<std::size_t>(cut.width()) * cut.height(), o.max_cells);
+  EXPECT_TRUE(OccupancyGrid::CheckSize({{0.0, 0.0}, {4.0, 4.0}}, o).ok());
+  EXPECT_FALSE(OccupancyGrid::CheckSize({{0.0, 0.0}, {INFINITY, 4.0}}, o).ok());
+  // A long thin strip keeps its length as far as the cap allows.
+  const OccupancyGrid strip = OccupancyGrid::FromBounds({{0.0, 0.0}, {1000.0, 1.0}}, o);
+  EXPECT_EQ(strip.height(), 20);
+  EXPECT_EQ(strip.width(), 500);
+}
+
 TEST(OccupancyGrid, GrowingKeepsWhatWasInsertedAtTheSameWorldPlace) {
   OccupancyGrid grid;
   EXPECT_TRUE(grid.empty());
-  InsertRay(grid, {0.0, 0.0}, {1.02, 0.51}, true);
+  EXPECT_TRUE(InsertRay(grid, {0.0, 0.0}, {1.02, 0.51}, true).ok());
   const Point2 hit{1.02, 0.51};
   ASSERT_EQ(grid.StateAt(hit), CellState::kOccupied);
-  InsertRay(grid, {-30.0, -40.0}, {-31.0, -41.0}, true);
-  InsertRay(grid, {30.0, 40.0}, {31.0, 41.0}, true);
+  EXPECT_TRUE(InsertRay(grid, {-30.0, -40.0}, {-31.0, -41.0}, true).ok());
+  EXPECT_TRUE(InsertRay(grid, {30.0, 40.0}, {31.0, 41.0}, true).ok());
   EXPECT_EQ(grid.StateAt(hit), CellState::kOccupied);
   EXPECT_EQ(grid.StateAt({-31.0, -41.0}), CellState::kOccupied);
   EXPECT_EQ(grid.StateAt({31.0, 41.0}), CellState::kOccupied);

@@ -73,7 +73,7 @@ TEST(InsertRay, FreeCellsAlongTheBeamAndAHitAtTheEnd) {
   GridOptions o;
   OccupancyGrid grid(o, {-1.0, -1.0}, 60, 60);
   const Point2 from{-0.51, -0.32}, to{0.73, 0.44};
-  InsertRay(grid, from, to, true);
+  EXPECT_TRUE(InsertRay(grid, from, to, true).ok());
   const auto cells = TraceCells(grid, from, to);
   for (std::size_t i = 0; i + 1 < cells.size(); ++i) {
     EXPECT_NEAR(grid.LogOdds(cells[i]), o.log_odds_miss, 1e-6);
@@ -100,7 +100,7 @@ TEST(InsertScan, NoEchoBeamsClearFreeSpaceUpToMaxRangeButMarkNoHit) {
   o.max_range_m = 3.0;
   for (float value : {20.0f, std::numeric_limits<float>::infinity()}) {
     OccupancyGrid grid(o, {-1.0, -1.0}, 120, 40);
-    InsertScan(grid, NoEchoScan(5, value), SE2(0.0, 0.0, 0.0));
+    EXPECT_TRUE(InsertScan(grid, NoEchoScan(5, value), SE2(0.0, 0.0, 0.0)).ok());
     EXPECT_EQ(grid.StateAt({1.0, 0.0}), CellState::kFree);
     EXPECT_EQ(grid.StateAt({2.95, 0.0}), CellState::kFree);
     EXPECT_EQ(grid.StateAt({3.2, 0.0}), CellState::kUnknown);
@@ -108,7 +108,7 @@ TEST(InsertScan, NoEchoBeamsClearFreeSpaceUpToMaxRangeButMarkNoHit) {
   }
   o.clear_no_echo_beams = false;
   OccupancyGrid grid(o, {-1.0, -1.0}, 120, 40);
-  InsertScan(grid, NoEchoScan(5, 20.0f), SE2(0.0, 0.0, 0.0));
+  EXPECT_TRUE(InsertScan(grid, NoEchoScan(5, 20.0f), SE2(0.0, 0.0, 0.0)).ok());
   for (float l : grid.cells()) EXPECT_NEAR(l, 0.0, 1e-9);
 }
 
@@ -119,7 +119,7 @@ TEST(InsertScan, EchoesBeyondMaxRangeAndJunkReadingsAddNoHit) {
   scan::LaserScan s = NoEchoScan(4, 5.0f);  // valid echoes, but beyond max_range_m
   s.ranges_m[1] = std::numeric_limits<float>::quiet_NaN();
   s.ranges_m[2] = -1.0f;
-  InsertScan(grid, s, SE2(0.0, 0.0, 0.0));
+  EXPECT_TRUE(InsertScan(grid, s, SE2(0.0, 0.0, 0.0)).ok());
   for (float l : grid.cells()) EXPECT_LE(l, 0.0f);
   EXPECT_EQ(grid.StateAt({1.5 * std::cos(0.1), -1.5 * std::sin(0.1)}), CellState::kFree);
 }
@@ -127,10 +127,10 @@ TEST(InsertScan, EchoesBeyondMaxRangeAndJunkReadingsAddNoHit) {
 TEST(InsertScan, ANonFinitePoseChangesNothing) {
   OccupancyGrid grid;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  InsertScan(grid, NoEchoScan(5, 3.0f), SE2(nan, 0.0, 0.0));
+  EXPECT_FALSE(InsertScan(grid, NoEchoScan(5, 3.0f), SE2(nan, 0.0, 0.0)).ok());
   EXPECT_TRUE(grid.empty());
   OccupancyGrid fixed(GridOptions{}, {-1.0, -1.0}, 40, 40);
-  InsertRay(fixed, {nan, 0.0}, {0.5, 0.5}, true);
+  EXPECT_TRUE(InsertRay(fixed, {nan, 0.0}, {0.5, 0.5}, true).ok());  // fixed: nothing to grow
   for (float l : fixed.cells()) EXPECT_NEAR(l, 0.0, 1e-9);
 }
 
@@ -142,7 +142,7 @@ TEST(InsertScan, SquareRoomWallsAreRecoveredWithinOneCell) {
   const auto scan =
       testing::SimulateScan(walls, world_T_robot, 720, 2 * std::numbers::pi, 20.0, robot_T_laser);
   OccupancyGrid grid;  // growable
-  InsertScan(grid, scan, world_T_robot);
+  EXPECT_TRUE(InsertScan(grid, scan, world_T_robot).ok());
   const double res = grid.resolution_m();
   int occupied = 0, occupied_near_wall = 0, interior = 0, interior_free = 0;
   for (int y = 0; y < grid.height(); ++y) {

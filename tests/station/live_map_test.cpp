@@ -32,7 +32,9 @@ grid::GridOptions Options() {
 // Every node inserted at once into a fresh grid, the reference.
 grid::OccupancyGrid AllAtOnce(const graph::GraphData& data) {
   grid::OccupancyGrid g(Options());
-  data.ForEachNode([&](const graph::Node& n) { grid::InsertScan(g, *n.scan, n.world_T_node); });
+  data.ForEachNode([&](const graph::Node& n) {
+    EXPECT_TRUE(grid::InsertScan(g, *n.scan, n.world_T_node).ok());
+  });
   return g;
 }
 
@@ -80,6 +82,23 @@ TEST(LiveMap, AMovedNodeRendersEverythingAgainAtTheNewPoses) {
   EXPECT_EQ(map.full_renders(), 1u);
   EXPECT_EQ(map.grid().StateAt({7.05, 0.0}), grid::CellState::kOccupied);
   EXPECT_NE(map.grid().StateAt({2.05, 0.0}), grid::CellState::kOccupied);
+}
+
+// A node a million metres from the others (issue 13) is left out of the map and counted: the
+// grid does not try to grow to 2e7 x 2e7 cells.
+TEST(LiveMap, ANodeFarBeyondTheGridsCapIsLeftOutAndCounted) {
+  graph::Graph graph;
+  LiveMap map(Options());
+  ASSERT_TRUE(
+      graph.AddNode({RobotId{0}, 0.0, geometry::SE2(0, 0, 0), Ring(3.0), std::nullopt}).ok());
+  ASSERT_TRUE(
+      graph.AddNode({RobotId{1}, 0.0, geometry::SE2(1e6, 0, 0), Ring(3.0), std::nullopt}).ok());
+  map.Update(*graph.Snapshot());
+  EXPECT_EQ(map.scans_refused(), 1u);
+  EXPECT_NE(map.last_error().find("max_cells"), std::string::npos) << map.last_error();
+  EXPECT_LE(static_cast<std::size_t>(map.grid().width()) * map.grid().height(),
+            Options().max_cells);
+  EXPECT_EQ(map.grid().StateAt({2.0, 0.0}), grid::CellState::kFree);
 }
 
 }  // namespace
