@@ -187,16 +187,17 @@ Section MissionConfigSection(MissionConfig& c, int& port, std::string& slam_conf
                 {"min_spacing_m", &r.min_spacing_m, 0.0, 1000.0},
                 {"max_tags", &r.max_tags, 0, 100000}},
                {}};
-  return Section{{{"duration_s", &c.duration_s, 0.0, 1e7, true},
-                  {"autosave_period_s", &c.autosave_period_s, 0.0, 1e7},
-                  {"status_period_s", &c.status_period_s, 0.0, 86400.0, true},
-                  {"reconnect", &c.reconnect},
-                  {"robot_count", &c.robot_count, 1, kMaxRobots},
-                  {"slam_config", &slam_config}},
-                 {{"server", server},
-                  {"rfid_drop", rfid},
-                  {"exploration", ExplorationSection(c.exploration)}},
-                 {"robots"}};
+  return Section{
+      {{"duration_s", &c.duration_s, 0.0, 1e7, true},
+       {"autosave_period_s", &c.autosave_period_s, 0.0, 1e7},
+       {"status_period_s", &c.status_period_s, 0.0, 86400.0, true},
+       {"stall_after_s", &c.stall_after_s, 0.0, 3600.0, true},
+       {"max_wall_s", &c.max_wall_s, 0.0, 1e8},
+       {"reconnect", &c.reconnect},
+       {"robot_count", &c.robot_count, 1, kMaxRobots},
+       {"slam_config", &slam_config}},
+      {{"server", server}, {"rfid_drop", rfid}, {"exploration", ExplorationSection(c.exploration)}},
+      {"robots"}};
 }
 
 std::string WriteMissionConfig(const MissionConfig& config) {

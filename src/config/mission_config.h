@@ -6,6 +6,8 @@
 //   duration_s: 300            # simulation seconds (the server's Time)
 //   autosave_period_s: 30      # simulation seconds; 0 = only at the end
 //   status_period_s: 5         # wall seconds between status lines
+//   stall_after_s: 3           # a robot with no accepted scan this long (wall or sim) is stopped
+//   max_wall_s: 0              # wall-clock bound of the mission; 0 = 2 * duration_s + 60
 //   slam_config: ../slam.yaml  # optional; relative to the mission file; default: built-in
 //   reconnect: true            # a robot whose connection is lost reconnects and respawns
 //   robots:                    # optional; without it --robots N picks the first N start poses
@@ -103,6 +105,13 @@ struct MissionConfig {
   double duration_s = 300.0;
   double autosave_period_s = 30.0;
   double status_period_s = 5.0;
+  // The watchdog (station/watchdog.h): no accepted scan for this long, of wall or sim time, and
+  // the robot is sent a stop DRIVE until good data returns.
+  double stall_after_s = 3.0;
+  // The mission ends after this much wall time whatever the server's clock says; 0: twice the
+  // duration plus a minute (a server at half speed still finishes). MaxWallS() resolves it.
+  double max_wall_s = 0.0;
+  double MaxWallS() const { return max_wall_s > 0.0 ? max_wall_s : 2.0 * duration_s + 60.0; }
   bool reconnect = true;
   std::vector<MissionRobot> robots;  // empty: spawn robot_count robots at the first start poses
   int robot_count = 2;               // used when `robots` is empty; else robots.size()

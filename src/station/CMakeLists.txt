@@ -3,8 +3,8 @@
 manifold_module(station
   SOURCES autosaver.cpp exploration_control.cpp exploration_debug.cpp live_map.cpp mission.cpp
           mission_clock.cpp mission_report.cpp outputs.cpp reconnection.cpp replay.cpp
-          reading_validator.cpp robot_tracks.cpp robot_session.cpp scan_source.cpp session_recorder.cpp startup.cpp
-          stream_decoder.cpp tag_drop.cpp team_mask.cpp
+          reading_validator.cpp robot_tracks.cpp robot_session.cpp scan_source.cpp session_recorder.cpp sim_clock.cpp startup.cpp
+          stream_decoder.cpp tag_drop.cpp team_mask.cpp watchdog.cpp
   DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph
        manifold::optimization manifold::slam manifold::mapping manifold::exploration
        manifold::usarsim manifold::usarsim_client manifold::io manifold::config

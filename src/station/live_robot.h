@@ -49,7 +49,8 @@ struct LiveRobotStatus {
   double slam_time_s = 0.0;  // wall time the SLAM thread spent processing (not waiting)
   std::size_t late_scans = 0;
   double last_scan_receive_s = -1.0;  // mission clock
-  double sim_time_s = -1.0;           // latest sensor time
+  double sim_time_s = -1.0;           // the latest scan's sensor time (this session's clock)
+  double reading_sim_s = -1.0;        // the latest accepted reading's sensor time, any kind
   std::optional<geometry::SE2> world_T_robot;
   std::shared_ptr<const scan::LaserScan> last_scan;
   std::string last_error;

@@ -16,8 +16,10 @@
 #include "station/reconnection.h"
 #include "station/robot_session.h"
 #include "station/session_recorder.h"
+#include "station/sim_clock.h"
 #include "station/startup.h"
 #include "station/tag_drop.h"
+#include "station/watchdog.h"
 #include "usarsim/messages.h"
 
 namespace manifold::station {
@@ -70,8 +72,9 @@ class MissionRun {
   MissionProgress Progress() const;
   std::vector<RobotReport> Reports() const;
   OutputJob MakeJob(const std::string& stop_reason);
-  double SimTime() const;
-  double SimElapsed() const { return std::max(0.0, SimTime() - sim_start_s_); }
+  void WatchRobots();
+  // The mission's sim time since the first reading (sim_clock.h: jumps left out).
+  double SimElapsed() const { return sim_clock_.elapsed_s(); }
 
   MissionOptions options_;
   config::MissionConfig config_;
@@ -86,7 +89,8 @@ class MissionRun {
   std::map<std::string, geometry::SE2> start_poses_;
   std::unique_ptr<ExplorationControl> control_;
   Autosaver autosaver_;
-  double sim_start_s_ = -1.0;
+  SimClock sim_clock_;
+  std::vector<RobotWatchdog> watchdogs_;
   double last_plan_sim_s_ = -1e300;
   double last_autosave_sim_s_ = 0.0;
   double last_landmark_check_s_ = -1e300;
@@ -97,15 +101,33 @@ class MissionRun {
   int debug_index_ = 0;
 };
 
-double MissionRun::SimTime() const {
-  double t = -1.0;
-  for (const auto& s : statuses_) t = std::max(t, s.sim_time_s);
-  return t;
+void MissionRun::RefreshStatuses() {
+  std::vector<double> times;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    statuses_[i] = robots_[i]->status();
+    max_lag_s_ = std::max(max_lag_s_, statuses_[i].max_lag_s);
+    times.push_back(statuses_[i].reading_sim_s);
+    names.push_back(robots_[i]->spawn().name);
+  }
+  if (auto note = sim_clock_.Update(times, clock_.NowS(), names)) EmitStatus(*note);
 }
 
-void MissionRun::RefreshStatuses() {
-  for (std::size_t i = 0; i < robots_.size(); ++i) statuses_[i] = robots_[i]->status();
-  for (const auto& s : statuses_) max_lag_s_ = std::max(max_lag_s_, s.max_lag_s);
+// A robot without an accepted scan for stall_after_s is stopped until good scans come back.
+void MissionRun::WatchRobots() {
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    const WatchdogEvent e =
+        watchdogs_[i].Step({config_.stall_after_s}, statuses_[i], clock_.NowS());
+    const std::string& name = robots_[i]->spawn().name;
+    if (e == WatchdogEvent::kStalled) {
+      static_cast<void>(robots_[i]->Send(usarsim::Drive{}));
+      life_[i].state = "stalled";
+      EmitStatus(name + ": stalled, stopped (" + watchdogs_[i].reason() + ")");
+    } else if (e == WatchdogEvent::kResumed) {
+      life_[i].state = "resuming";
+      EmitStatus(name + ": good scans again, driving on");
+    }
+  }
 }
 
 MissionProgress MissionRun::Progress() const {
@@ -128,7 +150,7 @@ MissionProgress MissionRun::Progress() const {
 std::vector<RobotReport> MissionRun::Reports() const {
   std::vector<RobotReport> out;
   for (std::size_t i = 0; i < robots_.size(); ++i) {
-    out.push_back({robots_[i]->spawn().name, life_[i].state, statuses_[i]});
+    out.push_back({robots_[i]->spawn().name, life_[i].state, statuses_[i], watchdogs_[i].stalls()});
   }
   return out;
 }
@@ -165,11 +187,12 @@ void MissionRun::ControlStep() {
     } else if (spawn.world_T_start) {
       r.world_T_spawn = *spawn.world_T_start;
     }
-    const bool live = s.connection == ConnectionState::kConnected && !life_[i].reconnect_pending;
+    const bool live = s.connection == ConnectionState::kConnected && !life_[i].reconnect_pending &&
+                      !watchdogs_[i].stalled();
     if (live) r.live_scan = s.last_scan.get();
     team.push_back(r);
   }
-  for (const DriveCommand& d : control_->Step(*snapshot, team, SimTime())) {
+  for (const DriveCommand& d : control_->Step(*snapshot, team, SimElapsed())) {
     life_[d.robot].state = d.command.state;
     usarsim::Drive drive;
     drive.left = d.command.wheels.left_radps;
@@ -240,6 +263,7 @@ void MissionRun::MakeRobots(const std::vector<config::MissionRobot>& robots) {
   life_.resize(robots_.size());
   drops_.resize(robots_.size());
   statuses_.resize(robots_.size());
+  watchdogs_.resize(robots_.size());
 }
 
 // The start poses, then every robot resolved to one, connected and spawned.
@@ -272,16 +296,14 @@ Status MissionRun::SpawnTeam() {
 // The control loop; returns why it stopped.
 std::string MissionRun::LoopUntilStopped() {
   const ReconnectPolicy reconnect{config_.reconnect, options_.reconnect_delay_s};
-  double last_flush = clock_.NowS(), last_status = clock_.NowS();
+  const double loop_start_s = clock_.NowS();
+  double last_flush = loop_start_s, last_status = loop_start_s;
   while (true) {
     RefreshStatuses();
-    const double sim_t = SimTime();
-    if (sim_start_s_ < 0 && sim_t >= 0) {
-      sim_start_s_ = sim_t;
-      last_autosave_sim_s_ = sim_t;
-    }
+    const double sim_t = SimElapsed();
     if (StopRequested()) return "stop requested";
-    if (sim_start_s_ >= 0 && sim_t - sim_start_s_ >= config_.duration_s) return "duration";
+    if (sim_clock_.started() && sim_t >= config_.duration_s) return "duration";
+    if (clock_.NowS() - loop_start_s >= config_.MaxWallS()) return "wall-clock limit";
     if (std::all_of(life_.begin(), life_.end(), [](const RobotLife& l) { return l.gone; })) {
       return "all robots lost";
     }
@@ -289,7 +311,8 @@ std::string MissionRun::LoopUntilStopped() {
       HandleLostRobot(*robots_[i], life_[i], reconnect, start_poses_, clock_.NowS(),
                       [this](const std::string& l) { EmitStatus(l); });
     }
-    if (sim_t >= 0 && sim_t - last_plan_sim_s_ >= options_.plan_period_sim_s) {
+    WatchRobots();
+    if (sim_clock_.started() && sim_t - last_plan_sim_s_ >= options_.plan_period_sim_s) {
       last_plan_sim_s_ = sim_t;
       ControlStep();
     }
@@ -301,7 +324,7 @@ std::string MissionRun::LoopUntilStopped() {
       PrintStatus();
       last_status = clock_.NowS();
     }
-    if (config_.autosave_period_s > 0 && sim_start_s_ >= 0 &&
+    if (config_.autosave_period_s > 0 && sim_clock_.started() &&
         sim_t - last_autosave_sim_s_ >= config_.autosave_period_s) {
       last_autosave_sim_s_ = sim_t;
       if (!autosaver_.busy()) autosaver_.Start(MakeJob("running"));

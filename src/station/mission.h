@@ -8,8 +8,10 @@
 // the robots, then every few tens of milliseconds plans, drives, reconnects lost robots, flushes
 // the recording, prints status and starts autosaves (on their own thread, from a snapshot). It
 // stops after `duration_s` simulation seconds (the server's Time, counted from the first sensor
-// reading), when *stop becomes true (SIGINT/SIGTERM), or when every robot is gone for good; it
-// then stops the robots, drains the SLAM queues and writes the final outputs.
+// reading, jumps left out: sim_clock.h), after config.MaxWallS() of wall time, when *stop
+// becomes true (SIGINT/SIGTERM), or when every robot is gone for good; it then stops the robots,
+// drains the SLAM queues and writes the final outputs. A robot without an accepted scan for
+// config.stall_after_s is stopped until good scans return (watchdog.h).
 #pragma once
 
 #include <atomic>
@@ -56,12 +58,13 @@ struct RobotSummary {
   std::size_t scans_received = 0, scans_processed = 0, scans_dropped = 0;
   std::size_t nodes = 0, tracks = 0, sessions = 0, sightings = 0;
   std::size_t tags_released = 0, malformed_lines = 0, late_scans = 0;
+  std::size_t readings_refused = 0, stalls = 0;
   double max_lag_s = 0.0;
   std::string final_state;
 };
 
 struct MissionSummary {
-  std::string stop_reason;  // "duration", "stop requested", "all robots lost"
+  std::string stop_reason;  // "duration", "wall-clock limit", "stop requested", "all robots lost"
   double sim_duration_s = 0.0;
   double wall_time_s = 0.0;
   std::size_t nodes = 0, links = 0, components = 0, landmarks = 0, autosaves = 0;

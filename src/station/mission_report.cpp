@@ -22,6 +22,10 @@ std::string RobotLine(const RobotReport& r, double now_s) {
   if (s.scans_dropped > 0) line += ", " + std::to_string(s.scans_dropped) + " scans dropped";
   if (s.late_scans > 0) line += ", FALLING BEHIND (" + std::to_string(s.late_scans) + " late)";
   if (s.malformed_lines > 0) line += ", " + std::to_string(s.malformed_lines) + " malformed";
+  if (s.validation.rejected > 0) {
+    line += ", " + std::to_string(s.validation.rejected) + " readings refused (latest " +
+            s.validation.last_problem + ")";
+  }
   return line;
 }
 
@@ -36,7 +40,9 @@ std::string RobotYaml(const RobotReport& r) {
          ", sightings: " + std::to_string(s.mapping.sightings) +
          ", tags_released: " + std::to_string(s.tags_released) +
          ", malformed_lines: " + std::to_string(s.malformed_lines) +
-         ", max_lag_s: " + Num(s.max_lag_s, 3) + ", late_scans: " + std::to_string(s.late_scans) +
+         ", readings_refused: " + std::to_string(s.validation.rejected) +
+         ", stalls: " + std::to_string(r.stalls) + ", max_lag_s: " + Num(s.max_lag_s, 3) +
+         ", late_scans: " + std::to_string(s.late_scans) +
          ", slam_time_s: " + Num(s.slam_time_s, 3) + "}\n";
 }
 
@@ -119,6 +125,8 @@ MissionSummary MakeMissionSummary(const std::string& stop_reason, const MissionP
     out.sightings = s.mapping.sightings;
     out.tags_released = s.tags_released;
     out.malformed_lines = s.malformed_lines;
+    out.readings_refused = s.validation.rejected;
+    out.stalls = r.stalls;
     out.late_scans = s.late_scans;
     out.max_lag_s = s.max_lag_s;
     out.final_state = r.state;

@@ -16,8 +16,9 @@ namespace manifold::station {
 
 struct RobotReport {
   std::string name;
-  std::string state;  // the planner's state, or "lost"
+  std::string state;  // the planner's state, "stalled" or "lost"
   LiveRobotStatus status;
+  std::size_t stalls = 0;  // times the watchdog stopped it
 };
 
 struct MissionProgress {

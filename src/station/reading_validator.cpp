@@ -53,6 +53,14 @@ bool IsClientCommand(const usarsim::Message& m) {
          std::holds_alternative<usarsim::GetConf>(m) || std::holds_alternative<usarsim::GetGeo>(m);
 }
 
+std::optional<double> ReadingTime(const usarsim::Message& m) {
+  if (const auto* r = std::get_if<usarsim::RangeScannerReading>(&m)) return r->time_s;
+  if (const auto* r = std::get_if<usarsim::OdometryReading>(&m)) return r->time_s;
+  if (const auto* r = std::get_if<usarsim::RfidReading>(&m)) return r->time_s;
+  if (const auto* r = std::get_if<usarsim::VictRfidReading>(&m)) return r->time_s;
+  return std::nullopt;
+}
+
 bool IsRejection(const Error& error) { return error.where.rfind(kRejected, 0) == 0; }
 
 ReadingValidator::ReadingValidator(ReadingLimits limits) : limits_(limits) {}

@@ -106,6 +106,9 @@ class ReadingValidator {
 // GETCONF would hold the robot's readings).
 bool IsClientCommand(const usarsim::Message& message);
 
+// The Time of a laser, odometry, RFID or victim reading, when it has one.
+std::optional<double> ReadingTime(const usarsim::Message& message);
+
 // True for the Error of a refused reading (not a malformed line).
 bool IsRejection(const Error& error);
 

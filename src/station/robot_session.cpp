@@ -130,6 +130,8 @@ void RobotSession::OnLine(std::string_view line) {
       }
     }
     if (validation != nullptr) NoteValidation(*validation, now);
+    if (const auto t = st && message ? ReadingTime(*message) : std::nullopt)
+      status_.reading_sim_s = *t;
     status_.tags_released += res_ok ? 1 : 0;
     status_.releases_failed += res_failed ? 1 : 0;
   }
@@ -158,7 +160,8 @@ void RobotSession::Push(StreamInput event, double receive_s) {
     if (const auto* scan = std::get_if<ScanInput>(&event)) {
       ++status_.scans_received;
       status_.last_scan_receive_s = receive_s;
-      status_.sim_time_s = std::max(status_.sim_time_s, scan->scan->timestamp_s);
+      // The latest, not the largest: a restarted server's clock starts again (sim_clock.h).
+      status_.sim_time_s = scan->scan->timestamp_s;
     }
     if (queue_.size() >= options_.max_queued_events) {
       // Drop the oldest scan (sightings are tiny and rare: they stay).

@@ -66,6 +66,8 @@ server: {host: sim.local, port: 3001}
 duration_s: 120
 autosave_period_s: 0
 status_period_s: 2.5
+stall_after_s: 1.5
+max_wall_s: 400
 slam_config: ../slam/tuned.yaml
 reconnect: false
 robot_count: 3
@@ -89,6 +91,9 @@ exploration:
   EXPECT_NEAR(c->duration_s, 120.0, 1e-12);
   EXPECT_NEAR(c->autosave_period_s, 0.0, 1e-12);
   EXPECT_NEAR(c->status_period_s, 2.5, 1e-12);
+  EXPECT_NEAR(c->stall_after_s, 1.5, 1e-12);
+  EXPECT_NEAR(c->MaxWallS(), 400.0, 1e-12);
+  EXPECT_NEAR(DefaultMissionConfig().MaxWallS(), 2.0 * 300.0 + 60.0, 1e-12);  // 0: auto
   EXPECT_FALSE(c->reconnect);
   EXPECT_EQ(c->robot_count, 3);
   EXPECT_EQ(c->slam_config_path, (dir_ / "slam/tuned.yaml").string());

@@ -6,7 +6,7 @@ manifold_test(station_stream_test SOURCES stream_decoder_test.cpp reading_valida
 # The mission's units, each on its own with fakes and a manual clock.
 manifold_test(station_mission_units_test
   SOURCES startup_test.cpp reconnection_test.cpp tag_drop_test.cpp mission_report_test.cpp
-          exploration_control_test.cpp autosaver_test.cpp
+          exploration_control_test.cpp autosaver_test.cpp watchdog_test.cpp
   DEPS manifold::station manifold::test_support)
 # Live missions over loopback TCP against the in-process simulator (threads: also run under
 # ThreadSanitizer by scripts/tsan.sh).

@@ -1,0 +1,121 @@
+// The per-robot watchdog on a manual clock: stalled after stall_after_s of wall time, or of the
+// server's time while other readings go on, without an accepted scan; resumed by a good scan; a
+// new session is watched afresh. The mission's sim clock: jumps capped, backwards followed.
+#include "station/watchdog.h"
+
+#include <gtest/gtest.h>
+
+#include "fake_robot.h"
+#include "station/mission_clock.h"
+#include "station/sim_clock.h"
+
+namespace manifold::station {
+namespace {
+
+using usarsim::client::ConnectionState;
+
+LiveRobotStatus Connected(int session = 1) {
+  LiveRobotStatus s;
+  s.connection = ConnectionState::kConnected;
+  s.sessions = session;
+  return s;
+}
+
+TEST(RobotWatchdog, NoScanForTheWallTimeStallsAndAGoodScanResumes) {
+  ManualClock clock(100.0);
+  const WatchdogOptions o{2.0};
+  RobotWatchdog dog;
+  LiveRobotStatus s = Connected();
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);  // came up: watched from now
+  s.scans_received = 5;
+  clock.SleepS(1.5);
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+  // Scans stop (say the server stalls, or every scan is refused): 2 s later it is stalled, once.
+  s.validation.rejected = 9;
+  s.validation.last_problem = "SEN RangeScanner: range 3 (nan m) is outside [-1, 21.05] m";
+  clock.SleepS(1.9);
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+  clock.SleepS(0.2);
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kStalled);
+  EXPECT_TRUE(dog.stalled());
+  EXPECT_NE(dog.reason().find("no accepted scan for 2.1 s"), std::string::npos) << dog.reason();
+  EXPECT_NE(dog.reason().find("9 readings refused"), std::string::npos) << dog.reason();
+  clock.SleepS(5.0);
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);  // still stalled, said once
+  s.scans_received = 6;
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kResumed);
+  EXPECT_FALSE(dog.stalled());
+  EXPECT_EQ(dog.stalls(), 1u);
+}
+
+TEST(RobotWatchdog, SimTimePassingWithoutAScanStallsBeforeTheWallTime) {
+  ManualClock clock;
+  const WatchdogOptions o{3.0};
+  RobotWatchdog dog;
+  LiveRobotStatus s = Connected();
+  s.scans_received = 1;
+  s.sim_time_s = 10.0;
+  s.reading_sim_s = 10.0;
+  dog.Step(o, s, clock.NowS());
+  // A server at time scale 10: the odometry runs 3.2 s of sim time in 0.32 s of wall time.
+  clock.SleepS(0.32);
+  s.reading_sim_s = 13.2;
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kStalled);
+  EXPECT_NE(dog.reason().find("of sim time"), std::string::npos) << dog.reason();
+}
+
+TEST(RobotWatchdog, AServerSilentAfterInitStallsTheRobotAndANewSessionStartsAfresh) {
+  ManualClock clock;
+  const WatchdogOptions o{2.0};
+  RobotWatchdog dog;
+  LiveRobotStatus s;  // connecting: not watched
+  s.connection = ConnectionState::kConnecting;
+  clock.SleepS(10.0);
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+  s = Connected();
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+  clock.SleepS(2.5);  // INIT sent, not a single reading back
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kStalled);
+  // Reconnected: a new session, watched from when it came up.
+  s = Connected(2);
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+  EXPECT_FALSE(dog.stalled());
+  clock.SleepS(1.0);
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+}
+
+TEST(SimClock, CountsTheServersTimeWithoutItsJumpsAndFollowsAClockThatWentBack) {
+  SimClock clock;
+  EXPECT_FALSE(clock.Update({-1.0, -1.0}, 0.0).has_value());
+  EXPECT_FALSE(clock.started());
+  EXPECT_FALSE(clock.Update({100.0, -1.0}, 0.1).has_value());
+  EXPECT_TRUE(clock.started());
+  EXPECT_NEAR(clock.elapsed_s(), 0.0, 1e-12);  // counted from the first reading
+  double wall = 0.1;
+  for (int i = 1; i <= 10; ++i) {  // 1 s of a server at time scale 5, looked at every 20 ms
+    wall += 0.02;
+    EXPECT_FALSE(clock.Update({100.0 + 0.1 * i, 100.0 + 0.1 * i}, wall).has_value());
+  }
+  EXPECT_NEAR(clock.elapsed_s(), 1.0, 1e-9);
+  // +1e7 s: reported and counted as at most max_time_scale x the wall time (100 x 0.02 s).
+  wall += 0.02;
+  const auto jump = clock.Update({1e7 + 101.0, 101.1}, wall, {"R1", "R2"});
+  ASSERT_TRUE(jump.has_value());
+  EXPECT_NE(jump->find("R1: the server's time jumped by"), std::string::npos) << *jump;
+  EXPECT_NEAR(clock.elapsed_s(), 1.0 + 2.0, 1e-9);
+  // A restarted server: R2's clock starts again; the mission's time goes on from there.
+  const double before = clock.elapsed_s();
+  wall += 0.02;
+  const auto back = clock.Update({1e7 + 101.1, 0.2}, wall, {"R1", "R2"});
+  ASSERT_TRUE(back.has_value());
+  EXPECT_NE(back->find("R2: the server's time went back"), std::string::npos) << *back;
+  EXPECT_NEAR(clock.elapsed_s(), before + 0.1, 1e-9);  // R1 went on by 0.1 s
+  wall += 0.02;
+  EXPECT_FALSE(clock.Update({1e7 + 101.2, 0.5}, wall).has_value());
+  EXPECT_NEAR(clock.elapsed_s(), before + 0.4, 1e-9);  // the largest step: R2's 0.3 s
+  EXPECT_EQ(clock.jumps(), 1u);
+  EXPECT_EQ(clock.backwards(), 1u);
+}
+
+}  // namespace
+}  // namespace manifold::station
