@@ -80,13 +80,48 @@ Status WriteFileAtomically(const std::string& path, std::string_view contents) {
   return file->Commit();
 }
 
-Result<std::string> ReadFile(const std::string& path) {
+Status PrepareOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Error{"cannot create the output folder: " + ec.message(), dir};
+  if (!std::filesystem::is_directory(dir, ec)) return Error{"is not a folder", dir};
+  const std::string probe = dir + "/.manifold-write-test-" + std::to_string(::getpid());
+  std::FILE* f = std::fopen(probe.c_str(), "wb");
+  if (f == nullptr) return ErrnoError("cannot write in the output folder", dir);
+  std::fclose(f);
+  std::filesystem::remove(probe, ec);
+  return OkStatus();
+}
+
+Status CheckNotADirectory(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return Error{"is a directory, not a file", path};
+  return OkStatus();
+}
+
+Result<std::string> ReadFile(const std::string& path, std::size_t max_bytes) {
+  if (Status st = CheckNotADirectory(path); !st) return st.error();
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);  // a regular file's size
+  if (!ec && size > max_bytes) {
+    return Error{"larger than " + std::to_string(max_bytes) + " bytes; not read", path};
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return ErrnoError("cannot open", path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read in chunks up to the bound (a device like /dev/zero never ends, and its size is 0).
+  std::string out;
+  constexpr std::size_t kChunk = 1 << 16;
+  while (in) {
+    const std::size_t old = out.size();
+    out.resize(old + kChunk);
+    in.read(out.data() + old, static_cast<std::streamsize>(kChunk));
+    out.resize(old + static_cast<std::size_t>(in.gcount()));
+    if (out.size() > max_bytes) {
+      return Error{"larger than " + std::to_string(max_bytes) + " bytes; not read", path};
+    }
+  }
   if (in.bad()) return ErrnoError("read failed", path);
-  return ss.str();
+  return out;
 }
 
 std::string SafeFileName(const std::string& name) {

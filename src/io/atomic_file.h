@@ -3,6 +3,7 @@
 // sees a half-written file, and a failure leaves the old file (or none) in place.
 #pragma once
 
+#include <cstddef>
 #include <cstdio>
 #include <string>
 #include <string_view>
@@ -35,8 +36,22 @@ class AtomicFile {
   bool failed_ = false;
 };
 
-// Reads a whole file; a clear error naming the path when it cannot.
-Result<std::string> ReadFile(const std::string& path);
+// Files read whole (YAML, images, CSV, g2o) are at most this large by default.
+inline constexpr std::size_t kMaxReadFileBytes = std::size_t{256} << 20;
+// YAML files (configs, worlds, map metadata) are at most this large.
+inline constexpr std::size_t kMaxYamlFileBytes = std::size_t{16} << 20;
+
+// Reads a whole file of at most max_bytes; a clear error naming the path when it cannot: not
+// found, a directory, larger than max_bytes (also for endless devices such as /dev/zero).
+Result<std::string> ReadFile(const std::string& path, std::size_t max_bytes = kMaxReadFileBytes);
+
+// An Error naming `path` when it exists and is a directory (for the readers that take a file).
+Status CheckNotADirectory(const std::string& path);
+
+// Makes `dir` (and its parents) and checks a file can be written in it (a probe file, written and
+// removed), so that a command fails before its work rather than after: "cannot create the output
+// folder", "is not a folder", "cannot write in the output folder".
+Status PrepareOutputFolder(const std::string& dir);
 
 // A name (a robot's) made safe as a file name: characters outside [A-Za-z0-9_.-] become '_',
 // "" becomes "robot", "." and ".." become "_". The simulator's truth files and the station's

@@ -156,7 +156,7 @@ CarmenReader::CarmenReader(LineReader lines, const CarmenOptions& options)
     : lines_(std::move(lines)), options_(options) {}
 
 Result<CarmenReader> CarmenReader::Open(const std::string& path, const CarmenOptions& options) {
-  auto lines = LineReader::Open(path);
+  auto lines = LineReader::Open(path, LineReader::kMaxLineBytes, options.max_bytes);
   if (!lines.ok()) return lines.error();
   return CarmenReader(std::move(lines).value(), options);
 }
@@ -166,7 +166,9 @@ std::optional<CarmenRecord> CarmenReader::ParseLine(std::string_view line, std::
   const std::string_view type = line.substr(0, type_end);
   auto warn = [&](const Error& e) {
     ++counts_.corrupt;
-    warnings_.push_back({line_no, std::string(type.substr(0, 32)) + ": " + e.what});
+    if (warnings_.size() < kMaxLogWarnings) {
+      warnings_.push_back({line_no, std::string(type.substr(0, 32)) + ": " + e.what});
+    }
     return std::nullopt;
   };
   if (type == "FLASER") {
@@ -233,6 +235,7 @@ Result<CarmenLog> ReadCarmenLog(const std::string& path, const CarmenOptions& op
   CarmenLog log;
   while (auto rec = reader->Next()) log.records.push_back(std::move(*rec));
   log.warnings = reader->warnings();
+  log.read_error = reader->read_error();
   log.counts = reader->counts();
   log.params = reader->params();
   return log;

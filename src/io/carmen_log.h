@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -50,7 +51,13 @@ struct CarmenOptions {
   FanConvention fan = FanConvention::kHalfOpen;
   // A beam count above this is treated as corruption.
   long long max_beams = 8192;
+  // ReadCarmenLog holds the whole log: reading stops with an error after this many bytes of
+  // text (decompressed). The public logs are a few MB.
+  std::uint64_t max_bytes = std::uint64_t{512} << 20;
 };
+
+// Warnings kept per reader; further corrupt lines are only counted (CarmenCounts::corrupt).
+inline constexpr std::size_t kMaxLogWarnings = 1000;
 
 // A laser scan. scan.timestamp_s is the ipc_timestamp, as printed (gfs logs: %g, relative).
 struct LaserRecord {
@@ -94,8 +101,11 @@ class CarmenReader {
   // which is then the last warning).
   std::optional<CarmenRecord> Next();
 
+  // The first kMaxLogWarnings warnings.
   const std::vector<LogWarning>& warnings() const { return warnings_; }
   const CarmenCounts& counts() const { return counts_; }
+  // Why reading stopped early (unreadable, a line too long, too large), when it did.
+  const std::optional<Error>& read_error() const { return lines_.error(); }
   // PARAM name → value (last one wins).
   const std::map<std::string, std::string>& params() const { return params_; }
   const std::string& path() const { return lines_.path(); }
@@ -116,6 +126,7 @@ class CarmenReader {
 struct CarmenLog {
   std::vector<CarmenRecord> records;
   std::vector<LogWarning> warnings;
+  std::optional<Error> read_error;  // reading stopped early (also the last warning)
   CarmenCounts counts;
   std::map<std::string, std::string> params;
 };

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <utility>
 
 namespace manifold::io {
@@ -16,7 +17,12 @@ constexpr unsigned kChunkBytes = 64u << 10;
 
 }  // namespace
 
-LineReader::LineReader(std::string path, void* file) : path_(std::move(path)), file_(file) {}
+LineReader::LineReader(std::string path, void* file, std::size_t max_line_bytes,
+                       std::uint64_t max_total_bytes)
+    : path_(std::move(path)),
+      file_(file),
+      max_line_bytes_(max_line_bytes),
+      max_total_bytes_(max_total_bytes) {}
 
 LineReader::LineReader(LineReader&& o) noexcept { *this = std::move(o); }
 
@@ -29,6 +35,9 @@ LineReader& LineReader::operator=(LineReader&& o) noexcept {
   begin_ = o.begin_;
   line_ = std::move(o.line_);
   line_no_ = o.line_no_;
+  max_line_bytes_ = o.max_line_bytes_;
+  max_total_bytes_ = o.max_total_bytes_;
+  total_bytes_ = o.total_bytes_;
   eof_ = o.eof_;
   error_ = std::move(o.error_);
   return *this;
@@ -38,7 +47,12 @@ LineReader::~LineReader() {
   if (file_ != nullptr) gzclose(static_cast<gzFile>(file_));
 }
 
-Result<LineReader> LineReader::Open(const std::string& path) {
+Result<LineReader> LineReader::Open(const std::string& path, std::size_t max_line_bytes,
+                                    std::uint64_t max_total_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return Error{"is a directory, not a log file", path};
+  }
   errno = 0;
   gzFile f = gzopen(path.c_str(), "rb");
   if (f == nullptr) {
@@ -46,7 +60,7 @@ Result<LineReader> LineReader::Open(const std::string& path) {
     return Error{"cannot open for reading: " + why, path};
   }
   gzbuffer(f, kChunkBytes);
-  return LineReader(path, f);
+  return LineReader(path, f, max_line_bytes, max_total_bytes);
 }
 
 bool LineReader::Fill() {
@@ -65,6 +79,13 @@ bool LineReader::Fill() {
     return false;
   }
   buffer_.resize(old + static_cast<std::size_t>(n));
+  total_bytes_ += static_cast<std::uint64_t>(n);
+  if (total_bytes_ > max_total_bytes_) {
+    error_ = Error{"larger than " + std::to_string(max_total_bytes_) + " bytes (after line " +
+                       std::to_string(line_no_) + "); not read further",
+                   path_};
+    return false;
+  }
   if (n == 0) {
     // gzread returns 0 both at a clean end and at a truncated gzip stream; tell them apart.
     int code = 0;
@@ -84,19 +105,21 @@ bool LineReader::Fill() {
 std::optional<std::string_view> LineReader::Next() {
   if (file_ == nullptr) return std::nullopt;
   std::size_t scan_from = begin_;
+  const auto too_long = [this] {
+    error_ = Error{"line " + std::to_string(line_no_ + 1) + " too long: more than " +
+                       std::to_string(max_line_bytes_) + " bytes without a line break",
+                   path_};
+    return std::nullopt;
+  };
   while (true) {
     const std::size_t nl = buffer_.find('\n', scan_from);
     if (nl != std::string::npos) {
+      if (nl - begin_ > max_line_bytes_ + 1) return too_long();  // (+1: a CR before the LF)
       line_.assign(buffer_, begin_, nl - begin_);
       begin_ = nl + 1;
       break;
     }
-    if (buffer_.size() - begin_ > kMaxLineBytes) {
-      error_ = Error{"line " + std::to_string(line_no_ + 1) + " is longer than " +
-                         std::to_string(kMaxLineBytes) + " bytes",
-                     path_};
-      return std::nullopt;
-    }
+    if (buffer_.size() - begin_ > max_line_bytes_ + 1) return too_long();
     const std::size_t pending = buffer_.size() - begin_;
     if (!Fill()) {
       if (error_ || pending == 0) return std::nullopt;

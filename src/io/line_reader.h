@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <optional>
@@ -18,11 +19,15 @@ namespace manifold::io {
 
 class LineReader {
  public:
-  // Lines longer than this stop the reader with an error (binary garbage without newlines).
-  static constexpr std::size_t kMaxLineBytes = 16u << 20;
+  // Lines longer than this stop the reader with an error, "line N too long" (binary garbage
+  // without newlines, /dev/zero); a reader may ask for less (a session log's records).
+  static constexpr std::size_t kMaxLineBytes = 1u << 20;
 
-  // An error naming the path when the file cannot be opened.
-  static Result<LineReader> Open(const std::string& path);
+  // An error naming the path when the file cannot be opened or is a directory. Reading stops
+  // with an error at a line longer than max_line_bytes and after max_total_bytes (decompressed).
+  static Result<LineReader> Open(const std::string& path,
+                                 std::size_t max_line_bytes = kMaxLineBytes,
+                                 std::uint64_t max_total_bytes = UINT64_MAX);
   LineReader(LineReader&& other) noexcept;
   LineReader& operator=(LineReader&& other) noexcept;
   LineReader(const LineReader&) = delete;
@@ -39,7 +44,8 @@ class LineReader {
   const std::string& path() const { return path_; }
 
  private:
-  LineReader(std::string path, void* file);
+  LineReader(std::string path, void* file, std::size_t max_line_bytes,
+             std::uint64_t max_total_bytes);
   bool Fill();  // reads more bytes into buffer_; false at EOF or on error
 
   std::string path_;
@@ -48,6 +54,9 @@ class LineReader {
   std::size_t begin_ = 0;  // start of the unreturned part of buffer_
   std::string line_;
   std::size_t line_no_ = 0;
+  std::size_t max_line_bytes_ = kMaxLineBytes;
+  std::uint64_t max_total_bytes_ = UINT64_MAX;
+  std::uint64_t total_bytes_ = 0;
   bool eof_ = false;
   std::optional<Error> error_;
 };

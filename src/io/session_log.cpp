@@ -48,6 +48,12 @@ std::pair<std::string, std::string> ParseMetadataLine(std::string_view line) {
 
 Status ValidateRobotName(std::string_view name) {
   if (name.empty()) return Error{"empty robot name", ""};
+  if (name.size() > kMaxRobotNameBytes) {
+    return Error{"robot name '" + std::string(name.substr(0, 16)) + "...' is " +
+                     std::to_string(name.size()) + " bytes long, more than " +
+                     std::to_string(kMaxRobotNameBytes),
+                 ""};
+  }
   for (const char c : name) {
     if (!IsNameChar(c)) {
       return Error{"robot name '" + std::string(name) + "' holds a space or control character", ""};
@@ -159,7 +165,7 @@ Status SessionLogWriter::Close() {
 }
 
 Result<SessionLogReader> SessionLogReader::Open(const std::string& path) {
-  auto lines = LineReader::Open(path);
+  auto lines = LineReader::Open(path, kMaxRecordBytes);
   if (!lines.ok()) return lines.error();
   SessionLogReader reader(std::move(lines).value());
   const auto first = reader.lines_.Next();
@@ -211,7 +217,11 @@ std::optional<SessionRecord> SessionLogReader::Next() {
       line_no_ = line_no;
       return std::move(rec).value();
     }
-    warnings_.push_back({line_no, rec.error().what});
+    if (warnings_.size() < kMaxLogWarnings) {
+      warnings_.push_back({line_no, rec.error().what});
+    } else {
+      ++warnings_dropped_;
+    }
   }
   if (lines_.error() && !read_error_reported_) {
     read_error_reported_ = true;

@@ -37,6 +37,13 @@ namespace manifold::io {
 
 inline constexpr int kSessionLogVersion = 1;
 
+// The longest record a reader takes: a protocol line of the station's client (at most 64 KiB,
+// usarsim/framer.h) with its time, robot name (at most 64 bytes, ValidateRobotName) and
+// direction. A longer line stops the reader with "line N too long".
+inline constexpr std::size_t kMaxRecordBytes = (std::size_t{64} << 10) + 1024;
+// Robot names are at most this long (a file name, a protocol segment).
+inline constexpr std::size_t kMaxRobotNameBytes = 64;
+
 enum class Direction { kReceived, kSent };  // '<' from the server, '>' to the server
 
 struct SessionRecord {
@@ -95,7 +102,11 @@ class SessionLogReader {
   std::size_t line_no() const { return line_no_; }
   int version() const { return version_; }
   const SessionMetadata& metadata() const { return metadata_; }
+  // The first kMaxLogWarnings warnings, and how many more there were.
   const std::vector<LogWarning>& warnings() const { return warnings_; }
+  std::size_t warnings_dropped() const { return warnings_dropped_; }
+  // Why reading stopped early (a line too long, a read error), when it did.
+  const std::optional<Error>& read_error() const { return lines_.error(); }
 
  private:
   explicit SessionLogReader(LineReader lines) : lines_(std::move(lines)) {}
@@ -106,6 +117,7 @@ class SessionLogReader {
   std::size_t pending_line_no_ = 0;
   std::size_t line_no_ = 0;
   std::vector<LogWarning> warnings_;
+  std::size_t warnings_dropped_ = 0;
   bool read_error_reported_ = false;
 };
 

@@ -52,6 +52,22 @@ TEST(AtomicFile, ReportsUnwritableAndUnreadablePaths) {
   EXPECT_NE(q.error().where.find("/definitely/not/here.txt"), std::string::npos);
 }
 
+// Files read whole are bounded (issue 13: `eval map --map /dev/zero` grew past 4.5 GB), and a
+// directory is said to be one.
+TEST(ReadFile, ADirectoryAnEndlessDeviceAndATooLargeFileAreClearErrors) {
+  const auto dir = manifold::testing::FreshTestDir("readfile");
+  const auto dir_error = ReadFile(dir.string());
+  ASSERT_FALSE(dir_error.ok());
+  EXPECT_NE(dir_error.error().what.find("is a directory"), std::string::npos);
+  const auto zero = ReadFile("/dev/zero", 1 << 20);
+  ASSERT_FALSE(zero.ok());
+  EXPECT_NE(zero.error().what.find("larger than 1048576 bytes"), std::string::npos)
+      << zero.error().what;
+  const std::string path = manifold::testing::WriteText(dir / "a.txt", std::string(1000, 'x'));
+  EXPECT_TRUE(ReadFile(path, 1000).ok());
+  EXPECT_FALSE(ReadFile(path, 999).ok());
+}
+
 TEST(SafeFileName, KeepsPlainNamesAndNeutralisesPathsAndOddCharacters) {
   EXPECT_EQ(SafeFileName("Robot1"), "Robot1");
   EXPECT_EQ(SafeFileName("alpha-2.b_c"), "alpha-2.b_c");

@@ -313,6 +313,36 @@ TEST(LineReader, SplitsLongLinesNulBytesAndCrLfAcrossChunks) {
   EXPECT_EQ(reader->line_no(), 4u);
 }
 
+// Issue 13: a 20 MB line, /dev/zero or a directory as a log are said to be what they are.
+TEST(LineReader, ALineTooLongADirectoryAndTooManyBytesAreClearErrors) {
+  const std::string path = WriteText("toolong.txt", "ok\n" + std::string(70000, 'a') + "\nafter\n");
+  auto reader = LineReader::Open(path, 65536);
+  ASSERT_TRUE(reader.ok());
+  EXPECT_EQ(reader->Next().value_or(""), "ok");
+  EXPECT_FALSE(reader->Next());
+  ASSERT_TRUE(reader->error());
+  EXPECT_NE(reader->error()->what.find("line 2 too long"), std::string::npos)
+      << reader->error()->what;
+  auto zero = LineReader::Open("/dev/zero");
+  ASSERT_TRUE(zero.ok());
+  EXPECT_FALSE(zero->Next());
+  EXPECT_NE(zero->error()->what.find("line 1 too long"), std::string::npos);
+  const auto dir = LineReader::Open(fs::path(path).parent_path().string());
+  ASSERT_FALSE(dir.ok());
+  EXPECT_NE(dir.error().what.find("is a directory"), std::string::npos);
+  auto capped = LineReader::Open(path, LineReader::kMaxLineBytes, 1000);
+  ASSERT_TRUE(capped.ok());
+  while (capped->Next()) {
+  }
+  ASSERT_TRUE(capped->error());
+  EXPECT_NE(capped->error()->what.find("larger than 1000 bytes"), std::string::npos);
+  // The CARMEN reader says why it found nothing.
+  auto log = ReadCarmenLog("/dev/zero");
+  ASSERT_TRUE(log.ok());
+  ASSERT_TRUE(log->read_error.has_value());
+  EXPECT_NE(log->read_error->what.find("too long"), std::string::npos);
+}
+
 TEST(LineReader, ParsesNumbersStrictly) {
   EXPECT_NEAR(ParseDouble("1.13486e+09").value(), 1.13486e9, 1.0);
   EXPECT_NEAR(ParseDouble("+2.5").value(), 2.5, 1e-12);

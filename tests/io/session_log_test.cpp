@@ -147,5 +147,23 @@ TEST(SessionLog, CorruptLinesAreSkippedWithLineNumbers) {
   EXPECT_EQ(lines, (std::vector<std::size_t>{4, 5, 6, 9}));
 }
 
+// A record longer than a protocol line can be stops the reader with "line N too long"; a robot
+// name longer than kMaxRobotNameBytes is refused by the writer.
+TEST(SessionLog, ARecordLongerThanAProtocolLineIsTooLongAndLongNamesAreRefused) {
+  const std::string text = "# manifold-session 1\n0.1 r1 < GOOD\n0.2 r1 < " +
+                           std::string(kMaxRecordBytes, 'x') + "\n0.3 r1 < AFTER\n";
+  auto r = SessionLogReader::Open(WriteText("long.log", text));
+  ASSERT_TRUE(r.ok());
+  ASSERT_TRUE(r->Next().has_value());
+  EXPECT_FALSE(r->Next().has_value());
+  ASSERT_TRUE(r->read_error().has_value());
+  EXPECT_NE(r->read_error()->what.find("line 3 too long"), std::string::npos)
+      << r->read_error()->what;
+  EXPECT_TRUE(ValidateRobotName(std::string(kMaxRobotNameBytes, 'a')).ok());
+  const Status long_name = ValidateRobotName(std::string(300, 'a'));
+  ASSERT_FALSE(long_name.ok());
+  EXPECT_NE(long_name.error().what.find("300 bytes long"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace manifold::io
