@@ -3,11 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core.hpp>
 #include <set>
 
 #include "config/sim_config.h"
 #include "config/yaml_fields.h"
+#include "io/image_file.h"
 
 namespace manifold::config {
 
@@ -99,8 +100,11 @@ Result<sim::OccupancyMap> ReadImage(const MapKeys& k, const std::string& file) {
   if (!std::filesystem::exists(image_path)) {
     return Error{"image file not found: " + image_path.string(), file + ": image"};
   }
-  const cv::Mat img = cv::imread(image_path.string(), cv::IMREAD_GRAYSCALE);
-  if (img.empty()) return Error{"cannot read image " + image_path.string(), file + ": image"};
+  // Through io: the header is checked before OpenCV allocates (a PGM claiming 100000 x 100000).
+  cv::Mat img;
+  if (Status st = io::ReadGrayImage(image_path.string(), &img); !st) {
+    return st.error().In(file + ": image");
+  }
   sim::OccupancyMap map(img.cols, img.rows, k.resolution, {k.origin_x, k.origin_y});
   for (int r = 0; r < img.rows; ++r) {
     const std::uint8_t* row = img.ptr<std::uint8_t>(r);

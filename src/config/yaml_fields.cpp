@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
+
+#include "io/atomic_file.h"
 
 namespace manifold::config {
 
@@ -64,10 +67,15 @@ YAML::Node SectionNode(const Section& section) {
 }  // namespace
 
 Result<YAML::Node> LoadYamlFile(const std::string& path) {
+  // Through io::ReadFile: a directory, /dev/zero or a huge file is a clear error (issue 13).
+  Result<std::string> text = io::ReadFile(path, io::kMaxYamlFileBytes);
+  if (!text.ok()) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return Error{"cannot open file", path};
+    return text.error();
+  }
   try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return Error{"cannot open file", path};
+    return YAML::Load(*text);
   } catch (const YAML::Exception& e) {
     return Error{std::string("YAML syntax error: ") + e.what(), path};
   }

@@ -38,7 +38,8 @@ struct Section {
   std::vector<std::string> read_by_caller = {};
 };
 
-// Parses a YAML file: "cannot open file" or "YAML syntax error: ..." naming the path.
+// Parses a YAML file of at most io::kMaxYamlFileBytes: "cannot open file", "is a directory",
+// "larger than ..." or "YAML syntax error: ..." naming the path.
 Result<YAML::Node> LoadYamlFile(const std::string& path);
 
 // Scalars of one type; `where` names the key in errors.

@@ -2,7 +2,7 @@
 # GeoTIFF + world files, atomic writes) and the judges' report bundle (GeoJSON, CSV, victims.txt,
 # report.yaml, written from mapping's layers). Configuration is the config module's.
 manifold_module(io
-  SOURCES atomic_file.cpp carmen_log.cpp flat_yaml.cpp g2o.cpp geotiff.cpp image_file.cpp
+  SOURCES atomic_file.cpp carmen_log.cpp flat_yaml.cpp g2o.cpp geotiff.cpp image_file.cpp image_header.cpp
           landmarks_csv.cpp line_reader.cpp map_server.cpp
           relations.cpp session_log.cpp tum.cpp
           mission_report.cpp geojson.cpp report_bundle.cpp mission_folder.cpp

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/image_header.h"
 
 namespace manifold::io {
 
@@ -21,6 +22,28 @@ Result<std::string> EncodePng(const cv::Mat& image) {
     return Error{"OpenCV could not encode the image as PNG", "EncodePng"};
   }
   return std::string(bytes.begin(), bytes.end());
+}
+
+Status ReadGrayImage(const std::string& path, cv::Mat* image, std::size_t max_pixels) {
+  Result<std::string> bytes = ReadFile(path);
+  if (!bytes.ok()) return bytes.error();
+  Result<ImageHeader> header = ReadImageHeader(*bytes);
+  if (!header.ok()) return header.error().In(path);
+  const double pixels = static_cast<double>(header->width) * static_cast<double>(header->height);
+  if (header->width <= 0 || header->height <= 0 || pixels > static_cast<double>(max_pixels)) {
+    return Error{"image of " + std::to_string(header->width) + " x " +
+                     std::to_string(header->height) + " pixels: not 1 to " +
+                     std::to_string(max_pixels) + " pixels",
+                 path};
+  }
+  const std::vector<uchar> data(bytes->begin(), bytes->end());
+  try {
+    *image = cv::imdecode(data, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception&) {
+    image->release();
+  }
+  if (image->empty()) return Error{"not a readable PGM/PNG image", path};
+  return OkStatus();
 }
 
 Status WritePng(const cv::Mat& image, const std::string& path) {

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/core.hpp>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/image_file.h"
 
 namespace manifold::io {
 namespace {
@@ -111,7 +113,7 @@ Status WriteMapServer(const grid::OccupancyGrid& grid, const std::string& basena
 }
 
 Result<MapServerMap> ReadMapServer(const std::string& yaml_path, const grid::GridOptions& options) {
-  Result<std::string> text = ReadFile(yaml_path);
+  Result<std::string> text = ReadFile(yaml_path, kMaxYamlFileBytes);
   if (!text.ok()) return text.error();
   Result<MapServerMetadata> meta = ParseMetadata(*text, yaml_path);
   if (!meta.ok()) return meta.error();
@@ -119,17 +121,10 @@ Result<MapServerMap> ReadMapServer(const std::string& yaml_path, const grid::Gri
   if (image_path.is_relative()) {
     image_path = std::filesystem::path(yaml_path).parent_path() / image_path;
   }
-  Result<std::string> bytes = ReadFile(image_path.string());
-  if (!bytes.ok()) return bytes.error().In(yaml_path + ": key image");
-  const std::vector<uchar> data(bytes->begin(), bytes->end());
   cv::Mat image;
-  try {
-    image = cv::imdecode(data, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-    image.release();
-  }
-  if (image.empty()) {
-    return Error{"not a readable PGM/PNG image", image_path.string()};
+  const std::size_t max_pixels = std::min(kMaxImagePixels, options.max_cells);
+  if (Status st = ReadGrayImage(image_path.string(), &image, max_pixels); !st) {
+    return st.error().In(yaml_path + ": key image");
   }
   return MapServerMap{*meta, ToGrid(image, *meta, options)};
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "io/atomic_file.h"
 #include "sim/simulation.h"
 #include "support/files.h"
 
@@ -110,6 +111,37 @@ TEST(WorldFileTest, MissingFilesAreErrorsNamingThem) {
   auto no_image = LoadWorld(path);
   ASSERT_FALSE(no_image.ok());
   EXPECT_EQ(no_image.error().where, path + ": image");
+}
+
+// Issue 13: a directory, /dev/zero or an oversized file as the world is a clear error, read
+// through io::ReadFile's bound rather than by yaml-cpp without one.
+TEST(WorldFileTest, ADirectoryAnEndlessDeviceOrAHugeFileAsTheWorldAreClearErrors) {
+  auto dir = LoadWorld(TempDir().string());
+  ASSERT_FALSE(dir.ok());
+  EXPECT_NE(dir.error().what.find("is a directory"), std::string::npos) << dir.error().Message();
+  auto zero = LoadWorld("/dev/zero");
+  ASSERT_FALSE(zero.ok());
+  EXPECT_EQ(zero.error().where, "/dev/zero");
+  const fs::path huge = TempDir() / "huge_world.yaml";
+  {
+    std::ofstream f(huge, std::ios::binary);
+    const std::string comment = "# " + std::string(1 << 20, 'x') + "\n";
+    for (std::size_t i = 0; i <= (io::kMaxYamlFileBytes >> 20); ++i) f << comment;
+  }
+  auto big = LoadWorld(huge.string());
+  ASSERT_FALSE(big.ok());
+  EXPECT_NE(big.error().what.find("larger than"), std::string::npos) << big.error().Message();
+}
+
+TEST(WorldFileTest, AnImageWhoseHeaderClaimsTooManyPixelsIsAnErrorBeforeDecoding) {
+  const std::string path = Write("huge.yaml", kGoodYaml);
+  std::ofstream(fs::path(path).parent_path() / "tiny.pgm", std::ios::binary)
+      << "P5\n# a lie\n100000 100000\n255\n";
+  auto w = LoadWorld(path);
+  ASSERT_FALSE(w.ok());
+  EXPECT_EQ(w.error().where.rfind(path + ": image", 0), 0u) << w.error().Message();
+  EXPECT_NE(w.error().what.find("100000 x 100000 pixels"), std::string::npos)
+      << w.error().Message();
 }
 
 TEST(WorldFileTest, BadKeysAndValuesAreErrorsNamingTheKey) {

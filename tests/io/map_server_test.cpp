@@ -98,6 +98,30 @@ TEST(MapServer, ReadsWorldFilesWithExtraKeysNegateAndPngImages) {
   std::filesystem::remove_all(dir);
 }
 
+// An image's header is checked before it is decoded (issue 13: a PGM claiming 100000 x 100000
+// aborted `eval map` with an uncaught cv::Exception); /dev/zero as the map is a clear error.
+TEST(MapServer, AnImageClaimingTooManyPixelsOrAnEndlessFileIsAClearError) {
+  const auto dir = TempDir();
+  const std::string yaml = (dir / "m.yaml").string();
+  ASSERT_TRUE(WriteFileAtomically(yaml, "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"));
+  ASSERT_TRUE(WriteFileAtomically((dir / "m.pgm").string(), "P5\n100000 100000\n255\n\x01\x02"));
+  auto r = ReadMapServer(yaml);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().Message().find("100000 x 100000 pixels"), std::string::npos)
+      << r.error().Message();
+  ASSERT_TRUE(WriteFileAtomically((dir / "m.pgm").string(), "GIF89a not an image"));
+  r = ReadMapServer(yaml);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().Message().find("not a PGM"), std::string::npos) << r.error().Message();
+  r = ReadMapServer("/dev/zero");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().Message().find("larger than"), std::string::npos) << r.error().Message();
+  r = ReadMapServer(dir.string());
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().Message().find("is a directory"), std::string::npos) << r.error().Message();
+  std::filesystem::remove_all(dir);
+}
+
 TEST(MapServer, ErrorsNameTheFileAndTheKey) {
   const auto dir = TempDir();
   const std::string yaml = (dir / "m.yaml").string();
