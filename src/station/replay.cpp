@@ -86,6 +86,8 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   const auto t0 = Clock::now();
   auto source = OpenScanSource(log_path);
   if (!source) return source.error();
+  // The output folder before the work, not after it (issue 13).
+  if (Status st = io::PrepareOutputFolder(out_dir); !st) return st.error();
 
   graph::Graph graph;
   std::map<std::string, std::unique_ptr<RobotTracks>> robots;  // by name: deterministic
@@ -126,7 +128,10 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     if (options.progress && (++events % 64) == 0) options.progress((*source)->Progress());
   }
   const auto t_slam_end = Clock::now();
-  if (!any_scan) return Error{"no laser scans to replay", log_path};
+  if (!any_scan) {
+    if (auto error = (*source)->ReadError()) return *error;  // e.g. "line 3 too long"
+    return Error{"no laser scans to replay", log_path};
+  }
 
   std::vector<AnchoredTrajectory> entries;
   ReplaySummary s;

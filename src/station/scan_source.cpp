@@ -69,6 +69,7 @@ class CarmenSource final : public ScanSource {
   double Progress() const override {
     return log_.records.empty() ? 1.0 : static_cast<double>(next_) / log_.records.size();
   }
+  std::optional<Error> ReadError() const override { return log_.read_error; }
   const SourceStats& stats() const override { return stats_; }
 
  private:
@@ -120,6 +121,8 @@ class SessionSource final : public ScanSource {
     for (std::size_t i = reported_warnings_; i < reader_.warnings().size(); ++i) {
       Warn(stats_, reader_.warnings()[i].line_no, reader_.warnings()[i].what);
     }
+    stats_.lines_skipped += reader_.warnings_dropped() - dropped_counted_;
+    dropped_counted_ = reader_.warnings_dropped();
     reported_warnings_ = reader_.warnings().size();
     return std::nullopt;
   }
@@ -128,6 +131,7 @@ class SessionSource final : public ScanSource {
   }
   const SourceStats& stats() const override { return stats_; }
   bool SharesWorldFrame() const override { return true; }
+  std::optional<Error> ReadError() const override { return reader_.read_error(); }
   std::vector<std::string> RobotOrder() const override {
     std::vector<std::string> out;
     for (const auto& [key, value] : reader_.metadata()) {
@@ -148,6 +152,7 @@ class SessionSource final : public ScanSource {
   std::uintmax_t total_ = 0;
   std::uintmax_t done_ = 0;
   std::size_t reported_warnings_ = 0;
+  std::size_t dropped_counted_ = 0;
   // Moves what the decoder yielded into pending_, counting the scans.
   void TakeDecoded() {
     for (auto& e : decoded_) {
@@ -189,6 +194,7 @@ Result<std::unique_ptr<ScanSource>> OpenScanSource(const std::string& path) {
   auto log = io::ReadCarmenLog(path);
   if (!log) return log.error();
   if (log->counts.flaser + log->counts.robotlaser == 0) {
+    if (log->read_error) return *log->read_error;  // "line 1 too long", "is a directory"
     return Error{"no laser scans found: neither a CARMEN log with FLASER/ROBOTLASER1 lines nor "
                  "a manifold session log",
                  path};

@@ -36,6 +36,8 @@ class ScanSource {
   // The robots in the order the recording numbered them (a session log's "# robots a,b,..."
   // header), so a replay gives every robot the RobotId it had live; empty when unknown.
   virtual std::vector<std::string> RobotOrder() const { return {}; }
+  // Why reading the input stopped early (a line too long, a read error), when it did.
+  virtual std::optional<Error> ReadError() const { return std::nullopt; }
   // Whether every track starts at a known world pose (a session log: the server's start poses),
   // so all components share one frame and nearby nodes may be matched across them.
   virtual bool SharesWorldFrame() const { return false; }
