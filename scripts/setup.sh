@@ -20,10 +20,12 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-packages=(build-essential cmake pkg-config zlib1g-dev
+# gdal-bin and chromium are test dependencies only (tests/io reads the GeoTIFFs back with
+# gdalinfo; tests/web/browser_test.cpp loads the operator's page in Chromium).
+packages=(build-essential cmake pkg-config zlib1g-dev python3
   libboost-dev libeigen3-dev libopencv-dev libyaml-cpp-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev
-  libtiff-dev libgeotiff-dev gdal-bin)
+  libtiff-dev libgeotiff-dev gdal-bin chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

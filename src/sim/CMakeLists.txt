@@ -4,6 +4,6 @@
 manifold_module(sim
   SOURCES world.cpp sim_options.cpp sensor_events.cpp rng.cpp physics.cpp sensors.cpp
           simulation.cpp
-  DEPS manifold::common manifold::geometry manifold::scan)
+  DEPS manifold::common manifold::geometry manifold::scan manifold::usarsim)
 manifold_module(sim_truth SOURCES truth_files.cpp DEPS manifold::sim manifold::io manifold::common)
 add_subdirectory(server)

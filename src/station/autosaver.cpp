@@ -9,20 +9,26 @@
 
 namespace manifold::station {
 
-Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam) {
+Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
+                                           const config::SlamConfig& slam) {
   auto output_graph = MakeOutputGraph(job.graph, job.tracks, slam, true);
   if (!output_graph) return output_graph.error();
   const slam::LoopClosureReport& loops = output_graph->loops;
-  MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
-  if (Status st = WriteMapAndGraph(dir, *output_graph->graph, output_graph->tracks, map); !st) {
+  const MapOptions map{slam.map, slam.map_margin_m, "manifold mission",
+                       slam.map_max_megapixels * 1e6};
+  if (auto st = WriteMapAndGraph(dir, *output_graph->graph, output_graph->tracks, map); !st) {
     return st.error();
   }
   if (Status st = WriteTrajectories(dir, output_graph->tracks, false); !st) return st.error();
-  const std::string summary =
-      job.summary + LoopClosureYaml(loops, output_graph->graph->components().size());
+  HealthInputs health = job.health;
+  health.components = output_graph->graph->components().size();
+  health.closure_candidates = loops.candidates + loops.proximity_candidates;
+  health.closures_accepted = loops.links + loops.proximity_links;
+  WrittenOutputs written{loops, AssessHealth(health)};
+  const std::string summary = job.summary + LoopClosureYaml(loops, health.components) +
+                              HealthYaml(written.health);
   if (Status st = io::WriteFileAtomically(dir + "/summary.yaml", summary); !st) return st.error();
-  return loops;
+  return written;
 }
 
 Autosaver::Autosaver(std::string dir, config::SlamConfig slam)

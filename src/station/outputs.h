@@ -27,17 +27,21 @@ struct RobotTrajectory {
   std::optional<RobotId> robot = std::nullopt;
 };
 
-// A landmark's current estimate: the mean of its observations, each placed at its node's
-// current pose (so a refitted graph moves it too).
+// A landmark's current estimate: the mean of its sightings, each placed at its node's current
+// pose. Every refit moves it (the sightings are point constraints of the optimisation, so the
+// landmark is a vertex of the graph: optimization/pose_graph_optimizer.h); given the poses, the
+// mean is that vertex's optimum.
 struct LandmarkEstimate {
   LandmarkId id;
   geometry::Point2 world_p;
   std::size_t observations = 0;
-  std::string info;  // of the latest observation (victim name and status)
+  double spread_m = 0.0;  // RMS distance of the sightings from world_p
+  std::string info;       // of the latest observation (victim name and status)
 };
 // Every landmark of `data`, ordered by (type, id).
 std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data);
-// landmarks.csv text: header `type,id,x,y` (type rfid|victim, metres, world frame).
+// landmarks.csv text: header `type,id,x,y,sightings,spread_m` (type rfid|victim, metres, world
+// frame).
 std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks);
 
 // One robot's scan poses relative to nodes (slam::RobotSlam's trajectory), so that a refit
@@ -70,6 +74,9 @@ struct MapOptions {
   grid::GridOptions grid;
   double margin_m = 1.0;
   std::string title;  // footer of map.png
+  // A map larger than this is rendered at a coarser resolution (grid.resolution_m doubled until
+  // it fits), so a long log's map stays bounded in pixels and memory.
+  double max_cells = 50e6;
 };
 
 // Renders every node's raw scan at the node's pose in `data`, with the teammates in `tracks`
@@ -78,8 +85,8 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
                               const std::vector<RobotTrajectory>& tracks = {});
 
 // DIR/map.pgm, map.yaml, map.png (with the tracks and landmarks drawn), graph.g2o and
-// landmarks.csv.
-Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
+// landmarks.csv. Returns the map's resolution (coarser than options.grid's when it had to be).
+Result<double> WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
                         const std::vector<RobotTrajectory>& tracks, const MapOptions& options);
 
 // The tracks as DIR/trajectories/<name>.tum, or DIR/trajectory.tum for a single unnamed log.

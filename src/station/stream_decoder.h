@@ -15,6 +15,9 @@
 // kMaxHeldScans scans, with the laser settings known by then; Flush releases them at the end of
 // a stream.
 //
+// Both USARSim dialects decode the same way (usarsim/dialect.h); the dialect of each robot's
+// server is told from its first STA line (dialect()), for status and logs.
+//
 // The odometry of a scan is the odometry at the scan's Time: our simulator sends the laser line
 // just before the odometry line of the same Time, so a scan is held until that reading comes
 // (interpolated between readings when the times differ), or until the next scan, an INIT or
@@ -34,6 +37,7 @@
 #include "geometry/se2.h"
 #include "scan/laser_scan.h"
 #include "station/reading_validator.h"
+#include "usarsim/dialect.h"
 #include "usarsim/messages.h"
 
 namespace manifold::station {
@@ -83,6 +87,13 @@ class StreamDecoder {
 
   // What the robot's reading validator refused and reported so far; null before its first line.
   const ValidationStats* validation(const std::string& robot) const;
+  // The dialect of the server this robot talks to, once its lines have told (nullopt before).
+  std::optional<usarsim::Dialect> dialect(const std::string& robot) const;
+  // True while the robot streams readings (held here) but its GETCONF / GETGEO {Type
+  // RangeScanner} is unanswered. A real server drops commands that come before the robot
+  // exists (the bot spawns a tick after INIT; `manifold sim` with server.spawn_delay_s), so
+  // the caller may send them again now.
+  bool AwaitingLaserReplies(const std::string& robot) const;
 
   // Start poses learnt elsewhere (the live station asks on one robot's connection only).
   void SetStartPoses(const std::map<std::string, geometry::SE2>& poses) { start_poses_ = poses; }

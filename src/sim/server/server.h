@@ -33,6 +33,17 @@ struct ServerOptions {
   // When set, Run() hands it the truth at the end (e.g. sim::WriteTruthFiles) and returns its
   // status.
   std::function<Status(const Truth&)> write_truth;
+  // Connections beyond this many are refused (accepted, logged and closed); 0 = no cap.
+  int max_connections = 64;
+  // A connection that has not spawned a robot this many wall seconds after connecting is
+  // dropped (logged); 0 = never.
+  double idle_timeout_s = 120.0;
+  // One socket write per protocol line, as USARSim's SendLine does, instead of one per tick.
+  bool write_per_line = false;
+  // After a failed accept (e.g. no file descriptors left) the next one waits this long,
+  // doubling up to max_accept_backoff_s, so the loop never spins.
+  double accept_backoff_s = 0.01;
+  double max_accept_backoff_s = 1.0;
 };
 
 class Server {
