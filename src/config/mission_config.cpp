@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "io/atomic_file.h"
 #include "io/session_log.h"
 #include "config/yaml_fields.h"
 
@@ -145,9 +146,17 @@ Result<std::vector<MissionRobot>> ReadRobots(const YAML::Node& node, const std::
     const std::string at = where + "[" + std::to_string(i) + "]";
     auto robot = ReadRobot(node[i], at);
     if (!robot) return robot.error();
-    if (const auto [it, fresh] = names.emplace(robot->name, i); !fresh) {
-      return Error{"robot name '" + robot->name + "' is already used by robots[" +
-                       std::to_string(it->second) + "]",
+    // Unique after sanitising: the outputs are named by io::SafeFileName ('a/b' and 'a_b').
+    const std::string file = io::SafeFileName(robot->name);
+    if (const auto [it, fresh] = names.emplace(file, i); !fresh) {
+      const std::string& other = robots[it->second].name;
+      const std::string earlier = "robots[" + std::to_string(it->second) + "]";
+      if (other == robot->name) {
+        return Error{"robot name '" + robot->name + "' is already used by " + earlier,
+                     at + ".name"};
+      }
+      return Error{"robot name '" + robot->name + "' and " + earlier + "'s '" + other +
+                       "' make the same file name '" + file + "'",
                    at + ".name"};
     }
     if (robot->start_tag) {
