@@ -4,9 +4,10 @@
 manifold_module(station
   SOURCES action_queue.cpp autosaver.cpp exploration_control.cpp exploration_debug.cpp health.cpp
           live_map.cpp mission.cpp mission_clock.cpp mission_report.cpp mission_web.cpp
-          operator_actions.cpp operator_view.cpp outputs.cpp reconnection.cpp replay.cpp replay_view.cpp
-          robot_tracks.cpp robot_session.cpp scan_source.cpp session_recorder.cpp startup.cpp
-          stream_decoder.cpp tag_drop.cpp team_mask.cpp view_builder.cpp
+          operator_actions.cpp operator_view.cpp outputs.cpp reading_validator.cpp reconnection.cpp
+          replay.cpp replay_view.cpp robot_tracks.cpp robot_session.cpp scan_source.cpp
+          session_recorder.cpp sim_clock.cpp startup.cpp stream_decoder.cpp tag_drop.cpp
+          team_mask.cpp view_builder.cpp watchdog.cpp
   DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph
        manifold::optimization manifold::slam manifold::mapping manifold::exploration
        manifold::usarsim manifold::usarsim_client manifold::io manifold::config manifold::web

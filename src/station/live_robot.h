@@ -19,6 +19,7 @@
 #include "geometry/se2.h"
 #include "scan/laser_scan.h"
 #include "slam/robot_slam.h"
+#include "station/reading_validator.h"
 #include "station/robot_tracks.h"
 #include "usarsim/client/connection.h"
 #include "usarsim/messages.h"
@@ -39,6 +40,8 @@ struct LiveRobotStatus {
   std::uint64_t connect_attempts = 0;  // of the current session
   std::size_t lines_received = 0, malformed_lines = 0;
   std::string dialect;  // the server's ("udk" or "ut2004"), once its lines have told it
+  std::size_t server_commands = 0;  // client commands the server sent (recorded, not decoded)
+  ValidationStats validation;       // readings refused by the edge check (reading_validator.h)
   std::size_t scans_received = 0, scans_processed = 0, scans_dropped = 0;
   std::size_t queue_depth = 0, max_queue_depth = 0;
   std::size_t tags_released = 0, releases_failed = 0;
@@ -47,7 +50,8 @@ struct LiveRobotStatus {
   double slam_time_s = 0.0;  // wall time the SLAM thread spent processing (not waiting)
   std::size_t late_scans = 0;
   double last_scan_receive_s = -1.0;  // mission clock
-  double sim_time_s = -1.0;           // latest sensor time
+  double sim_time_s = -1.0;           // the latest scan's sensor time (this session's clock)
+  double reading_sim_s = -1.0;        // the latest accepted reading's sensor time, any kind
   std::optional<geometry::SE2> world_T_robot;
   std::shared_ptr<const scan::LaserScan> last_scan;
   std::string last_error;

@@ -81,6 +81,11 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
   grid::GridOptions g = options.grid;
   g.resolution_m = mapping::ResolutionWithin(mapping::ScansBounds(scans, g, options.margin_m),
                                              g.resolution_m, options.max_cells);
+  // The resolution keeps the map within options.max_cells (map.max_megapixels, bounded by the
+  // config): the grid may hold that many, so that FromBounds does not cut it to its own bound.
+  if (options.max_cells > 0.0) {
+    g.max_cells = std::max(g.max_cells, static_cast<std::size_t>(options.max_cells));
+  }
   return mapping::RenderGrid(scans, g, options.margin_m);
 }
 

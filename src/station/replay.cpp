@@ -104,6 +104,8 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   const auto t0 = Clock::now();
   auto source = OpenScanSource(log_path);
   if (!source) return source.error();
+  // The output folder before the work, not after it (issue 13).
+  if (Status st = io::PrepareOutputFolder(out_dir); !st) return st.error();
   const InputFacts facts = (*source)->Facts();
   config::SlamConfig config = options.config;
   const bool choose_prior = facts.measured && config.motion_prior_auto;
@@ -154,7 +156,10 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     if (options.progress && (++events % 64) == 0) options.progress((*source)->Progress());
   }
   const auto t_slam_end = Clock::now();
-  if (!any_scan) return Error{"no laser scans to replay", log_path};
+  if (!any_scan) {
+    if (auto error = (*source)->ReadError()) return *error;  // e.g. "line 3 too long"
+    return Error{"no laser scans to replay", log_path};
+  }
 
   std::vector<AnchoredTrajectory> entries;
   ReplaySummary s;

@@ -36,6 +36,7 @@
 #include "common/result.h"
 #include "geometry/se2.h"
 #include "scan/laser_scan.h"
+#include "station/reading_validator.h"
 #include "usarsim/dialect.h"
 #include "usarsim/messages.h"
 
@@ -69,7 +70,8 @@ class StreamDecoder {
   StreamDecoder& operator=(StreamDecoder&&) noexcept;
 
   // Decodes one protocol line of `robot` (either direction) and appends what it yields to
-  // `out`. An undecodable line is an Error (what only) and changes nothing.
+  // `out`. An undecodable line is an Error (what only) and changes nothing; so is a reading the
+  // robot's ReadingValidator refuses (IsRejection; counted in validation()).
   Status Feed(const std::string& robot, std::string_view line, std::vector<StreamInput>* out);
   // The same for a line already decoded (the live station decodes once and looks at RES too).
   Status Feed(const std::string& robot, const usarsim::Message& message,
@@ -83,6 +85,8 @@ class StreamDecoder {
   // Readings held for an unanswered GETCONF / GETGEO at most (5 s of a 5 Hz laser).
   static constexpr int kMaxHeldScans = 25;
 
+  // What the robot's reading validator refused and reported so far; null before its first line.
+  const ValidationStats* validation(const std::string& robot) const;
   // The dialect of the server this robot talks to, once its lines have told (nullopt before).
   std::optional<usarsim::Dialect> dialect(const std::string& robot) const;
   // True while the robot streams readings (held here) but its GETCONF / GETGEO {Type

@@ -73,6 +73,8 @@ server: {host: sim.local, port: 3001}
 duration_s: 120
 autosave_period_s: 0
 status_period_s: 2.5
+stall_after_s: 1.5
+max_wall_s: 400
 slam_config: ../slam/tuned.yaml
 reconnect: false
 robot_count: 3
@@ -97,6 +99,9 @@ exploration:
   EXPECT_NEAR(c->duration_s, 120.0, 1e-12);
   EXPECT_NEAR(c->autosave_period_s, 0.0, 1e-12);
   EXPECT_NEAR(c->status_period_s, 2.5, 1e-12);
+  EXPECT_NEAR(c->stall_after_s, 1.5, 1e-12);
+  EXPECT_NEAR(c->MaxWallS(), 400.0, 1e-12);
+  EXPECT_NEAR(DefaultMissionConfig().MaxWallS(), 2.0 * 300.0 + 60.0, 1e-12);  // 0: auto
   EXPECT_FALSE(c->reconnect);
   EXPECT_EQ(c->robot_count, 3);
   EXPECT_EQ(c->slam_config_path, (dir_ / "slam/tuned.yaml").string());
@@ -185,6 +190,10 @@ TEST_F(MissionConfigTest, ErrorsNameTheFileAndTheKey) {
       {"robots: [{name: A}, {name: B}, {name: 'C D'}]\n", ": robots[2].name", "space"},
       {"robots: [{name: 'A{'}]\n", ": robots[0].name", "brace"},
       {"robots: [{name: A}, {name: A}]\n", ": robots[1].name", "already used by robots[0]"},
+      {"robots: [{name: a/b}, {name: a_b}]\n", ": robots[1].name",
+       "robots[0]'s 'a/b' make the same file name 'a_b'"},
+      {"robots: [{name: " + std::string(300, 'n') + "}]\n", ": robots[0].name",
+       "300 bytes long"},
       {"robots: [{name: A, class: USARBot.ATRVJr}]\n", ": robots[0].class", "not one of"},
       {"robots: [{name: A, start: S1}, {name: B}, {name: C, start: S2, location: [0, 0, 0]}]\n",
        ": robots[2].start", "not both"},

@@ -53,7 +53,9 @@ struct Team {
     std::vector<const scan::LaserScan*> pointers;
     for (const SE2& p : poses) scans.push_back(testing::SimulateScan(world, p));
     for (std::size_t r = 0; r < poses.size(); ++r) {
-      if (mapping && step % 2 == 0) grid::InsertScan(map, scans[r], poses[r]);  // 5 Hz
+      if (mapping && step % 2 == 0) {  // 5 Hz
+        EXPECT_TRUE(grid::InsertScan(map, scans[r], poses[r]).ok()) << "the room fits the grid";
+      }
       pointers.push_back(&scans[r]);
     }
     ++step;
