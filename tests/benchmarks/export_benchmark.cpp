@@ -1,6 +1,6 @@
 // Speed and memory of the judges' export (issue 14: a 300 s office mission in <= 2 s and
 // <= 500 MB). A program, not a test: it reads a mission's output folder (map.yaml, trajectories,
-// landmarks.csv; io/mission_folder.h), writes the whole bundle (io/report_bundle.h) into OUT,
+// landmarks.csv; io/mission_folder.h), writes the whole bundle (station/report_export.h) into OUT,
 // and prints the time of each step (the median of the repeats) and the process's peak memory.
 // With WORLD_YAML (the world the mission ran in) and MISSION_DIR/truth (the simulator's truth,
 // as `manifold demo` writes it), it also scores the victims and tags (evaluation/landmark_score.h)
@@ -28,11 +28,11 @@
 #include "io/landmarks_csv.h"
 #include "io/map_server.h"
 #include "io/mission_folder.h"
-#include "io/report_bundle.h"
 #include "io/tum.h"
 #include "mapping/annotated_map.h"
 #include "mapping/cleared_area.h"
 #include "mapping/jury_layer.h"
+#include "station/report_export.h"
 
 namespace {
 
@@ -67,7 +67,7 @@ double PeakRssMb() {
 // The score against the truth, when there is one.
 int ScoreAgainstTruth(const std::string& in_dir, const std::string& world_yaml,
                       const io::MissionFolder& folder, const mapping::ClearedArea& cleared,
-                      const io::BundleOptions& options) {
+                      const station::BundleOptions& options) {
   auto landmarks =
       evaluation::ScoreLandmarkFiles(in_dir + "/landmarks.csv", in_dir + "/truth/landmarks.csv");
   if (!landmarks) {
@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   }
   const std::string in_dir = argv[1], out_dir = argv[2];
   const int repeats = argc > 3 ? std::max(1, std::atoi(argv[3])) : 5;
-  const io::BundleOptions options;
+  const station::BundleOptions options;
   std::vector<std::pair<std::string, Timing>> rows;
   auto folder = io::ReadMissionFolder(in_dir);
   if (!folder) {
@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
       {"encode annotated.png", Median(repeats, [&] { (void)io::EncodePng(annotated); })});
   Result<io::ReportSummary> summary = Error{"not run", ""};
   rows.push_back({"whole bundle", Median(repeats, [&] {
-                    summary = io::WriteReportBundle(out_dir, grid, folder->report,
+                    summary = station::WriteReportBundle(out_dir, grid, folder->report,
                                                     folder->victim_sensor_poses, options);
                   })});
   if (!summary) {

@@ -1,4 +1,5 @@
-// The bundle a mission hands the judges (issue 14), written into one folder, every file
+// The bundle a mission hands the judges (issue 14), written into one folder by the station
+// (at every autosave and at the end of a mission, by a replay, by `manifold export`), every file
 // atomically (a judge never gets half a file):
 //   map.tif + map.tfw            the map, map_saver's trinary greys, GeoTIFF at pixels_per_m
 //   jury.tif + jury.tfw          the jury layer: unknown blue, free white, obstacles black,
@@ -19,7 +20,7 @@
 #include "mapping/cleared_area.h"
 #include "mapping/report_input.h"
 
-namespace manifold::io {
+namespace manifold::station {
 
 struct BundleOptions {
   double pixels_per_m = 30.0;
@@ -32,9 +33,9 @@ struct BundleOptions {
 
 // Writes the bundle into dir (created when missing) and returns what report.yaml says.
 // victim_sensor_poses: every world_T_robot at which a victim sensor ran (any robot).
-Result<ReportSummary> WriteReportBundle(const std::string& dir, const grid::OccupancyGrid& grid,
-                                        const mapping::ReportInput& input,
-                                        std::span<const geometry::SE2> victim_sensor_poses,
-                                        const BundleOptions& options = {});
+Result<io::ReportSummary> WriteReportBundle(const std::string& dir, const grid::OccupancyGrid& grid,
+                                            const mapping::ReportInput& input,
+                                            std::span<const geometry::SE2> victim_sensor_poses,
+                                            const BundleOptions& options = {});
 
-}  // namespace manifold::io
+}  // namespace manifold::station

@@ -1,4 +1,4 @@
-#include "io/report_bundle.h"
+#include "station/report_export.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include "io/geotiff.h"
 #include "support/files.h"
 
-namespace manifold::io {
+namespace manifold::station {
 namespace {
 
 namespace fs = std::filesystem;
@@ -68,7 +68,7 @@ TEST(ReportBundle, WritesEveryFileItLists) {
   EXPECT_NEAR(summary->explored_m2, 9.8 * 5.8, 0.5);
   EXPECT_GT(summary->cleared_m2, 5.0);
   EXPECT_LT(summary->cleared_m2, summary->explored_m2);
-  const auto txt = ReadFile((dir / "victims.txt").string());
+  const auto txt = io::ReadFile((dir / "victims.txt").string());
   ASSERT_TRUE(txt.ok());
   EXPECT_EQ(*txt, "1, 2.50, 2.25, 0, VictRFID\n3, 6.00, 6.00, 0, VictRFID\nEND\n");
 }
@@ -92,9 +92,9 @@ TEST(ReportBundle, TheJuryTiffHoldsOnlyItsFourColoursAtThirtyPixelsPerMetre) {
   }
   EXPECT_EQ(colours, (std::set<std::tuple<int, int, int>>{
                          {255, 0, 0}, {255, 255, 255}, {0, 0, 0}, {0, 255, 0}}));  // BGR
-  const auto tfw = ReadFile((dir / "jury.tfw").string());
+  const auto tfw = io::ReadFile((dir / "jury.tfw").string());
   ASSERT_TRUE(tfw.ok());
-  EXPECT_EQ(*tfw, FormatWorldFile({{-3.0, 8.0}, 1.0 / 30.0, 0}));
+  EXPECT_EQ(*tfw, io::FormatWorldFile({{-3.0, 8.0}, 1.0 / 30.0, 0}));
 }
 
 TEST(ReportBundle, RefusesANonPositiveResolution) {
@@ -104,4 +104,4 @@ TEST(ReportBundle, RefusesANonPositiveResolution) {
 }
 
 }  // namespace
-}  // namespace manifold::io
+}  // namespace manifold::station

@@ -1,4 +1,4 @@
-#include "io/report_bundle.h"
+#include "station/report_export.h"
 
 #include <opencv2/core.hpp>
 
@@ -10,8 +10,11 @@
 #include "mapping/jury_layer.h"
 #include "mapping/victim_merge.h"
 
-namespace manifold::io {
+namespace manifold::station {
 namespace {
+
+using io::GeoReference;
+using io::ReportSummary;
 
 GeoReference GeoOf(const mapping::RasterFrame& f, int epsg) {
   return {f.top_left_world, f.pixel_size_m, epsg};
@@ -23,13 +26,13 @@ class Writer {
   Writer(std::string dir, std::vector<std::string>& files) : dir_(std::move(dir)), files_(files) {}
 
   Status Text(const std::string& name, const std::string& text) {
-    return Done(WriteFileAtomically(Path(name), text), {name});
+    return Done(io::WriteFileAtomically(Path(name), text), {name});
   }
   Status Tiff(const std::string& name, const cv::Mat& img, const GeoReference& ref) {
-    return Done(WriteGeoTiff(img, ref, Path(name)), {name, WorldFilePath(name)});
+    return Done(io::WriteGeoTiff(img, ref, Path(name)), {name, io::WorldFilePath(name)});
   }
   Status Png(const std::string& name, const cv::Mat& img) {
-    return Done(WritePng(img, Path(name)), {name});
+    return Done(io::WritePng(img, Path(name)), {name});
   }
 
  private:
@@ -57,12 +60,12 @@ Status WritePictures(Writer& w, const grid::OccupancyGrid& grid, const mapping::
 }
 
 Status WriteTexts(Writer& w, const mapping::ReportInput& in) {
-  if (Status s = w.Text("victims.txt", FormatVictimsTxt(in.victims)); !s) return s;
-  if (Status s = w.Text("victims.csv", FormatVictimsCsv(in.victims)); !s) return s;
-  if (Status s = w.Text("tags.csv", FormatTagsCsv(in.tags)); !s) return s;
-  if (Status s = w.Text("paths.geojson", FormatPathsGeoJson(in.paths)); !s) return s;
-  if (Status s = w.Text("victims.geojson", FormatVictimsGeoJson(in.victims)); !s) return s;
-  return w.Text("tags.geojson", FormatTagsGeoJson(in.tags));
+  if (Status s = w.Text("victims.txt", io::FormatVictimsTxt(in.victims)); !s) return s;
+  if (Status s = w.Text("victims.csv", io::FormatVictimsCsv(in.victims)); !s) return s;
+  if (Status s = w.Text("tags.csv", io::FormatTagsCsv(in.tags)); !s) return s;
+  if (Status s = w.Text("paths.geojson", io::FormatPathsGeoJson(in.paths)); !s) return s;
+  if (Status s = w.Text("victims.geojson", io::FormatVictimsGeoJson(in.victims)); !s) return s;
+  return w.Text("tags.geojson", io::FormatTagsGeoJson(in.tags));
 }
 
 }  // namespace
@@ -87,10 +90,10 @@ Result<ReportSummary> WriteReportBundle(const std::string& dir, const grid::Occu
   if (Status s = WritePictures(w, grid, in, cleared, options); !s) return s.error();
   if (Status s = WriteTexts(w, in); !s) return s.error();
   summary.files.push_back("report.yaml");
-  if (Status s = WriteFileAtomically(dir + "/report.yaml", FormatReportYaml(summary)); !s) {
+  if (Status s = io::WriteFileAtomically(dir + "/report.yaml", io::FormatReportYaml(summary)); !s) {
     return s.error();
   }
   return summary;
 }
 
-}  // namespace manifold::io
+}  // namespace manifold::station
