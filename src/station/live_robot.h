@@ -4,8 +4,8 @@
 // drive fakes.
 //
 // Threads: every method is for the control thread only (the one that runs the mission), but
-// StartPoses(), StartTags() and TrajectoryPoses(), which any thread may call (they return
-// copies under the robot's locks).
+// StartPoses(), StartTags(), TrajectoryPoses() and ReportedPoses(), which any thread may call (they
+// return copies under the robot's locks).
 #pragma once
 
 #include <map>
@@ -59,7 +59,7 @@ class LiveRobot {
   // Opens a new session (connection retried with backoff; its SLAM thread started). No INIT.
   virtual Status Connect() = 0;
   // Sends INIT at the spawn (`start_poses`: the server's, by tag), then asks for the laser's
-  // CONF and GEO.
+  // and the victim sensors' (VictRFID, VictSensor) CONF and GEO.
   virtual Status Spawn(const std::map<std::string, geometry::SE2>& start_poses) = 0;
   // Encodes, records and queues one message for the server. An error when no session runs.
   virtual Status Send(const usarsim::Message& message) = 0;
@@ -77,6 +77,9 @@ class LiveRobot {
   virtual std::vector<std::string> StartTags() const = 0;
   // Every processed scan's pose relative to its node (all sessions), a copy.
   virtual std::vector<slam::TrajectoryEntry> TrajectoryPoses() const = 0;
+  // The victim-sensor and tag-release poses and the victim sensor's view (all sessions), a copy
+  // (none for a robot that keeps no report, as the units' fakes).
+  virtual ReportPoses ReportedPoses() const { return {}; }
 
   virtual RobotId id() const = 0;
   virtual const RobotSpawn& spawn() const = 0;

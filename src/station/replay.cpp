@@ -107,10 +107,9 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   int new_nodes = 0;
   std::size_t online_links = 0, online_passes = 0;
   while (auto e = (*source)->Next()) {
-    if (const auto* scan = std::get_if<ScanInput>(&*e)) {
-      const slam::ScanEvent event = tracks_of(scan->robot).OnScan(*scan);
+    if (const auto event = tracks_of(RobotOf(*e)).OnInput(*e)) {
       any_scan = true;
-      if (every > 0 && MadeANode(event) && ++new_nodes >= every) {
+      if (every > 0 && MadeANode(*event) && ++new_nodes >= every) {
         new_nodes = 0;
         auto added = CloseLoopsOnline(graph, options.config, (*source)->SharesWorldFrame());
         if (!added) return added.error();
@@ -119,12 +118,10 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
         const auto refitted = graph.Snapshot();
         for (auto& [name, robot] : robots) robot->Resync(*refitted);
       }
-    } else {
-      const auto& sighting = std::get<SightingInput>(*e);
-      tracks_of(sighting.robot).OnSighting(sighting);
     }
     if (options.progress && (++events % 64) == 0) options.progress((*source)->Progress());
   }
+  for (auto& [name, robot] : robots) robot->FinishTrack();
   const auto t_slam_end = Clock::now();
   if (!any_scan) return Error{"no laser scans to replay", log_path};
 

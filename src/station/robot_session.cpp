@@ -14,6 +14,16 @@ using usarsim::client::ConnectionState;
 
 namespace {
 
+// Appends what `from` has beyond `to` (both only grow) and takes its latest settings.
+void CopyNewReportPoses(const ReportPoses& from, ReportPoses& to) {
+  to.victim_sensor.insert(to.victim_sensor.end(),
+                          from.victim_sensor.begin() + to.victim_sensor.size(),
+                          from.victim_sensor.end());
+  to.tag_releases.insert(to.tag_releases.end(), from.tag_releases.begin() + to.tag_releases.size(),
+                         from.tag_releases.end());
+  to.victim_sensor_settings = from.victim_sensor_settings;
+}
+
 std::string_view StripLineEnd(std::string_view line) {
   while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.remove_suffix(1);
   return line;
@@ -77,8 +87,13 @@ Status RobotSession::Spawn(const std::map<std::string, geometry::SE2>& start_pos
     init.rotation = wire.orientation;
   }
   if (Status st = Send(init); !st) return st;
-  if (Status st = Send(usarsim::GetConf{"RangeScanner", std::nullopt}); !st) return st;
-  return Send(usarsim::GetGeo{"RangeScanner", std::nullopt});
+  // The laser's CONF and GEO (its limits and mount), then the victim sensors' (their range, field
+  // of view and mount: the cleared area of the report). A server without the sensor says nothing.
+  for (const char* type : {"RangeScanner", "VictRFID", "VictSensor"}) {
+    if (Status st = Send(usarsim::GetConf{type, std::nullopt}); !st) return st;
+    if (Status st = Send(usarsim::GetGeo{type, std::nullopt}); !st) return st;
+  }
+  return OkStatus();
 }
 
 Status RobotSession::Send(const usarsim::Message& message) {
@@ -194,11 +209,7 @@ void RobotSession::SlamLoop() {
 
     const bool is_scan = std::holds_alternative<ScanInput>(q.event);
     const auto work_start = std::chrono::steady_clock::now();
-    if (is_scan) {
-      mapper_.OnScan(std::get<ScanInput>(q.event));
-    } else {
-      mapper_.OnSighting(std::get<SightingInput>(q.event));
-    }
+    mapper_.OnInput(q.event);
     MappingStats stats = mapper_.stats();
     const slam::TrajectoryEntry* entry = is_scan ? mapper_.last_entry() : nullptr;
     const double lag = recorder_ != nullptr ? Now() - q.receive_s : 0.0;
@@ -217,7 +228,15 @@ void RobotSession::SlamLoop() {
       status_.last_scan = mapper_.last_scan();
       if (entry != nullptr) trajectory_.push_back(*entry);
     }
+    CopyNewReportPoses(mapper_.report_poses(), report_);
   }
+  // No more scans of this spawn: what still waits for one takes the last scan's pose.
+  lock.unlock();
+  mapper_.FinishTrack();
+  const MappingStats stats = mapper_.stats();
+  lock.lock();
+  status_.mapping = stats;
+  CopyNewReportPoses(mapper_.report_poses(), report_);
   status_.session_running = false;
 }
 
@@ -284,5 +303,10 @@ std::vector<slam::TrajectoryEntry> RobotSession::TrajectoryPoses() const {
   return trajectory_;
 }
 
+
+ReportPoses RobotSession::ReportedPoses() const {
+  std::lock_guard lock(mu_);
+  return report_;
+}
 
 }  // namespace manifold::station

@@ -5,6 +5,7 @@
 //   connection thread: line -> session log -> StreamDecoder -> queue (bounded; when full the
 //                      oldest scan is dropped and counted, so memory never grows without bound)
 //   SLAM thread:       queue -> RobotTracks (slam::RobotSlam + landmark sightings) -> graph
+//                      (at the session's end it places the readings still waiting for a scan)
 //   control thread:    Connect, Spawn, Send (recorded and fed to the decoder like received
 //                      lines), StopSession, JoinEnded
 //
@@ -68,6 +69,7 @@ class RobotSession final : public LiveRobot {
   std::map<std::string, geometry::SE2> StartPoses() const override;
   std::vector<std::string> StartTags() const override;
   std::vector<slam::TrajectoryEntry> TrajectoryPoses() const override;
+  ReportPoses ReportedPoses() const override;
 
   RobotId id() const override { return id_; }
   const RobotSpawn& spawn() const override { return spawn_; }
@@ -107,6 +109,7 @@ class RobotSession final : public LiveRobot {
   bool connection_ended_ = true;
   LiveRobotStatus status_;
   std::vector<slam::TrajectoryEntry> trajectory_;
+  ReportPoses report_;  // mapper_'s, copied as it grows
 };
 
 }  // namespace manifold::station

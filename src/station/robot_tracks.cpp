@@ -2,39 +2,117 @@
 
 namespace manifold::station {
 
+namespace {
+
+template <typename T>
+void Merge(std::optional<T>& into, const std::optional<T>& from) {
+  if (from) into = from;
+}
+
+}  // namespace
+
 RobotTracks::RobotTracks(RobotId robot, std::string name, graph::Graph* graph,
                          const slam::SlamOptions& options)
     : robot_(robot), name_(std::move(name)), graph_(graph), options_(options) {}
 
 slam::ScanEvent RobotTracks::OnScan(const ScanInput& e) {
   if (!slam_ || e.new_track) {
-    if (slam_) finished_.push_back(std::move(slam_));
+    if (slam_) {
+      FinishTrack();
+      finished_.push_back(std::move(slam_));
+    }
     slam_ = std::make_unique<slam::RobotSlam>(robot_, graph_, options_,
                                               e.world_T_start.value_or(geometry::SE2()));
     ++stats_.tracks;
     last_pose_.reset();
+    recent_.Clear();
   }
   const slam::ScanEvent event = slam_->AddScan(e.scan, e.odom_T_robot);
   last_scan_ = e.scan;
   const geometry::SE2 pose = slam_->world_T_robot();
   if (last_pose_) stats_.distance_m += (pose.translation() - last_pose_->translation()).Norm();
   last_pose_ = pose;
+  if (!slam_->trajectory().empty()) recent_.Add(slam_->trajectory().back(), pose);
+  // The readings this scan's time has caught up with, in their order.
+  std::vector<Reading> still_waiting;
+  for (const Reading& r : waiting_) {
+    if (TimeOf(r) <= recent_.last_time_s()) {
+      Anchor(r, *recent_.At(TimeOf(r)));
+    } else {
+      still_waiting.push_back(r);
+    }
+  }
+  waiting_ = std::move(still_waiting);
   return event;
+}
+
+double RobotTracks::TimeOf(const Reading& r) {
+  return std::visit([](const auto& x) { return x.timestamp_s; }, r);
+}
+
+void RobotTracks::Place(const Reading& r) {
+  if (recent_.empty()) return Drop(r);  // before the track's first scan: nowhere to put it
+  const double t = TimeOf(r);
+  if (t > recent_.last_time_s() || !waiting_.empty()) {
+    waiting_.push_back(r);  // behind those already waiting, to keep their order
+    return;
+  }
+  if (t < recent_.first_time_s() - kMaxWaitS) return Drop(r);
+  Anchor(r, *recent_.At(t));
+}
+
+void RobotTracks::Anchor(const Reading& r, const slam::TrajectoryEntry& at) {
+  if (const auto* s = std::get_if<SightingInput>(&r)) {
+    graph::LandmarkObservation o;
+    o.landmark = s->landmark;
+    o.node = at.node;
+    o.node_p_landmark = at.node_T_robot * s->robot_p_landmark;
+    o.timestamp_s = s->timestamp_s;
+    o.info = s->info;
+    if (!graph_->AddObservation(o)) ++stats_.sightings_dropped;
+  } else if (std::holds_alternative<VictimSensorInput>(r)) {
+    report_.victim_sensor.push_back(at);
+  } else {
+    report_.tag_releases.push_back(at);
+  }
+}
+
+void RobotTracks::Drop(const Reading& r) {
+  if (std::holds_alternative<SightingInput>(r)) ++stats_.sightings_dropped;
 }
 
 void RobotTracks::OnSighting(const SightingInput& s) {
   ++stats_.sightings;
-  if (!slam_ || !slam_->current_node()) {
-    ++stats_.sightings_dropped;
-    return;
+  Place(s);
+}
+
+void RobotTracks::OnVictimSensor(const VictimSensorInput& report) {
+  VictimSensorSettings& known = report_.victim_sensor_settings;
+  Merge(known.range_m, report.settings.range_m);
+  Merge(known.fov_rad, report.settings.fov_rad);
+  Merge(known.robot_T_sensor, report.settings.robot_T_sensor);
+  Place(report);
+}
+
+void RobotTracks::OnTagRelease(const TagReleaseInput& release) { Place(release); }
+
+std::optional<slam::ScanEvent> RobotTracks::OnInput(const StreamInput& input) {
+  if (const auto* scan = std::get_if<ScanInput>(&input)) return OnScan(*scan);
+  if (const auto* s = std::get_if<SightingInput>(&input)) OnSighting(*s);
+  if (const auto* v = std::get_if<VictimSensorInput>(&input)) OnVictimSensor(*v);
+  if (const auto* t = std::get_if<TagReleaseInput>(&input)) OnTagRelease(*t);
+  return std::nullopt;
+}
+
+void RobotTracks::FinishTrack() {
+  for (const Reading& r : waiting_) {
+    if (!recent_.empty() && TimeOf(r) <= recent_.last_time_s() + kMaxWaitS) {
+      Anchor(r, *recent_.At(TimeOf(r)));
+    } else {
+      Drop(r);
+    }
   }
-  graph::LandmarkObservation o;
-  o.landmark = s.landmark;
-  o.node = *slam_->current_node();
-  o.node_p_landmark = slam_->node_T_robot() * s.robot_p_landmark;
-  o.timestamp_s = s.timestamp_s;
-  o.info = s.info;
-  if (!graph_->AddObservation(o)) ++stats_.sightings_dropped;
+  waiting_.clear();
 }
 
 const slam::TrajectoryEntry* RobotTracks::last_entry() const {
@@ -55,7 +133,8 @@ MappingStats RobotTracks::stats() const {
 
 std::vector<slam::TrajectoryEntry> RobotTracks::TrajectoryEntries() const {
   std::vector<slam::TrajectoryEntry> out;
-  for (const auto& f : finished_) out.insert(out.end(), f->trajectory().begin(), f->trajectory().end());
+  for (const auto& f : finished_)
+    out.insert(out.end(), f->trajectory().begin(), f->trajectory().end());
   if (slam_) out.insert(out.end(), slam_->trajectory().begin(), slam_->trajectory().end());
   return out;
 }

@@ -1,7 +1,10 @@
 // One robot's tracks on the shared graph: a track is the robot from one spawn to the next, and
 // its SLAM pipeline (slam::RobotSlam) is fed with the decoded stream (stream_decoder.h); the
-// robot's landmark sightings are stored on the node it is at (ARCHITECTURE.md: "tags/victims ->
-// landmark observations"). A robot spawned again starts a new track in a new component. Used the
+// robot's landmark sightings are stored relative to a node at the robot's pose at the sighting's
+// own time (ARCHITECTURE.md: "tags/victims -> landmark observations"; recent_poses.h), and so
+// are the poses at which its victim sensor reported and at which it released tags, for the
+// judges' report. A reading later than the last processed scan waits for the next scan (or
+// for the track's end). A robot spawned again starts a new track in a new component. Used the
 // same way by the live station (one per SLAM thread) and by the replay, so both build the same
 // graph from the same lines. Single-threaded; the Graph is shared and thread-safe.
 #pragma once
@@ -10,20 +13,32 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "common/ids.h"
 #include "graph/graph.h"
 #include "slam/robot_slam.h"
+#include "station/recent_poses.h"
 #include "station/stream_decoder.h"
 
 namespace manifold::station {
 
+// What the judges' report needs of a robot besides its trajectory: the poses at which its
+// victim sensor reported (with victims or without: the cleared area) and at which it released
+// a tag, relative to nodes like its trajectory, and its victim sensor's view as the server gave
+// it (each field as last answered).
+struct ReportPoses {
+  std::vector<slam::TrajectoryEntry> victim_sensor;
+  std::vector<slam::TrajectoryEntry> tag_releases;
+  VictimSensorSettings victim_sensor_settings;
+};
+
 struct MappingStats {
-  slam::SlamStats slam;     // summed over the robot's tracks
-  std::size_t tracks = 0;   // respawns + 1 once scanning
-  std::size_t sightings = 0, sightings_dropped = 0;  // dropped: no node yet
-  double distance_m = 0.0;  // travelled, from consecutive estimates
+  slam::SlamStats slam;                              // summed over the robot's tracks
+  std::size_t tracks = 0;                            // respawns + 1 once scanning
+  std::size_t sightings = 0, sightings_dropped = 0;  // dropped: no scan of the track near
+  double distance_m = 0.0;                           // travelled, from consecutive estimates
 };
 
 class RobotTracks {
@@ -33,6 +48,14 @@ class RobotTracks {
 
   slam::ScanEvent OnScan(const ScanInput& scan);
   void OnSighting(const SightingInput& sighting);
+  void OnVictimSensor(const VictimSensorInput& report);
+  void OnTagRelease(const TagReleaseInput& release);
+  // Any decoded input; the scan's event for a scan.
+  std::optional<slam::ScanEvent> OnInput(const StreamInput& input);
+  // No more scans of this track: the readings still waiting for one take the last scan's pose
+  // when they are within kMaxWaitS of it, and are dropped otherwise.
+  void FinishTrack();
+  static constexpr double kMaxWaitS = 1.0;
 
   RobotId robot() const { return robot_; }
   const std::string& name() const { return name_; }
@@ -40,6 +63,7 @@ class RobotTracks {
   // The graph's poses were refitted: the SLAM continues from its node's new pose.
   void Resync(const graph::GraphData& refitted) {
     if (slam_) slam_->Resync(refitted);
+    recent_.Resync(refitted);
   }
   // The current estimate (world frame); identity before the first scan.
   geometry::SE2 world_T_robot() const;
@@ -49,8 +73,16 @@ class RobotTracks {
   const slam::TrajectoryEntry* last_entry() const;
   // Every scan's pose relative to its node (all tracks, in order).
   std::vector<slam::TrajectoryEntry> TrajectoryEntries() const;
+  const ReportPoses& report_poses() const { return report_; }
 
  private:
+  using Reading = std::variant<SightingInput, VictimSensorInput, TagReleaseInput>;
+  static double TimeOf(const Reading& r);
+  // Places the reading at the pose of its time, or keeps it for the next scan.
+  void Place(const Reading& reading);
+  void Anchor(const Reading& reading, const slam::TrajectoryEntry& at);
+  void Drop(const Reading& reading);
+
   RobotId robot_;
   std::string name_;
   graph::Graph* graph_;
@@ -59,6 +91,9 @@ class RobotTracks {
   std::vector<std::unique_ptr<slam::RobotSlam>> finished_;  // earlier tracks
   std::shared_ptr<const scan::LaserScan> last_scan_;
   std::optional<geometry::SE2> last_pose_;
+  RecentPoses recent_;            // of the current track
+  std::vector<Reading> waiting_;  // later than the last scan, in arrival order
+  ReportPoses report_;
   MappingStats stats_;
 };
 

@@ -5,6 +5,7 @@
 #include "usarsim/frames.h"
 #include "usarsim/laser.h"
 #include "usarsim/messages.h"
+#include "usarsim/numbers.h"
 
 namespace manifold::station {
 
@@ -23,6 +24,7 @@ struct StreamDecoder::Robot {
   bool conf_pending = false;   // a GETCONF {Type RangeScanner} sent and not answered yet
   bool geo_pending = false;    // the same for GETGEO
   std::vector<usarsim::Message> waiting;  // readings that came while a reply was pending
+  std::map<std::string, VictimSensorSettings> victim_sensors;  // by type: VictRFID, VictSensor
 };
 
 StreamDecoder::StreamDecoder() = default;
@@ -44,6 +46,27 @@ geometry::SE2 Interpolate(const geometry::SE2& a, double ta, const geometry::SE2
   const double f = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 1.0;
   const geometry::SE2 d = Between(a, b);
   return a * geometry::SE2(f * d.x(), f * d.y(), f * d.theta());
+}
+
+// "VictRFID" or "VictSensor" for a victim sensor's type (any case), else empty.
+std::string VictimSensorType(const std::string& type) {
+  for (const char* t : {"VictRFID", "VictSensor"}) {
+    if (usarsim::EqualsIgnoreCase(type, t)) return t;
+  }
+  return {};
+}
+
+// MaxRange and the horizontal field of view of a victim sensor's CONF item (fields kept raw).
+void ReadVictimConf(const usarsim::ConfItem& item, VictimSensorSettings& settings) {
+  for (const usarsim::Segment& f : item.fields) {
+    const auto v = usarsim::ParseReal(f.value);
+    if (!v || *v <= 0.0) continue;
+    if (usarsim::EqualsIgnoreCase(f.key, "MaxRange")) settings.range_m = *v;
+    if (usarsim::EqualsIgnoreCase(f.key, "FOV") ||
+        usarsim::EqualsIgnoreCase(f.key, "HorizontalFOV")) {
+      settings.fov_rad = *v;
+    }
+  }
 }
 
 void ReleaseScan(std::optional<ScanInput>& held, std::vector<StreamInput>* out) {
@@ -78,7 +101,8 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
   const bool reading = std::holds_alternative<usarsim::RangeScannerReading>(m) ||
                        std::holds_alternative<usarsim::OdometryReading>(m) ||
                        std::holds_alternative<usarsim::RfidReading>(m) ||
-                       std::holds_alternative<usarsim::VictRfidReading>(m);
+                       std::holds_alternative<usarsim::VictRfidReading>(m) ||
+                       std::holds_alternative<usarsim::VictSensorReading>(m);
   if (robot.conf_pending || robot.geo_pending) {
     if (reading) {
       if (const auto* laser = std::get_if<usarsim::RangeScannerReading>(&m)) {
@@ -177,6 +201,22 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
     if (geo->type == "RangeScanner" && !geo->items.empty()) {
       robot.laser.robot_T_laser = usarsim::MountFromGeo(geo->items.front());
     }
+    if (const std::string t = VictimSensorType(geo->type); !t.empty() && !geo->items.empty()) {
+      robot.victim_sensors[t].robot_T_sensor = usarsim::MountFromGeo(geo->items.front());
+    }
+  } else if (const auto* conf = std::get_if<usarsim::GenericConf>(&m)) {
+    const std::string t = VictimSensorType(conf->type);
+    if (conf->command == "CONF" && !t.empty() && !conf->items.empty()) {
+      ReadVictimConf(conf->items.front(), robot.victim_sensors[t]);
+    }
+  } else if (const auto* res = std::get_if<usarsim::Res>(&m)) {
+    if (usarsim::EqualsIgnoreCase(res->type, "RFIDReleaser") &&
+        usarsim::EqualsIgnoreCase(res->status, "OK")) {
+      out->push_back(TagReleaseInput{robot_name, res->time_s.value_or(robot.last_time_s)});
+    }
+  } else if (const auto* parts = std::get_if<usarsim::VictSensorReading>(&m)) {
+    out->push_back(VictimSensorInput{robot_name, parts->time_s.value_or(robot.last_time_s),
+                                     robot.victim_sensors["VictSensor"]});
   } else if (const auto* laser = std::get_if<usarsim::RangeScannerReading>(&m)) {
     auto scan = usarsim::ToLaserScan(*laser, robot.laser);
     if (!scan) return scan.error();
@@ -198,6 +238,7 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
     }
   } else if (const auto* vict = std::get_if<usarsim::VictRfidReading>(&m)) {
     const double t = vict->time_s.value_or(robot.last_time_s);
+    out->push_back(VictimSensorInput{robot_name, t, robot.victim_sensors["VictRFID"]});
     for (const auto& v : vict->victims) {
       out->push_back(SightingInput{robot_name, LandmarkId{LandmarkType::kVictim, v.id},
                                 RobotPoint(v.location), t, v.name + " " + v.status});

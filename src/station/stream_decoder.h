@@ -3,7 +3,9 @@
 // its session log see exactly the same scans, odometry, start poses and landmark sightings.
 // Per robot it keeps the laser's CONF (range limits) and GEO (mount), the latest odometry and
 // where the robot was spawned (INIT by start tag, looked up in the NFO StartPoses, or by
-// location). A second INIT of a robot starts a new track. Pure: no threads, no I/O.
+// location). A second INIT of a robot starts a new track. It also keeps the victim sensor's
+// CONF and GEO (range, field of view, mount), and says when the victim sensor reported (with or
+// without victims) and when a tag was released. Pure: no threads, no I/O.
 //
 // The laser's CONF and GEO are replies to the station's GETCONF / GETGEO, and a server may send
 // the first readings before them (it streams sensors as soon as the robot is spawned; seen with
@@ -55,7 +57,34 @@ struct SightingInput {
   std::string info;  // victim name and status, empty for tags
 };
 
-using StreamInput = std::variant<ScanInput, SightingInput>;
+// The victim sensor's view as its CONF and GEO replies say (PROTOCOL.md Part 2 §6.3-6.4:
+// CONF {MaxRange} {FOV | Fov | HorizontalFOV}, GEO {Location} {Orientation}); unset while the
+// server has not answered.
+struct VictimSensorSettings {
+  std::optional<double> range_m;
+  std::optional<double> fov_rad;                // horizontal, full opening angle
+  std::optional<geometry::SE2> robot_T_sensor;  // REP-103 robot frame
+};
+
+// One report of a victim sensor (SEN VictRFID or VictSensor), with victims or without: the
+// sensor looked from the robot's pose at this time (the cleared area of the judges' map).
+struct VictimSensorInput {
+  std::string robot;
+  double timestamp_s = 0.0;
+  VictimSensorSettings settings;  // of this sensor, as known when it reported
+};
+
+// A tag the robot released: RES {Type RFIDReleaser} {Status OK} (the reply names no tag id).
+struct TagReleaseInput {
+  std::string robot;
+  double timestamp_s = 0.0;
+};
+
+using StreamInput = std::variant<ScanInput, SightingInput, VictimSensorInput, TagReleaseInput>;
+// The robot an input is of.
+inline const std::string& RobotOf(const StreamInput& input) {
+  return std::visit([](const auto& x) -> const std::string& { return x.robot; }, input);
+}
 
 class StreamDecoder {
  public:

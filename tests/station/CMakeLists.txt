@@ -1,7 +1,8 @@
 manifold_test(station_replay_test SOURCES replay_test.cpp
               DEPS manifold::station manifold::test_support)
 manifold_test(station_stream_test SOURCES stream_decoder_test.cpp live_map_test.cpp team_mask_test.cpp
-              DEPS manifold::station)
+              recent_poses_test.cpp robot_tracks_test.cpp
+              DEPS manifold::station manifold::test_support)
 # The mission's units, each on its own with fakes and a manual clock.
 manifold_test(station_mission_units_test
   SOURCES startup_test.cpp reconnection_test.cpp tag_drop_test.cpp mission_report_test.cpp

@@ -130,8 +130,9 @@ TEST(StreamDecoder, TagsAndVictimsAreSightingsInTheRobotFrame) {
   auto victims = Feed(d, "A",
                       "SEN {Time 2.2} {Type VictRFID} {Name VictRFID} {ID 3} {Name Victim3} "
                       "{Status alive} {Location 2.0,-1.0,0.0}");
-  ASSERT_EQ(victims.size(), 1u);
-  const auto& v = std::get<SightingInput>(victims[0]);
+  ASSERT_EQ(victims.size(), 2u);  // the sensor's report, then the victim it saw
+  EXPECT_NEAR(std::get<VictimSensorInput>(victims[0]).timestamp_s, 2.2, 1e-12);
+  const auto& v = std::get<SightingInput>(victims[1]);
   EXPECT_EQ(v.landmark.type, LandmarkType::kVictim);
   EXPECT_NEAR(v.robot_p_landmark.y, 1.0, 1e-9);
   EXPECT_EQ(v.info, "Victim3 alive");
@@ -232,6 +233,56 @@ TEST(StreamDecoder, ABadScanIsAnErrorWhenItComesEvenWhileReadingsWait) {
                    .ok());
   d.Flush(&out);
   EXPECT_TRUE(out.empty());
+}
+
+// The cleared area needs every pose at which the victim sensor looked, also when it saw
+// nobody, and its range, field of view and mount from the CONF / GEO replies.
+TEST(StreamDecoder, EveryVictimSensorReportSaysWhenWithTheViewItsRepliesGave) {
+  StreamDecoder d;
+  auto before = Feed(d, "A", "SEN {Time 3.0} {Type VictRFID} {Name VictRFID}");
+  ASSERT_EQ(before.size(), 1u);  // no victim, still a report
+  const auto& unknown = std::get<VictimSensorInput>(before[0]);
+  EXPECT_EQ(unknown.robot, "A");
+  EXPECT_NEAR(unknown.timestamp_s, 3.0, 1e-12);
+  EXPECT_FALSE(unknown.settings.range_m || unknown.settings.fov_rad ||
+               unknown.settings.robot_T_sensor);
+  EXPECT_TRUE(
+      Feed(d, "A", "CONF {Type VictRFID} {Name VictRFID} {MaxRange 5.5} {FOV 0.6}").empty());
+  EXPECT_TRUE(Feed(d, "A",
+                   "GEO {Type VictRFID} {Name VictRFID} {Location 0.2,0.1,0} "
+                   "{Orientation 0,0,0.5} {Mount HARD}")
+                  .empty());
+  const auto after = Feed(d, "A", "SEN {Time 3.5} {Type VictRFID} {Name VictRFID}");
+  ASSERT_EQ(after.size(), 1u);
+  const VictimSensorSettings& known = std::get<VictimSensorInput>(after[0]).settings;
+  ASSERT_TRUE(known.range_m && known.fov_rad && known.robot_T_sensor);
+  EXPECT_NEAR(*known.range_m, 5.5, 1e-12);
+  EXPECT_NEAR(*known.fov_rad, 0.6, 1e-12);
+  EXPECT_NEAR(known.robot_T_sensor->x(), 0.2, 1e-9);
+  EXPECT_NEAR(known.robot_T_sensor->y(), -0.1, 1e-9);      // wire y is to the right
+  EXPECT_NEAR(known.robot_T_sensor->theta(), -0.5, 1e-9);  // wire yaw is clockwise
+  // A VictSensor (2007+ rules) keeps its own CONF (MOAST's HorizontalFOV), and a report without
+  // parts still counts.
+  Feed(d, "A",
+       "CONF {Type VictSensor} {Name VictSensor} {MaxRange 4.0000} {HorizontalFOV 0.5} "
+       "{VerticalFOV 0.6981}");
+  const auto parts = Feed(d, "A", "SEN {Time 4.0} {Type VictSensor} {Status NoVictims}");
+  ASSERT_EQ(parts.size(), 1u);
+  const VictimSensorSettings& vs = std::get<VictimSensorInput>(parts[0]).settings;
+  ASSERT_TRUE(vs.range_m && vs.fov_rad);
+  EXPECT_NEAR(*vs.range_m, 4.0, 1e-12);
+  EXPECT_NEAR(*vs.fov_rad, 0.5, 1e-12);
+  EXPECT_FALSE(vs.robot_T_sensor);
+}
+
+TEST(StreamDecoder, AnAcceptedTagReleaseIsAnInputAFailedOneIsNot) {
+  StreamDecoder d;
+  const auto ok = Feed(d, "A", "RES {Time 7.25} {Type RFIDReleaser} {Name Gun} {Status OK}");
+  ASSERT_EQ(ok.size(), 1u);
+  EXPECT_EQ(std::get<TagReleaseInput>(ok[0]).robot, "A");
+  EXPECT_NEAR(std::get<TagReleaseInput>(ok[0]).timestamp_s, 7.25, 1e-12);
+  EXPECT_TRUE(Feed(d, "A", "RES {Time 8} {Type RFIDReleaser} {Name Gun} {Status Failed}").empty());
+  EXPECT_EQ(RobotOf(ok[0]), "A");
 }
 
 }  // namespace
