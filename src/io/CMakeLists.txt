@@ -4,7 +4,7 @@
 # Configuration is the config module's.
 manifold_module(io
   SOURCES atomic_file.cpp carmen_log.cpp flat_yaml.cpp g2o.cpp geotiff.cpp image_file.cpp
-          landmarks_csv.cpp line_reader.cpp map_server.cpp
+          geo_raster.cpp landmarks_csv.cpp line_reader.cpp map_server.cpp
           relations.cpp session_log.cpp tum.cpp
           mission_report.cpp geojson.cpp mission_folder.cpp
   DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph

@@ -2,7 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 
 #include "mapping/victim_merge.h"
 
@@ -25,7 +29,70 @@ std::string Fixed(double v, int decimals) {
   return buf;
 }
 
+// The first n comma-separated fields of a line, trimmed (later fields are left alone).
+std::vector<std::string> LeadingFields(const std::string& line, std::size_t n) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (out.size() < n && start <= line.size()) {
+    const std::size_t comma = std::min(line.find(',', start), line.size());
+    std::string f = line.substr(start, comma - start);
+    const auto b = f.find_first_not_of(" \t\r"), e = f.find_last_not_of(" \t\r");
+    out.push_back(b == std::string::npos ? "" : f.substr(b, e - b + 1));
+    start = comma + 1;
+  }
+  return out;
+}
+
+// id, x, y from the first three fields; false when they are not numbers.
+bool ReadRow(const std::string& line, const std::string& type, LandmarkRow* row) {
+  const std::vector<std::string> f = LeadingFields(line, 3);
+  if (f.size() < 3) return false;
+  char* end = nullptr;
+  row->type = type;
+  row->id = std::strtoll(f[0].c_str(), &end, 10);
+  if (f[0].empty() || *end != '\0') return false;
+  row->world_p.x = std::strtod(f[1].c_str(), &end);
+  if (f[1].empty() || *end != '\0' || !std::isfinite(row->world_p.x)) return false;
+  row->world_p.y = std::strtod(f[2].c_str(), &end);
+  return !f[2].empty() && *end == '\0' && std::isfinite(row->world_p.y);
+}
+
 }  // namespace
+
+Result<std::vector<LandmarkRow>> ParseVictimsTxt(const std::string& text,
+                                                 const std::string& where) {
+  std::istringstream in(text);
+  std::string line;
+  std::vector<LandmarkRow> rows;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (LeadingFields(line, 1)[0] == "END") return rows;
+    LandmarkRow row;
+    if (!ReadRow(line, "victim", &row) || LeadingFields(line, 5).size() < 5) {
+      return Error{"not `<id>, <x>, <y>, <z>, <method>`: " + line, where + ":" + std::to_string(n)};
+    }
+    rows.push_back(row);
+  }
+  return Error{"no END line", where};
+}
+
+Result<std::vector<LandmarkRow>> ParseTagsCsv(const std::string& text, const std::string& where) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("id,x,y", 0) != 0) {
+    return Error{"no `id,x,y,...` header", where + ":1"};
+  }
+  std::vector<LandmarkRow> rows;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    LandmarkRow row;
+    if (!ReadRow(line, "rfid", &row)) {
+      return Error{"not `<id>,<x>,<y>,...`: " + line, where + ":" + std::to_string(n)};
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
 
 std::string FormatVictimsTxt(const std::vector<mapping::VictimEstimate>& victims) {
   std::string out;

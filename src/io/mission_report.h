@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/result.h"
+#include "io/landmarks_csv.h"
 #include "mapping/report_input.h"
 
 namespace manifold::io {
@@ -33,5 +35,12 @@ struct ReportSummary {
 };
 
 std::string FormatReportYaml(const ReportSummary& summary);
+
+// victims.txt read back as landmarks (type victim, its id and position): lines up to END, each
+// `<id>, <x>, <y>, <z>, <method>`; blank lines skipped. A malformed line or no END is an error
+// naming `where` and the line.
+Result<std::vector<LandmarkRow>> ParseVictimsTxt(const std::string& text, const std::string& where);
+// tags.csv read back as landmarks (type rfid, its id and position; the header checked).
+Result<std::vector<LandmarkRow>> ParseTagsCsv(const std::string& text, const std::string& where);
 
 }  // namespace manifold::io

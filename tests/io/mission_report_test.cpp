@@ -66,5 +66,33 @@ TEST(ReportYaml, ReadsBackWithEveryField) {
   EXPECT_EQ(y["files"][1].as<std::string>(), "victims.txt");
 }
 
+TEST(VictimsTxt, ReadsBackAsLandmarksAndRefusesWhatIsNotItsLayout) {
+  const auto rows = ParseVictimsTxt(
+      FormatVictimsTxt({Victim(3, 12.345, -0.004), Victim(11, 1, 2.5)}), "victims.txt");
+  ASSERT_TRUE(rows.ok()) << rows.error().Message();
+  ASSERT_EQ(rows->size(), 2u);
+  EXPECT_EQ((*rows)[0].type, "victim");
+  EXPECT_EQ((*rows)[0].id, 3);
+  EXPECT_NEAR((*rows)[0].world_p.x, 12.35, 1e-12);  // as written: 2 decimals
+  EXPECT_NEAR((*rows)[1].world_p.y, 2.5, 1e-12);
+  EXPECT_FALSE(ParseVictimsTxt("3, 1.00, 2.00, 0, VictRFID\n", "v").ok());  // no END
+  const auto bad = ParseVictimsTxt("3, 1.00, x, 0, VictRFID\nEND\n", "v");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().Message().find("v:1"), std::string::npos) << bad.error().Message();
+  EXPECT_FALSE(ParseVictimsTxt("3, 1.00, 2.00\nEND\n", "v").ok());  // no z, no method
+}
+
+TEST(TagsCsv, ReadsBackAsLandmarks) {
+  const mapping::TagEstimate dropped{10001, {5.25, 6.5}, 2, "Robot, 3", geometry::Point2{5.2, 6.4},
+                                     88.25};
+  const auto rows = ParseTagsCsv(FormatTagsCsv({dropped}), "tags.csv");
+  ASSERT_TRUE(rows.ok()) << rows.error().Message();
+  ASSERT_EQ(rows->size(), 1u);
+  EXPECT_EQ((*rows)[0].type, "rfid");
+  EXPECT_EQ((*rows)[0].id, 10001);
+  EXPECT_NEAR((*rows)[0].world_p.x, 5.25, 1e-12);
+  EXPECT_FALSE(ParseTagsCsv("type,id,x,y\n", "t").ok());
+}
+
 }  // namespace
 }  // namespace manifold::io
