@@ -13,8 +13,11 @@ std::string TruthLandmarksCsv(const Truth& truth) {
   return io::FormatLandmarksCsv(rows, 4);
 }
 
-Status WriteTruthFiles(const std::string& dir, const Truth& truth) {
-  for (const auto& [name, poses] : truth.trajectories) {
+namespace {
+
+Status WriteTumFiles(const std::string& dir,
+                     const std::map<std::string, std::vector<TruthPose>>& by_robot) {
+  for (const auto& [name, poses] : by_robot) {
     std::vector<io::StampedPose> tum;
     tum.reserve(poses.size());
     for (const auto& p : poses) tum.push_back({p.time_s, p.world_T_robot});
@@ -22,6 +25,14 @@ Status WriteTruthFiles(const std::string& dir, const Truth& truth) {
         io::WriteFileAtomically(dir + "/" + io::SafeFileName(name) + ".tum", io::FormatTum(tum));
     if (!s.ok()) return s.error().In("truth output");
   }
+  return OkStatus();
+}
+
+}  // namespace
+
+Status WriteTruthFiles(const std::string& dir, const Truth& truth) {
+  if (Status s = WriteTumFiles(dir, truth.trajectories); !s) return s;
+  if (Status s = WriteTumFiles(dir + "/victim_sensor", truth.victim_sensor_poses); !s) return s;
   const Status s = io::WriteFileAtomically(dir + "/landmarks.csv", TruthLandmarksCsv(truth));
   if (!s.ok()) return s.error().In("truth output");
   return OkStatus();

@@ -1,7 +1,9 @@
 // The truth files of `manifold sim --truth-out DIR`: DIR/<robot>.tum (TUM trajectory, `t x y z
-// qx qy qz qw`, world frame; Sturm et al., IROS 2012) for every robot seen and DIR/landmarks.csv
-// (`type,id,x,y`, tags then victims). Written atomically. A leaf module over sim and io, so
-// that neither the simulator nor its server depends on file formats.
+// qx qy qz qw`, world frame; Sturm et al., IROS 2012) for every robot seen, DIR/landmarks.csv
+// (`type,id,x,y`, tags then victims) and DIR/victim_sensor/<robot>.tum (the true pose at every
+// report of the robot's victim sensor, for robots whose sensor reported). Written atomically. A
+// leaf module over sim and io, so that neither the simulator nor its server depends on file
+// formats.
 #pragma once
 
 #include <string>

@@ -181,6 +181,11 @@ void SimHost::Step(double dt_s, std::vector<ClientOutput>* outputs) {
         truth_.AddPose(names_[robot], laser->time_s, *pose);
       }
     }
+    if (const auto* victims = std::get_if<VictimReading>(&event)) {
+      if (const auto pose = sim_.truth(victims->robot)) {
+        truth_.AddVictimSensorPose(names_[robot], victims->time_s, *pose);
+      }
+    }
     // Lines of one client go into one buffer per call; few robots, so a linear search.
     ClientOutput* target = nullptr;
     for (std::size_t i = first; i < outputs->size(); ++i) {
@@ -198,7 +203,7 @@ std::optional<RobotHandle> SimHost::RobotOf(ClientId client) const {
 }
 
 Truth SimHost::truth() const {
-  return {truth_.trajectories(), sim_.tags(), sim_.world().victims};
+  return {truth_.trajectories(), sim_.tags(), sim_.world().victims, truth_.victim_sensor_poses()};
 }
 
 }  // namespace manifold::sim::server
