@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
+
+#include "io/atomic_file.h"
+#include "io/mission_report.h"
 
 namespace manifold::evaluation {
 namespace {
@@ -112,10 +116,35 @@ LandmarkScore ScoreLandmarks(const std::vector<io::LandmarkRow>& estimates,
   return out;
 }
 
-Result<LandmarkScore> ScoreLandmarkFiles(const std::string& estimates_csv,
+Result<std::vector<io::LandmarkRow>> ReadReportedLandmarks(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) {
+    if (fs::exists(p / "victims.txt")) {
+      auto victims = ReadReportedLandmarks((p / "victims.txt").string());
+      if (!victims || !fs::exists(p / "tags.csv")) return victims;
+      auto tags = ReadReportedLandmarks((p / "tags.csv").string());
+      if (!tags) return tags.error();
+      victims->insert(victims->end(), tags->begin(), tags->end());
+      return victims;
+    }
+    if (fs::exists(p / "report" / "victims.txt")) return ReadReportedLandmarks((p / "report").string());
+    return io::ReadLandmarksCsv((p / "landmarks.csv").string());
+  }
+  const std::string name = p.filename().string();
+  if (name == "victims.txt" || name == "tags.csv") {
+    auto text = io::ReadFile(path);
+    if (!text) return text.error();
+    return name == "tags.csv" ? io::ParseTagsCsv(*text, path) : io::ParseVictimsTxt(*text, path);
+  }
+  return io::ReadLandmarksCsv(path);
+}
+
+Result<LandmarkScore> ScoreLandmarkFiles(const std::string& estimates,
                                          const std::string& truth_csv,
                                          const LandmarkScoreOptions& options) {
-  auto est = io::ReadLandmarksCsv(estimates_csv);
+  auto est = ReadReportedLandmarks(estimates);
   if (!est) return est.error();
   auto truth = io::ReadLandmarksCsv(truth_csv);
   if (!truth) return truth.error();

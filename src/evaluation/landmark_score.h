@@ -52,8 +52,13 @@ LandmarkScore ScoreLandmarks(const std::vector<io::LandmarkRow>& estimates,
                              const std::vector<io::LandmarkRow>& truth,
                              const LandmarkScoreOptions& options = {});
 
-// Both files in landmarks.csv form (io/landmarks_csv.h).
-Result<LandmarkScore> ScoreLandmarkFiles(const std::string& estimates_csv,
+// A station's reported landmarks: a landmarks.csv (io/landmarks_csv.h); a victims.txt or a
+// tags.csv of the judges' report (victims or tags only); a report folder (its victims.txt and
+// tags.csv); or an output folder (its report/ when there is one, else its landmarks.csv).
+Result<std::vector<io::LandmarkRow>> ReadReportedLandmarks(const std::string& path);
+
+// estimates: any of ReadReportedLandmarks' forms; truth: a landmarks.csv.
+Result<LandmarkScore> ScoreLandmarkFiles(const std::string& estimates,
                                          const std::string& truth_csv,
                                          const LandmarkScoreOptions& options = {});
 
