@@ -5,28 +5,46 @@
 #include <chrono>
 
 #include "io/atomic_file.h"
+#include "station/graph_report.h"
 #include "station/mission_report.h"
 
 namespace manifold::station {
 
 Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam) {
+                                                    const config::SlamConfig& slam,
+                                                    const BundleOptions& report,
+                                                    std::vector<std::string>* notes) {
   auto output_graph = MakeOutputGraph(job.graph, job.tracks, slam, true);
   if (!output_graph) return output_graph.error();
   const slam::LoopClosureReport& loops = output_graph->loops;
-  MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
-  if (Status st = WriteMapAndGraph(dir, *output_graph->graph, output_graph->tracks, map); !st) {
+  const MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
+  const grid::OccupancyGrid grid = RenderMap(*output_graph->graph, map, output_graph->tracks);
+  if (Status st =
+          WriteMapAndGraph(dir, grid, *output_graph->graph, output_graph->tracks, map.title);
+      !st) {
     return st.error();
   }
   if (Status st = WriteTrajectories(dir, output_graph->tracks, false); !st) return st.error();
   const std::string summary =
       job.summary + LoopClosureYaml(loops, output_graph->graph->components().size());
   if (Status st = io::WriteFileAtomically(dir + "/summary.yaml", summary); !st) return st.error();
+  auto written =
+      WriteGraphReport(dir + "/report", grid, *output_graph, job.tracks, job.info, report, notes);
+  if (!written) return written.error().In("report");
   return loops;
 }
 
-Autosaver::Autosaver(std::string dir, config::SlamConfig slam)
-    : dir_(std::move(dir)), slam_(std::move(slam)) {}
+Autosaver::Autosaver(std::string dir, config::SlamConfig slam, BundleOptions report)
+    : dir_(std::move(dir)), slam_(std::move(slam)), report_(std::move(report)) {}
+
+Result<slam::LoopClosureReport> Autosaver::Write(const OutputJob& job) {
+  std::vector<std::string> notes;
+  auto written = WriteMissionOutputs(dir_, job, slam_, report_, &notes);
+  for (const std::string& n : notes) {
+    if (logged_notes_.insert(n).second) spdlog::info("report: {}", n);
+  }
+  return written;
+}
 
 Autosaver::~Autosaver() { Join(); }
 
@@ -38,7 +56,7 @@ bool Autosaver::Start(OutputJob job) {
   thread_ = std::thread([this, job = std::move(job)] {
     const auto t = std::chrono::steady_clock::now();
     if (job.graph->num_nodes() > 0) {
-      if (auto st = WriteMissionOutputs(dir_, job, slam_); !st) {
+      if (auto st = Write(job); !st) {
         spdlog::warn("autosave: {}", st.error().Message());
       }
     }

@@ -1,11 +1,13 @@
-// A mission's outputs (outputs.h), written from a snapshot: at the end, and every autosave
-// period while it runs, on a thread of their own so that neither the control loop nor a SLAM
-// thread waits for loop closing and file writing. An autosave that finds the last one still
-// writing is skipped.
+// A mission's outputs (outputs.h) and the judges' report in DIR/report/ (graph_report.h,
+// report_export.h), written from a snapshot: at the end, and every autosave period while it
+// runs, on a thread of their own so that neither the control loop nor a SLAM thread waits for
+// loop closing and file writing; every file atomically, so a crash or a late operator still
+// leaves a complete report. An autosave that finds the last one still writing is skipped.
 #pragma once
 
 #include <atomic>
 #include <memory>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "graph/graph_data.h"
 #include "slam/loop_closure.h"
 #include "station/outputs.h"
+#include "station/report_export.h"
 
 namespace manifold::station {
 
@@ -22,16 +25,20 @@ namespace manifold::station {
 struct OutputJob {
   std::shared_ptr<const graph::GraphData> graph;
   std::vector<AnchoredTrajectory> tracks;
-  std::string summary;  // summary.yaml without the loop-closing lines
+  std::string summary;        // summary.yaml without the loop-closing lines
+  mapping::MissionInfo info;  // the report's title: mission, time of the job, sim time covered
 };
 
-// Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file in dir.
+// Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file in dir
+// and the report in dir/report. `notes` (may be null) gets what the report had to assume.
 Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam);
+                                                    const config::SlamConfig& slam,
+                                                    const BundleOptions& report = {},
+                                                    std::vector<std::string>* notes = nullptr);
 
 class Autosaver {
  public:
-  Autosaver(std::string dir, config::SlamConfig slam);
+  Autosaver(std::string dir, config::SlamConfig slam, BundleOptions report = {});
   ~Autosaver();  // Join()
   Autosaver(const Autosaver&) = delete;
   Autosaver& operator=(const Autosaver&) = delete;
@@ -41,6 +48,9 @@ class Autosaver {
   bool Start(OutputJob job);
   // Waits for the one being written, if any.
   void Join();
+  // Writes `job` now on the calling thread (the mission's last outputs), never while a Start()ed
+  // one still writes (Join first). Logs the report's notes it has not logged before.
+  Result<slam::LoopClosureReport> Write(const OutputJob& job);
   bool busy() const { return busy_.load(); }
   std::size_t started() const { return started_; }
   double time_s() const { return time_s_.load(); }  // wall time spent writing, in total
@@ -48,6 +58,8 @@ class Autosaver {
  private:
   std::string dir_;
   config::SlamConfig slam_;
+  BundleOptions report_;
+  std::set<std::string> logged_notes_;  // by Write, which never runs twice at once
   std::thread thread_;
   std::atomic<bool> busy_{false};
   std::atomic<double> time_s_{0.0};

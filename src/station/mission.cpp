@@ -44,7 +44,7 @@ class MissionRun {
         config_(options.config),
         clock_(options.clock != nullptr ? *options.clock : SteadyMissionClock()),
         t0_s_(clock_.NowS()),
-        autosaver_(options.out_dir, options.config.slam) {}
+        autosaver_(options.out_dir, options.config.slam, options.report) {}
 
   Result<MissionSummary> Run();
 
@@ -199,9 +199,13 @@ OutputJob MissionRun::MakeJob(const std::string& stop_reason) {
   OutputJob job;
   job.graph = graph_.Snapshot();
   for (const auto& r : robots_) {
-    job.tracks.push_back({r->spawn().name, r->id(), r->TrajectoryPoses()});
+    job.tracks.push_back({r->spawn().name, r->id(), r->TrajectoryPoses(), r->ReportedPoses()});
   }
   job.summary = SummaryYaml(stop_reason, Progress(), *job.graph, Reports());
+  job.info.mission =
+      options_.mission_name.empty() ? "mission at " + Server() : options_.mission_name;
+  job.info.date_time = UtcNow();
+  job.info.mission_time_s = SimElapsed();
   return job;
 }
 
@@ -334,7 +338,7 @@ Result<MissionSummary> MissionRun::Run() {
   const Status closed = recorder_->Close();
   slam::LoopClosureReport loops;
   if (job.graph->num_nodes() > 0) {
-    auto written = WriteMissionOutputs(options_.out_dir, job, config_.slam);
+    auto written = autosaver_.Write(job);
     if (!written) return written.error();
     loops = *written;
   }

@@ -2,7 +2,7 @@
 // and one SLAM thread per robot on the shared manifold graph (robot_worker.h), autonomous
 // frontier exploration driving the robots (exploration::ExplorationPlanner on a live map of the
 // graph, live_map.h), RFID tags dropped by a policy, every line recorded to DIR/session.log,
-// outputs autosaved and written at the end, status lines while it runs.
+// outputs and the judges' report autosaved and written at the end, status lines while it runs.
 //
 // The control loop runs on the calling thread: it asks the server for its start poses, spawns
 // the robots, then every few tens of milliseconds plans, drives, reconnects lost robots, flushes
@@ -21,6 +21,7 @@
 #include "grid/occupancy_grid.h"
 #include "config/mission_config.h"
 #include "station/mission_clock.h"
+#include "station/report_export.h"
 
 namespace manifold::station {
 
@@ -48,6 +49,10 @@ struct MissionOptions {
   std::function<void(const std::string&)> status;
   // Extra header lines of the session log (e.g. the world file).
   std::vector<std::pair<std::string, std::string>> metadata;
+  // The judges' report in DIR/report/ at every autosave and at the end (report_export.h), and
+  // the mission's name in its title (default: "mission at HOST:PORT").
+  BundleOptions report;
+  std::string mission_name;
 };
 
 struct RobotSummary {

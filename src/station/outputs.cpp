@@ -96,10 +96,15 @@ Result<OutputGraph> MakeOutputGraph(const std::shared_ptr<const graph::GraphData
 
 Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
                         const std::vector<RobotTrajectory>& tracks, const MapOptions& options) {
-  const grid::OccupancyGrid grid = RenderMap(data, options, tracks);
+  return WriteMapAndGraph(dir, RenderMap(data, options, tracks), data, tracks, options.title);
+}
+
+Status WriteMapAndGraph(const std::string& dir, const grid::OccupancyGrid& grid,
+                        const graph::GraphData& data, const std::vector<RobotTrajectory>& tracks,
+                        const std::string& title) {
   if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s;
   mapping::Annotations annotations;
-  annotations.title = options.title;
+  annotations.title = title;
   for (const auto& t : tracks) {
     mapping::Trajectory traj{t.name, {}};
     traj.points_world.reserve(t.poses.size());

@@ -16,6 +16,7 @@
 #include "io/tum.h"
 #include "slam/loop_closure.h"
 #include "slam/robot_slam.h"
+#include "station/robot_tracks.h"
 
 namespace manifold::station {
 
@@ -41,11 +42,12 @@ std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data);
 std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks);
 
 // One robot's scan poses relative to nodes (slam::RobotSlam's trajectory), so that a refit
-// graph moves them.
+// graph moves them, and its victim-sensor and tag-release poses for the judges' report.
 struct AnchoredTrajectory {
   std::string name;
   RobotId robot;
   std::vector<slam::TrajectoryEntry> entries;
+  ReportPoses report = {};
 };
 
 // The loop-closing options of `config` (its loop_closure section with the SLAM's matcher);
@@ -81,6 +83,10 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
 // landmarks.csv.
 Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
                         const std::vector<RobotTrajectory>& tracks, const MapOptions& options);
+// The same with the map already rendered (RenderMap), e.g. shared with the report.
+Status WriteMapAndGraph(const std::string& dir, const grid::OccupancyGrid& grid,
+                        const graph::GraphData& data, const std::vector<RobotTrajectory>& tracks,
+                        const std::string& title);
 
 // The tracks as DIR/trajectories/<name>.tum, or DIR/trajectory.tum for a single unnamed log.
 Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrajectory>& tracks,

@@ -2,18 +2,21 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <unordered_map>
 
-#include "io/flat_yaml.h"
 #include "common/text.h"
 #include "graph/graph.h"
 #include "io/atomic_file.h"
+#include "io/flat_yaml.h"
 #include "slam/loop_closure.h"
 #include "slam/robot_slam.h"
-#include "station/robot_tracks.h"
+#include "station/graph_report.h"
 #include "station/outputs.h"
+#include "station/robot_tracks.h"
 #include "station/scan_source.h"
 
 namespace manifold::station {
@@ -74,6 +77,25 @@ Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const config::SlamConf
   return closed->added_links.size();
 }
 
+// The report's mission name: the log's folder for a session.log (a mission's output folder),
+// else the log's file name without its extension.
+std::string MissionNameOf(const std::string& log_path) {
+  const std::filesystem::path p(log_path);
+  if (p.filename() == "session.log" && p.has_parent_path()) {
+    return std::filesystem::absolute(p).parent_path().filename().string();
+  }
+  return p.stem().string();
+}
+
+std::string UtcNow() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
 bool MadeANode(slam::ScanEvent e) {
   return e == slam::ScanEvent::kFirstNode || e == slam::ScanEvent::kNewNode ||
          e == slam::ScanEvent::kBridged || e == slam::ScanEvent::kLost;
@@ -81,8 +103,7 @@ bool MadeANode(slam::ScanEvent e) {
 
 }  // namespace
 
-Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out_dir,
-                             const ReplayOptions& options) {
+Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOptions& options) {
   const auto t0 = Clock::now();
   auto source = OpenScanSource(log_path);
   if (!source) return source.error();
@@ -125,27 +146,28 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   const auto t_slam_end = Clock::now();
   if (!any_scan) return Error{"no laser scans to replay", log_path};
 
-  std::vector<AnchoredTrajectory> entries;
-  ReplaySummary s;
+  ReplayedGraph r;
+  ReplaySummary& s = r.summary;
   for (const auto& [name, robot] : robots) {
     if (!robot->started()) continue;
-    entries.push_back({name, robot->robot(), robot->TrajectoryEntries()});
+    r.tracks.push_back({name, robot->robot(), robot->TrajectoryEntries(), robot->report_poses()});
     s.slam += robot->stats().slam;
     s.landmark_sightings += robot->stats().sightings;
   }
-  auto output_graph = MakeOutputGraph(graph.Snapshot(), entries, options.config, (*source)->SharesWorldFrame());
+  auto output_graph =
+      MakeOutputGraph(graph.Snapshot(), r.tracks, options.config, (*source)->SharesWorldFrame());
   if (!output_graph) return output_graph.error();
-  const auto& snapshot = output_graph->graph;
-  const std::vector<RobotTrajectory>& tracks = output_graph->tracks;
+  r.output = std::move(*output_graph);
+  const auto& snapshot = r.output.graph;
   s.online_closure_links = online_links;
   s.online_closings = online_passes;
-  s.loop_links = output_graph->loops.links;
-  s.loop_candidates = output_graph->loops.candidates;
-  s.loop_landmarks = output_graph->loops.landmarks;
-  s.proximity_candidates = output_graph->loops.proximity_candidates;
-  s.proximity_links = output_graph->loops.proximity_links;
+  s.loop_links = r.output.loops.links;
+  s.loop_candidates = r.output.loops.candidates;
+  s.loop_landmarks = r.output.loops.landmarks;
+  s.proximity_candidates = r.output.loops.proximity_candidates;
+  s.proximity_links = r.output.loops.proximity_links;
   const SourceStats& in = (*source)->stats();
-  s.robots = tracks.size();
+  s.robots = r.output.tracks.size();
   s.landmarks = EstimateLandmarks(*snapshot).size();
   s.scans = in.scans;
   s.nodes = snapshot->num_nodes();
@@ -155,14 +177,43 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   s.warnings = in.warnings;
   s.data_duration_s = in.last_scan_time_s - in.first_scan_time_s;
   s.slam_time_s = Seconds(t_slam, t_slam_end);
-
-  MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay"};
-  if (Status st = WriteMapAndGraph(out_dir, *snapshot, tracks, map); !st) return st.error();
-  // A CARMEN log's one robot gets trajectory.tum; a session log's robots keep their names.
-  const bool single_file = (*source)->RobotOrder().empty() && tracks.size() == 1 &&
-                           tracks.front().name == "robot";
-  if (Status st = WriteTrajectories(out_dir, tracks, single_file); !st) return st.error();
   s.wall_time_s = Seconds(t0, Clock::now());
+  // A CARMEN log's one robot gets trajectory.tum; a session log's robots keep their names.
+  r.single_file = (*source)->RobotOrder().empty() && r.output.tracks.size() == 1 &&
+                  r.output.tracks.front().name == "robot";
+  r.info.mission = MissionNameOf(log_path);
+  r.info.date_time = UtcNow();
+  r.info.mission_time_s = s.data_duration_s;
+  return r;
+}
+
+Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out_dir,
+                             const ReplayOptions& options) {
+  auto replayed = ReplayToGraph(log_path, options);
+  if (!replayed) return replayed.error();
+  return WriteReplayOutputs(log_path, out_dir, *replayed, options);
+}
+
+Result<ReplaySummary> WriteReplayOutputs(const std::string& log_path, const std::string& out_dir,
+                                         const ReplayedGraph& replayed,
+                                         const ReplayOptions& options) {
+  const auto t0 = Clock::now();
+  ReplaySummary s = replayed.summary;
+  const OutputGraph& out = replayed.output;
+  const MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay"};
+  const grid::OccupancyGrid grid = RenderMap(*out.graph, map, out.tracks);
+  if (Status st = WriteMapAndGraph(out_dir, grid, *out.graph, out.tracks, map.title); !st) {
+    return st.error();
+  }
+  if (Status st = WriteTrajectories(out_dir, out.tracks, replayed.single_file); !st) {
+    return st.error();
+  }
+  if (options.write_report) {
+    auto report = WriteGraphReport(out_dir + "/report", grid, out, replayed.tracks, replayed.info,
+                                   options.report, &s.report_notes);
+    if (!report) return report.error().In("report");
+  }
+  s.wall_time_s += Seconds(t0, Clock::now());
   s.real_time_factor = s.wall_time_s > 0 ? s.data_duration_s / s.wall_time_s : 0.0;
   if (Status st = io::WriteFileAtomically(out_dir + "/summary.yaml", SummaryText(s, log_path));
       !st) {

@@ -9,6 +9,8 @@
 #include "common/result.h"
 #include "config/slam_config.h"
 #include "slam/robot_slam.h"
+#include "station/outputs.h"
+#include "station/report_export.h"
 
 namespace manifold::station {
 
@@ -16,6 +18,9 @@ struct ReplayOptions {
   config::SlamConfig config = config::DefaultSlamConfig();
   // Called now and then with the fraction of the input done (0..1); may be empty.
   std::function<void(double fraction)> progress;
+  // Also the judges' report in out_dir/report/ (report_export.h), with these options.
+  bool write_report = false;
+  BundleOptions report;
 };
 
 struct ReplaySummary {
@@ -33,11 +38,26 @@ struct ReplaySummary {
   double wall_time_s = 0.0;      // wall time including reading and writing the outputs
   double real_time_factor = 0.0;  // data_duration_s / wall_time_s
   std::vector<std::string> warnings;
+  std::vector<std::string> report_notes;  // what the report had to assume (graph_report.h)
 };
+
+// The replay up to its output graph, nothing written: what `manifold export` needs of a log.
+struct ReplayedGraph {
+  OutputGraph output;
+  std::vector<AnchoredTrajectory> tracks;  // with their report poses
+  ReplaySummary summary;                   // wall_time_s: up to the output graph
+  bool single_file = false;                // a CARMEN log's one robot (trajectory.tum)
+  mapping::MissionInfo info;               // the log's name, now, its duration
+};
+Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOptions& options);
+// The replay's outputs of `replayed` (as Replay writes them) into out_dir.
+Result<ReplaySummary> WriteReplayOutputs(const std::string& log_path, const std::string& out_dir,
+                                         const ReplayedGraph& replayed,
+                                         const ReplayOptions& options);
 
 // Runs the SLAM on `log_path` and writes out_dir/{trajectory.tum (a CARMEN log) |
 // trajectories/<robot>.tum (a session log), graph.g2o, map.pgm, map.yaml, map.png,
-// landmarks.csv, summary.yaml}. An unreadable input is an error
+// landmarks.csv, summary.yaml}, and out_dir/report/ when asked. An unreadable input is an error
 // before anything is written.
 Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out_dir,
                              const ReplayOptions& options);

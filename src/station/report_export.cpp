@@ -1,5 +1,6 @@
 #include "station/report_export.h"
 
+#include <algorithm>
 #include <opencv2/core.hpp>
 
 #include "io/atomic_file.h"
@@ -70,15 +71,29 @@ Status WriteTexts(Writer& w, const mapping::ReportInput& in) {
 
 }  // namespace
 
+mapping::ClearedArea ClearedAreaOf(const grid::OccupancyGrid& grid,
+                                   std::span<const VictimSensorSweep> sweeps,
+                                   const mapping::ClearedOptions& options) {
+  mapping::ClearedArea all;
+  all.cells.assign(grid.cells().size(), 0);
+  for (const VictimSensorSweep& s : sweeps) {
+    const mapping::ClearedArea one =
+        mapping::ComputeClearedArea(grid, s.view, s.world_T_robot, options);
+    for (std::size_t i = 0; i < all.cells.size(); ++i) all.cells[i] |= one.cells[i];
+  }
+  all.cleared_cells = static_cast<std::size_t>(std::count(all.cells.begin(), all.cells.end(), 1));
+  all.area_m2 = static_cast<double>(all.cleared_cells) * grid.resolution_m() * grid.resolution_m();
+  return all;
+}
+
 Result<ReportSummary> WriteReportBundle(const std::string& dir, const grid::OccupancyGrid& grid,
                                         const mapping::ReportInput& input,
-                                        std::span<const geometry::SE2> victim_sensor_poses,
+                                        std::span<const VictimSensorSweep> sweeps,
                                         const BundleOptions& options) {
   if (!(options.pixels_per_m > 0.0)) return Error{"pixels_per_m must be positive", dir};
   mapping::ReportInput in = input;
   in.victims = mapping::MergeNearbyVictims(in.victims, options.victim_merge_radius_m);
-  const mapping::ClearedArea cleared = mapping::ComputeClearedArea(
-      grid, options.victim_sensor, victim_sensor_poses, options.cleared);
+  const mapping::ClearedArea cleared = ClearedAreaOf(grid, sweeps, options.cleared);
   ReportSummary summary;
   summary.info = in.info;
   summary.explored_m2 = mapping::FreeArea(grid);

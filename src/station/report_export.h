@@ -8,11 +8,12 @@
 //   victims.txt, victims.csv, tags.csv, report.yaml (io/mission_report.h)
 //   paths.geojson, victims.geojson, tags.geojson   (io/geojson.h)
 // Victims within victim_merge_radius_m are merged first, so every file shows the same list.
-// The cleared area is computed from the victim sensor's view and the poses at which it ran.
+// The cleared area is computed from each victim sensor's view and the poses at which it ran.
 #pragma once
 
 #include <span>
 #include <string>
+#include <vector>
 
 #include "common/result.h"
 #include "grid/occupancy_grid.h"
@@ -26,16 +27,29 @@ struct BundleOptions {
   double pixels_per_m = 30.0;
   double victim_merge_radius_m = 2.0;
   double grid_spacing_m = 1.0;
-  mapping::VictimSensorView victim_sensor;
   mapping::ClearedOptions cleared;
   int projected_epsg = 0;  // 0: the local engineering frame (io/geotiff.h)
+  // The view of a victim sensor whose server did not describe it (no CONF / GEO reply): the
+  // documented defaults of the simulator's VictRFID (config/sim.yaml, sim.victim: 6 m, 40°,
+  // at the robot's centre), which are also USARSim's VictSensor's MOAST CONF.
+  mapping::VictimSensorView default_victim_sensor;
 };
 
+// One victim sensor's view and every pose of its robot (world_T_robot) at which it reported.
+struct VictimSensorSweep {
+  mapping::VictimSensorView view;
+  std::vector<geometry::SE2> world_T_robot;
+};
+
+// The union of the sweeps' cleared areas over `grid`.
+mapping::ClearedArea ClearedAreaOf(const grid::OccupancyGrid& grid,
+                                   std::span<const VictimSensorSweep> sweeps,
+                                   const mapping::ClearedOptions& options = {});
+
 // Writes the bundle into dir (created when missing) and returns what report.yaml says.
-// victim_sensor_poses: every world_T_robot at which a victim sensor ran (any robot).
 Result<io::ReportSummary> WriteReportBundle(const std::string& dir, const grid::OccupancyGrid& grid,
                                             const mapping::ReportInput& input,
-                                            std::span<const geometry::SE2> victim_sensor_poses,
+                                            std::span<const VictimSensorSweep> sweeps,
                                             const BundleOptions& options = {});
 
 }  // namespace manifold::station

@@ -87,8 +87,8 @@ int ScoreAgainstTruth(const std::string& in_dir, const std::string& world_yaml,
     if (!tum) continue;
     for (const auto& p : *tum) true_poses.push_back(p.pose);
   }
-  const mapping::ClearedArea truth =
-      mapping::ComputeClearedArea(world->grid, options.victim_sensor, true_poses, options.cleared);
+  const mapping::ClearedArea truth = mapping::ComputeClearedArea(
+      world->grid, options.default_victim_sensor, true_poses, options.cleared);
   const auto s = evaluation::ScoreCleared(folder.grid, cleared.cells, world->grid, truth.cells);
   std::printf(
       "cleared layer: marked %.1f m^2, truly in view %.1f m^2 (%zu true poses); "
@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
   const auto& grid = folder->grid;
   mapping::ClearedArea cleared;
   rows.push_back({"cleared area", Median(repeats, [&] {
-                    cleared = mapping::ComputeClearedArea(grid, options.victim_sensor,
+                    cleared = mapping::ComputeClearedArea(grid, options.default_victim_sensor,
                                                           folder->victim_sensor_poses);
                   })});
   const mapping::RasterFrame frame = mapping::FrameOverGrid(grid, options.pixels_per_m);
@@ -157,9 +157,11 @@ int main(int argc, char** argv) {
   rows.push_back(
       {"encode annotated.png", Median(repeats, [&] { (void)io::EncodePng(annotated); })});
   Result<io::ReportSummary> summary = Error{"not run", ""};
+  const std::vector<station::VictimSensorSweep> sweeps = {
+      {options.default_victim_sensor, folder->victim_sensor_poses}};
   rows.push_back({"whole bundle", Median(repeats, [&] {
-                    summary = station::WriteReportBundle(out_dir, grid, folder->report,
-                                                    folder->victim_sensor_poses, options);
+                    summary =
+                        station::WriteReportBundle(out_dir, grid, folder->report, sweeps, options);
                   })});
   if (!summary) {
     std::fprintf(stderr, "%s\n", summary.error().Message().c_str());

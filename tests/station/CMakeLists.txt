@@ -14,5 +14,5 @@ manifold_test(station_mission_test SOURCES mission_test.cpp
               DEPS manifold::station manifold::sim_server manifold::sim_truth manifold::sim_config
                    manifold::evaluation manifold::test_support)
 # The judges' report bundle (GeoTIFFs, jury layer, reports), written by the station.
-manifold_test(station_report_test SOURCES report_export_test.cpp
+manifold_test(station_report_test SOURCES report_export_test.cpp graph_report_test.cpp
               DEPS manifold::station manifold::test_support)

@@ -44,8 +44,10 @@ TEST(Autosaver, WritesEveryOutputInTheBackgroundWithTheLoopClosingLines) {
   saver.Join();
   EXPECT_FALSE(saver.busy());
   EXPECT_EQ(saver.started(), 1u);
-  for (const char* f : {"map.pgm", "map.yaml", "map.png", "graph.g2o", "landmarks.csv",
-                        "trajectories/Robot1.tum", "summary.yaml"}) {
+  for (const char* f :
+       {"map.pgm", "map.yaml", "map.png", "graph.g2o", "landmarks.csv", "trajectories/Robot1.tum",
+        "summary.yaml", "report/map.tif", "report/jury.tif", "report/annotated.png",
+        "report/victims.txt", "report/paths.geojson", "report/report.yaml"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   const std::string summary = manifold::testing::ReadText(dir / "summary.yaml");
@@ -64,6 +66,7 @@ TEST(Autosaver, AJobWithoutNodesWritesNothing) {
   ASSERT_TRUE(saver.Start(std::move(empty)));
   saver.Join();
   EXPECT_FALSE(fs::exists(dir / "summary.yaml"));
+  EXPECT_FALSE(fs::exists(dir / "report"));
 }
 
 }  // namespace

@@ -130,9 +130,11 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
     EXPECT_GT(r.distance_m, 3.0) << r.name << " hardly moved";
     EXPECT_EQ(r.tracks, 1u);
   }
-  for (const char* f : {"map.png", "map.pgm", "map.yaml", "graph.g2o", "landmarks.csv",
-                        "summary.yaml", "session.log", "trajectories/Robot1.tum",
-                        "trajectories/Robot2.tum"}) {
+  for (const char* f :
+       {"map.png", "map.pgm", "map.yaml", "graph.g2o", "landmarks.csv", "summary.yaml",
+        "session.log", "trajectories/Robot1.tum", "trajectories/Robot2.tum", "report/map.tif",
+        "report/jury.tif", "report/annotated.png", "report/victims.txt", "report/tags.csv",
+        "report/report.yaml"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   }
   EXPECT_NE(lines.text.find("Robot1: connected"), std::string::npos) << lines.text;
@@ -159,10 +161,14 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
   // bit (no scan was dropped live, checked above).
   ReplayOptions ro;
   ro.config = o.config.slam;
+  ro.write_report = true;
   auto replayed = Replay((dir / "out" / "session.log").string(), (dir / "replay").string(), ro);
   ASSERT_TRUE(replayed.ok()) << replayed.error().Message();
+  // The simulator described its victim sensor: no default was needed.
+  EXPECT_TRUE(replayed->report_notes.empty()) << replayed->report_notes.front();
   for (const char* f : {"trajectories/Robot1.tum", "trajectories/Robot2.tum", "map.pgm",
-                        "landmarks.csv", "graph.g2o"}) {
+                        "landmarks.csv", "graph.g2o", "report/victims.txt", "report/victims.csv",
+                        "report/tags.csv", "report/paths.geojson", "report/jury.tif"}) {
     EXPECT_EQ(testing::ReadText(dir / "out" / f), testing::ReadText(dir / "replay" / f)) << f;
   }
 }

@@ -48,12 +48,18 @@ mapping::ReportInput Input() {
   return in;
 }
 
+// The default victim sensor at every pose of the paths.
+std::vector<VictimSensorSweep> SweepsOf(const mapping::ReportInput& in) {
+  VictimSensorSweep sweep;
+  for (const auto& p : in.paths[0].poses) sweep.world_T_robot.push_back(p.world_T_robot);
+  return {sweep};
+}
+
 TEST(ReportBundle, WritesEveryFileItLists) {
   const fs::path dir = TempDir();
   const mapping::ReportInput in = Input();
-  std::vector<geometry::SE2> poses;
-  for (const auto& p : in.paths[0].poses) poses.push_back(p.world_T_robot);
-  const auto summary = WriteReportBundle(dir.string(), Room(), in, poses);
+  const std::vector<VictimSensorSweep> sweeps = SweepsOf(in);
+  const auto summary = WriteReportBundle(dir.string(), Room(), in, sweeps);
   ASSERT_TRUE(summary.ok()) << summary.error().Message();
   const std::set<std::string> expected = {
       "map.tif",       "map.tfw",         "jury.tif",     "jury.tfw",    "annotated.png",
@@ -76,9 +82,7 @@ TEST(ReportBundle, WritesEveryFileItLists) {
 TEST(ReportBundle, TheJuryTiffHoldsOnlyItsFourColoursAtThirtyPixelsPerMetre) {
   const fs::path dir = TempDir();
   const mapping::ReportInput in = Input();
-  std::vector<geometry::SE2> poses;
-  for (const auto& p : in.paths[0].poses) poses.push_back(p.world_T_robot);
-  ASSERT_TRUE(WriteReportBundle(dir.string(), Room(), in, poses).ok());
+  ASSERT_TRUE(WriteReportBundle(dir.string(), Room(), in, SweepsOf(in)).ok());
   const cv::Mat jury = cv::imread((dir / "jury.tif").string(), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(jury.type(), CV_8UC3);
   EXPECT_EQ(jury.cols, 12 * 30);
