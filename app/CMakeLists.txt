@@ -3,7 +3,7 @@
 add_executable(manifold
   main.cpp command.cpp progress.cpp mission_cli.cpp
   cmd_demo.cpp cmd_eval.cpp eval_common.cpp eval_relations.cpp eval_poses.cpp eval_map.cpp
-  eval_trajectory.cpp cmd_mission.cpp cmd_replay.cpp cmd_sim.cpp cmd_version.cpp)
+  eval_trajectory.cpp eval_landmarks.cpp eval_cleared.cpp cmd_export.cpp cmd_mission.cpp cmd_replay.cpp cmd_sim.cpp cmd_version.cpp)
 target_include_directories(manifold PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(manifold PRIVATE
   manifold::common manifold::geometry manifold::io manifold::config manifold::evaluation

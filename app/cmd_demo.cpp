@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -23,6 +24,8 @@
 #include "sim/server/server.h"
 #include "sim/truth_files.h"
 #include "station/mission.h"
+#include "evaluation/cleared_truth.h"
+#include "evaluation/landmark_score.h"
 #include "evaluation/scoring.h"
 
 namespace {
@@ -50,9 +53,65 @@ void Add(CLI::App& sub, Args& args) {
   sub.add_option("--seed", args.seed, "seed of the simulator's sensor noise")->capture_default_str();
   sub.footer(
       "Writes the mission's outputs to DIR (map.png, map.pgm + map.yaml, trajectories/,\n"
-      "graph.g2o, landmarks.csv, summary.yaml, session.log), the simulator's truth to\n"
-      "DIR/truth/ and the score to DIR/score.yaml. Ctrl-C ends the mission early (outputs\n"
-      "are still written and scored).");
+      "graph.g2o, landmarks.csv, summary.yaml, session.log), the judges' report to DIR/report/\n"
+      "(GeoTIFF maps, jury layer, annotated map, victims.txt, ...: `manifold export --help`),\n"
+      "the simulator's truth to DIR/truth/ and the score (map, trajectories, victims, tags,\n"
+      "cleared layer) to DIR/score.yaml. Ctrl-C ends the mission early (outputs are still\n"
+      "written and scored).");
+}
+
+// The judges' report (DIR/report/) against the simulator's truth: victims and tags
+// (evaluation/landmark_score.h), the victims that were in the sensor's view and the cleared
+// layer (evaluation/cleared_truth.h); lines to print and score.yaml's lines.
+struct ReportScore {
+  std::string text, yaml;
+};
+
+manifold::Result<ReportScore> ScoreReport(const std::string& out, const std::string& world,
+                                const std::string& truth_dir) {
+  using namespace manifold;
+  auto lm = evaluation::ScoreLandmarkFiles(out + "/report", truth_dir + "/landmarks.csv");
+  if (!lm) return lm.error();
+  auto truth = evaluation::LoadClearedTruth(world, truth_dir);
+  if (!truth) return truth.error();
+  auto cleared = evaluation::ScoreJuryLayer(out + "/report/jury.tif", *truth);
+  if (!cleared) return cleared.error();
+  const auto& v = lm->victims;
+  std::size_t in_view_close = 0;  // victims in view reported within 0.5 m
+  for (const auto& p : v.pairs) {
+    const bool in_view = std::binary_search(truth->victims_in_view.begin(),
+                                            truth->victims_in_view.end(), p.truth.id);
+    if (in_view && p.error_m <= 0.5) ++in_view_close;
+  }
+  const std::size_t in_view = truth->victims_in_view.size();
+  char buf[640];
+  std::snprintf(buf, sizeof buf,
+                "report: %s/report/ (victims.txt, jury.tif, annotated.png, ...)\n"
+                "victims vs truth: %zu of %zu true victims were in the victim sensor's view; "
+                "%zu of them reported within 0.5 m; %zu reported, %zu false; RMS %.3f m, max %.3f "
+                "m\nRFID tags vs truth: %zu reported, %zu found, %zu false; RMS %.3f m\n"
+                "cleared layer: %.1f m² marked, %.1f%% of it truly in the victim sensor's view "
+                "(%.1f%% of the area truly in view marked)\n",
+                out.c_str(), in_view, v.truth, in_view_close, v.estimates, v.false_reports,
+                v.rms_m, v.max_m, lm->tags.estimates, lm->tags.found, lm->tags.false_reports,
+                lm->tags.rms_m, cleared->estimate_m2, 100.0 * cleared->precision,
+                100.0 * cleared->recall);
+  const std::string yaml = io::FormatFlatYaml(
+      {{"victims_truth", std::to_string(v.truth)},
+       {"victims_in_view", std::to_string(in_view)},
+       {"victims_in_view_within_0_5m", std::to_string(in_view_close)},
+       {"victims_reported", std::to_string(v.estimates)},
+       {"victims_false", std::to_string(v.false_reports)},
+       {"victims_rms_m", FixedDecimals(v.rms_m, 4)},
+       {"victims_max_m", FixedDecimals(v.max_m, 4)},
+       {"tags_reported", std::to_string(lm->tags.estimates)},
+       {"tags_found", std::to_string(lm->tags.found)},
+       {"tags_false", std::to_string(lm->tags.false_reports)},
+       {"tags_rms_m", FixedDecimals(lm->tags.rms_m, 4)},
+       {"cleared_m2", FixedDecimals(cleared->estimate_m2, 1)},
+       {"cleared_precision", FixedDecimals(cleared->precision, 4)},
+       {"cleared_recall", FixedDecimals(cleared->recall, 4)}});
+  return ReportScore{buf, yaml};
 }
 
 // Removes what an earlier demo left in `dir` (only the files a demo writes).
@@ -64,6 +123,7 @@ void ClearOutputs(const std::string& dir) {
     fs::remove(fs::path(dir) / f, ec);
   }
   fs::remove_all(fs::path(dir) / "trajectories", ec);
+  fs::remove_all(fs::path(dir) / "report", ec);
   fs::remove_all(fs::path(dir) / "truth", ec);
 }
 
@@ -82,6 +142,7 @@ int Run(const Args& args) {
                   world->start_poses.size(), args.robots);
     return app::kExitBadInput;
   }
+  const std::string world_name = world->name;
   ClearOutputs(args.out);
   const std::string truth_dir = args.out + "/truth";
 
@@ -115,6 +176,8 @@ int Run(const Args& args) {
   options.startup_timeout_s = 30.0;
   options.stop = app::InstallStopSignals();
   options.metadata.push_back({"world", args.world});
+  options.mission_name = world_name + ", " + std::to_string(args.robots) + " robots, seed " +
+                         std::to_string(args.seed);
   std::printf("manifold demo: simulator on 127.0.0.1:%u (world %s, time-scale %g); %d robots "
               "explore for %.0f simulated seconds (about %.0f s)\n",
               static_cast<unsigned>(sim_server.port()), args.world.c_str(), args.time_scale,
@@ -143,14 +206,20 @@ int Run(const Args& args) {
     per_robot += (per_robot.empty() ? "" : ", ") + r.name + " " +
                  FixedDecimals(r.agreement.ate_rmse_m, 3) + " m";
   }
+  auto report = ScoreReport(args.out, args.world, truth_dir);
+  if (!report) {
+    spdlog::error("scoring the report: {}", report.error().Message());
+    return app::kExitFailure;
+  }
   const std::string yaml =
       io::FormatFlatYaml({{"world", "\"" + args.world + "\""},
+                          {"seed", std::to_string(args.seed)},
                           {"coverage", FixedDecimals(score->map.coverage, 4)},
                           {"precision", FixedDecimals(score->map.precision, 4)},
                           {"wall_recall", FixedDecimals(score->map.wall_recall, 4)},
                           {"wall_tolerance_m", "0.10"},
-                          {"worst_trajectory_rmse_m", FixedDecimals(score->worst_rmse_m, 4)},
-                          {"trajectory_rmse_m", ""}}) +
+                          {"worst_trajectory_rmse_m", FixedDecimals(score->worst_rmse_m, 4)}}) +
+      report->yaml + io::FormatFlatYaml({{"trajectory_rmse_m", ""}}) +
       io::FormatFlatYaml(per_robot_rmse, 2);
   if (Status st = io::WriteFileAtomically(args.out + "/score.yaml", yaml); !st) {
     spdlog::warn("{}", st.error().Message());
@@ -163,6 +232,7 @@ int Run(const Args& args) {
               "%.1f%%\n",
               100.0 * score->map.coverage, 100.0 * score->map.precision,
               100.0 * score->map.wall_recall);
+  std::printf("%s", report->text.c_str());
   return app::kExitOk;
 }
 

@@ -15,6 +15,12 @@
 //       or one TUM file) against the simulator's truth, TRUTH_DIR/<same file name> (written by
 //       `manifold sim --truth-out TRUTH_DIR`): one line per robot and the worst RMSE. A robot
 //       without truth (or without one matched pose) is reported and makes the exit code 1.
+//   eval landmarks --landmarks L --truth T [--match-radius 2.0] [--victims-by-id]
+//       victims and RFID tags of a report (or landmarks.csv) against the simulator's truth:
+//       RMS and largest error, found, missed, false (evaluation/landmark_score.h).
+//   eval cleared --jury J.tif --world W.yaml --truth TRUTH_DIR
+//       of the area a jury layer marks cleared, the share truly in the victim sensor's view
+//       (evaluation/cleared_truth.h).
 #include <CLI/CLI.hpp>
 
 #include "command.h"
@@ -26,7 +32,8 @@ namespace {
 std::function<int()> SetupEval(CLI::App& eval) {
   eval.require_subcommand(1);
   std::vector<std::pair<CLI::App*, std::function<int()>>> children;
-  for (const EvalCommand& c : {EvalRelations(), EvalPoses(), EvalMap(), EvalTrajectory()}) {
+  for (const EvalCommand& c : {EvalRelations(), EvalPoses(), EvalMap(), EvalTrajectory(), EvalLandmarks(),
+                              EvalCleared()}) {
     CLI::App* sub = eval.add_subcommand(c.name, c.description);
     children.emplace_back(sub, c.setup(*sub));
   }
@@ -40,8 +47,8 @@ std::function<int()> SetupEval(CLI::App& eval) {
 
 const bool kRegistered = RegisterCommand(
     {"eval",
-     "Evaluate trajectories and maps: relations metric, agreement with reference poses, "
-     "map quality, ATE against simulator truth",
+     "Evaluate trajectories, maps and reports: relations metric, agreement with reference "
+     "poses, map quality, ATE, landmarks and cleared area against simulator truth",
      SetupEval, 60});
 
 }  // namespace

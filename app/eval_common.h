@@ -36,5 +36,7 @@ EvalCommand EvalRelations();
 EvalCommand EvalPoses();
 EvalCommand EvalMap();
 EvalCommand EvalTrajectory();
+EvalCommand EvalLandmarks();
+EvalCommand EvalCleared();
 
 }  // namespace manifold::app
