@@ -6,10 +6,10 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 
 #include "command.h"
+#include "common/text.h"
 #include "config/mission_config.h"
 #include "config/slam_config.h"
 #include "io/mission_folder.h"
@@ -69,15 +69,6 @@ void Add(CLI::App& sub, Args& a) {
       "default view. A mission writes this same report into its DIR/report/ by itself.");
 }
 
-std::string UtcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 station::BundleOptions BundleOf(const Args& a) {
   station::BundleOptions o;
   o.pixels_per_m = a.pixels_per_m;
@@ -108,7 +99,7 @@ int ExportFolder(const Args& a, std::chrono::steady_clock::time_point t0) {
   auto folder = io::ReadMissionFolder(a.source);
   if (!folder) return Fail(folder.error(), app::kExitBadInput);
   if (!a.mission.empty()) folder->report.info.mission = a.mission;
-  folder->report.info.date_time = UtcNow();
+  folder->report.info.date_time = FormatWallClockNow("%Y-%m-%dT%H:%M:%SZ", true);
   const station::BundleOptions options = BundleOf(a);
   const std::vector<station::VictimSensorSweep> sweeps = {
       {options.default_victim_sensor, std::move(folder->victim_sensor_poses)}};
@@ -136,7 +127,8 @@ int ExportLog(const Args& a, std::chrono::steady_clock::time_point t0) {
     if (!written) return Fail(written.error(), app::kExitFailure);
   }
   const station::OutputGraph& out = replayed->output;
-  const station::MapOptions map{options.config.map, options.config.map_margin_m, ""};
+  const station::MapOptions map{options.config.map, options.config.map_margin_m, "",
+                                options.config.map_max_megapixels * 1e6};
   std::vector<std::string> notes;
   auto summary =
       station::WriteGraphReport(a.out, station::RenderMap(*out.graph, map, out.tracks), out,

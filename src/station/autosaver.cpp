@@ -10,34 +10,39 @@
 
 namespace manifold::station {
 
-Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam,
-                                                    const BundleOptions& report,
-                                                    std::vector<std::string>* notes) {
+Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
+                                           const config::SlamConfig& slam,
+                                           const BundleOptions& report,
+                                           std::vector<std::string>* notes) {
   auto output_graph = MakeOutputGraph(job.graph, job.tracks, slam, true);
   if (!output_graph) return output_graph.error();
   const slam::LoopClosureReport& loops = output_graph->loops;
-  const MapOptions map{slam.map, slam.map_margin_m, "manifold mission"};
+  const MapOptions map{slam.map, slam.map_margin_m, "manifold mission",
+                       slam.map_max_megapixels * 1e6};
   const grid::OccupancyGrid grid = RenderMap(*output_graph->graph, map, output_graph->tracks);
-  if (Status st =
-          WriteMapAndGraph(dir, grid, *output_graph->graph, output_graph->tracks, map.title);
+  if (auto st = WriteMapAndGraph(dir, grid, *output_graph->graph, output_graph->tracks, map.title);
       !st) {
     return st.error();
   }
   if (Status st = WriteTrajectories(dir, output_graph->tracks, false); !st) return st.error();
-  const std::string summary =
-      job.summary + LoopClosureYaml(loops, output_graph->graph->components().size());
+  HealthInputs health = job.health;
+  health.components = output_graph->graph->components().size();
+  health.closure_candidates = loops.candidates + loops.proximity_candidates;
+  health.closures_accepted = loops.links + loops.proximity_links;
+  WrittenOutputs written{loops, AssessHealth(health)};
+  const std::string summary = job.summary + LoopClosureYaml(loops, health.components) +
+                              HealthYaml(written.health);
   if (Status st = io::WriteFileAtomically(dir + "/summary.yaml", summary); !st) return st.error();
-  auto written =
+  auto report_written =
       WriteGraphReport(dir + "/report", grid, *output_graph, job.tracks, job.info, report, notes);
-  if (!written) return written.error().In("report");
-  return loops;
+  if (!report_written) return report_written.error().In("report");
+  return written;
 }
 
 Autosaver::Autosaver(std::string dir, config::SlamConfig slam, BundleOptions report)
     : dir_(std::move(dir)), slam_(std::move(slam)), report_(std::move(report)) {}
 
-Result<slam::LoopClosureReport> Autosaver::Write(const OutputJob& job) {
+Result<WrittenOutputs> Autosaver::Write(const OutputJob& job) {
   std::vector<std::string> notes;
   auto written = WriteMissionOutputs(dir_, job, slam_, report_, &notes);
   for (const std::string& n : notes) {

@@ -16,6 +16,7 @@
 #include "config/slam_config.h"
 #include "graph/graph_data.h"
 #include "slam/loop_closure.h"
+#include "station/health.h"
 #include "station/outputs.h"
 #include "station/report_export.h"
 
@@ -26,15 +27,20 @@ struct OutputJob {
   std::shared_ptr<const graph::GraphData> graph;
   std::vector<AnchoredTrajectory> tracks;
   std::string summary;        // summary.yaml without the loop-closing lines
+  HealthInputs health;        // the robots' figures; the components and closures come later
   mapping::MissionInfo info;  // the report's title: mission, time of the job, sim time covered
 };
 
 // Loop closing on a copy of the snapshot (slam/loop_closure.h), then every output file in dir
 // and the report in dir/report. `notes` (may be null) gets what the report had to assume.
-Result<slam::LoopClosureReport> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                                    const config::SlamConfig& slam,
-                                                    const BundleOptions& report = {},
-                                                    std::vector<std::string>* notes = nullptr);
+struct WrittenOutputs {
+  slam::LoopClosureReport loops;
+  Health health;
+};
+Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
+                                           const config::SlamConfig& slam,
+                                           const BundleOptions& report = {},
+                                           std::vector<std::string>* notes = nullptr);
 
 class Autosaver {
  public:
@@ -50,7 +56,7 @@ class Autosaver {
   void Join();
   // Writes `job` now on the calling thread (the mission's last outputs), never while a Start()ed
   // one still writes (Join first). Logs the report's notes it has not logged before.
-  Result<slam::LoopClosureReport> Write(const OutputJob& job);
+  Result<WrittenOutputs> Write(const OutputJob& job);
   bool busy() const { return busy_.load(); }
   std::size_t started() const { return started_; }
   double time_s() const { return time_s_.load(); }  // wall time spent writing, in total

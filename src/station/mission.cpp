@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <ctime>
 #include <filesystem>
 #include <memory>
 
@@ -25,15 +24,6 @@ namespace manifold::station {
 namespace {
 
 using usarsim::client::ConnectionState;
-
-std::string UtcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 // The control loop of one mission: the units (startup, reconnection, exploration control, tag
 // drops, status and summary, autosaver) in the order the loop runs them.
@@ -202,9 +192,15 @@ OutputJob MissionRun::MakeJob(const std::string& stop_reason) {
     job.tracks.push_back({r->spawn().name, r->id(), r->TrajectoryPoses(), r->ReportedPoses()});
   }
   job.summary = SummaryYaml(stop_reason, Progress(), *job.graph, Reports());
+  for (const auto& s : statuses_) {
+    job.health.scans += s.scans_processed;
+    job.health.failed_matches += s.mapping.slam.failures;
+    job.health.tracks += s.mapping.tracks;
+    job.health.distance_m += s.mapping.distance_m;
+  }
   job.info.mission =
       options_.mission_name.empty() ? "mission at " + Server() : options_.mission_name;
-  job.info.date_time = UtcNow();
+  job.info.date_time = FormatWallClockNow("%Y-%m-%dT%H:%M:%SZ", true);
   job.info.mission_time_s = SimElapsed();
   return job;
 }
@@ -220,7 +216,7 @@ Result<std::vector<config::MissionRobot>> MissionRun::OpenRecorder() {
   }
   std::string names;
   for (const auto& r : *provisional) names += (names.empty() ? "" : ",") + r.name;
-  io::SessionMetadata metadata = {{"start_utc", UtcNow()}, {"server", Server()}, {"robots", names}};
+  io::SessionMetadata metadata = {{"start_utc", FormatWallClockNow("%Y-%m-%dT%H:%M:%SZ", true)}, {"server", Server()}, {"robots", names}};
   for (const auto& m : options_.metadata) metadata.push_back(m);
   auto recorder = SessionRecorder::Create(options_.out_dir + "/session.log", metadata,
                                           options_.overwrite);
@@ -336,15 +332,17 @@ Result<MissionSummary> MissionRun::Run() {
   control_->UpdateMap(*graph_.Snapshot());
   OutputJob job = MakeJob(stop_reason);
   const Status closed = recorder_->Close();
-  slam::LoopClosureReport loops;
+  WrittenOutputs written;
   if (job.graph->num_nodes() > 0) {
-    auto written = autosaver_.Write(job);
-    if (!written) return written.error();
-    loops = *written;
+    auto outputs = autosaver_.Write(job);
+    if (!outputs) return outputs.error();
+    written = *outputs;
   }
   if (!closed) return closed.error();
-  return MakeMissionSummary(stop_reason, Progress(), *job.graph, loops, autosaver_.started(),
-                            Reports());
+  MissionSummary summary = MakeMissionSummary(stop_reason, Progress(), *job.graph, written.loops,
+                                              autosaver_.started(), Reports());
+  summary.health = written.health;
+  return summary;
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -17,21 +19,32 @@
 namespace manifold::station {
 
 std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
-  std::map<LandmarkId, LandmarkEstimate> by_id;
-  std::map<LandmarkId, geometry::Point2> sums;
+  std::map<LandmarkId, std::vector<const graph::LandmarkObservation*>> by_id;
   data.observations().ForEach([&](const graph::LandmarkObservation& o) {
-    const graph::Node* node = data.FindNode(o.node);
-    if (node == nullptr) return;
-    LandmarkEstimate& e = by_id[o.landmark];
-    e.id = o.landmark;
-    ++e.observations;
-    if (!o.info.empty()) e.info = o.info;
-    sums[o.landmark] = sums[o.landmark] + node->world_T_node * o.node_p_landmark;
+    if (data.FindNode(o.node) != nullptr) by_id[o.landmark].push_back(&o);
   });
   std::vector<LandmarkEstimate> out;
   out.reserve(by_id.size());
-  for (auto& [id, e] : by_id) {
-    e.world_p = sums[id] * (1.0 / static_cast<double>(e.observations));
+  for (auto& [id, observations] : by_id) {
+    LandmarkEstimate e;
+    e.id = id;
+    e.observations = observations.size();
+    // A canonical order (live and replay add them in different orders): the sums, and the
+    // info (victim name and status) of the last one with any.
+    std::sort(observations.begin(), observations.end(), graph::ObservedBefore);
+    for (const auto* o : observations) {
+      if (!o->info.empty()) e.info = o->info;
+    }
+    std::vector<geometry::Point2> seen;
+    for (const auto* o : observations) {
+      seen.push_back(data.FindNode(o->node)->world_T_node * o->node_p_landmark);
+    }
+    geometry::Point2 sum;
+    for (const auto& p : seen) sum = sum + p;
+    e.world_p = sum * (1.0 / static_cast<double>(seen.size()));
+    double sq = 0.0;
+    for (const auto& p : seen) sq += (p - e.world_p).SquaredNorm();
+    e.spread_m = std::sqrt(sq / static_cast<double>(seen.size()));
     out.push_back(e);
   }
   return out;
@@ -40,8 +53,10 @@ std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
 std::string LandmarksCsv(const std::vector<LandmarkEstimate>& landmarks) {
   std::vector<io::LandmarkRow> rows;
   rows.reserve(landmarks.size());
-  for (const auto& l : landmarks) rows.push_back({ToString(l.id.type), l.id.id, l.world_p});
-  return io::FormatLandmarksCsv(rows, 3);
+  for (const auto& l : landmarks) {
+    rows.push_back({ToString(l.id.type), l.id.id, l.world_p, l.observations, l.spread_m});
+  }
+  return io::FormatLandmarksCsv(rows, 3, true);
 }
 
 grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& options,
@@ -63,7 +78,10 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
     scans.push_back({n.world_T_node, s.get()});
     if (s != n.scan) keep.push_back(std::move(s));
   });
-  return mapping::RenderGrid(scans, options.grid, options.margin_m);
+  grid::GridOptions g = options.grid;
+  g.resolution_m = mapping::ResolutionWithin(mapping::ScansBounds(scans, g, options.margin_m),
+                                             g.resolution_m, options.max_cells);
+  return mapping::RenderGrid(scans, g, options.margin_m);
 }
 
 slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool shares_world_frame) {
@@ -94,15 +112,17 @@ Result<OutputGraph> MakeOutputGraph(const std::shared_ptr<const graph::GraphData
   return out;
 }
 
-Status WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
-                        const std::vector<RobotTrajectory>& tracks, const MapOptions& options) {
+Result<double> WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
+                                const std::vector<RobotTrajectory>& tracks,
+                                const MapOptions& options) {
   return WriteMapAndGraph(dir, RenderMap(data, options, tracks), data, tracks, options.title);
 }
 
-Status WriteMapAndGraph(const std::string& dir, const grid::OccupancyGrid& grid,
-                        const graph::GraphData& data, const std::vector<RobotTrajectory>& tracks,
-                        const std::string& title) {
-  if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s;
+Result<double> WriteMapAndGraph(const std::string& dir, const grid::OccupancyGrid& grid,
+                                const graph::GraphData& data,
+                                const std::vector<RobotTrajectory>& tracks,
+                                const std::string& title) {
+  if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s.error();
   mapping::Annotations annotations;
   annotations.title = title;
   for (const auto& t : tracks) {
@@ -121,11 +141,12 @@ Status WriteMapAndGraph(const std::string& dir, const grid::OccupancyGrid& grid,
          l.world_p});
   }
   const cv::Mat image = mapping::RenderAnnotated(grid, annotations);
-  if (Status s = io::WritePng(image, dir + "/map.png"); !s) return s;
+  if (Status s = io::WritePng(image, dir + "/map.png"); !s) return s.error();
   if (Status s = io::WriteFileAtomically(dir + "/landmarks.csv", LandmarksCsv(landmarks)); !s) {
-    return s;
+    return s.error();
   }
-  return io::WriteGraphG2o(dir + "/graph.g2o", data);
+  if (Status s = io::WriteGraphG2o(dir + "/graph.g2o", data); !s) return s.error();
+  return grid.resolution_m();
 }
 
 Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrajectory>& tracks,

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -15,6 +14,7 @@
 #include "slam/loop_closure.h"
 #include "slam/robot_slam.h"
 #include "station/graph_report.h"
+#include "station/health.h"
 #include "station/outputs.h"
 #include "station/robot_tracks.h"
 #include "station/scan_source.h"
@@ -32,7 +32,9 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
 std::string Num(double v, int decimals = 3) { return FixedDecimals(v, decimals); }
 
 std::string SummaryText(const ReplaySummary& s, const std::string& input) {
-  return io::FormatFlatYaml({{"input", "\"" + input + "\""},
+  io::YamlFields coarse;
+  if (s.map_coarsened_to_m) coarse.push_back({"map_resolution_m", Num(*s.map_coarsened_to_m)});
+  return io::FormatFlatYaml(coarse) + io::FormatFlatYaml({{"input", "\"" + input + "\""},
                             {"robots", std::to_string(s.robots)},
                             {"scans", std::to_string(s.scans)},
                             {"nodes", std::to_string(s.nodes)},
@@ -59,7 +61,8 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"data_duration_s", Num(s.data_duration_s)},
                             {"slam_time_s", Num(s.slam_time_s)},
                             {"wall_time_s", Num(s.wall_time_s)},
-                            {"real_time_factor", Num(s.real_time_factor, 1)}});
+                            {"real_time_factor", Num(s.real_time_factor, 1)}}) +
+         HealthYaml(s.health);
 }
 
 // Closes loops on the graph so far and applies the result to it: the closures become links, the
@@ -85,15 +88,6 @@ std::string MissionNameOf(const std::string& log_path) {
     return std::filesystem::absolute(p).parent_path().filename().string();
   }
   return p.stem().string();
-}
-
-std::string UtcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 bool MadeANode(slam::ScanEvent e) {
@@ -148,11 +142,15 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
 
   ReplayedGraph r;
   ReplaySummary& s = r.summary;
+  std::size_t tracks_started = 0;
+  double distance_m = 0.0;
   for (const auto& [name, robot] : robots) {
     if (!robot->started()) continue;
     r.tracks.push_back({name, robot->robot(), robot->TrajectoryEntries(), robot->report_poses()});
     s.slam += robot->stats().slam;
     s.landmark_sightings += robot->stats().sightings;
+    tracks_started += robot->stats().tracks;
+    distance_m += robot->stats().distance_m;
   }
   auto output_graph =
       MakeOutputGraph(graph.Snapshot(), r.tracks, options.config, (*source)->SharesWorldFrame());
@@ -175,6 +173,9 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
   s.components = snapshot->components().size();
   s.lines_skipped = in.lines_skipped;
   s.warnings = in.warnings;
+  s.health = AssessHealth({s.scans, s.slam.failures, tracks_started, s.components, distance_m,
+                           s.loop_candidates + s.proximity_candidates,
+                           s.loop_links + s.proximity_links});
   s.data_duration_s = in.last_scan_time_s - in.first_scan_time_s;
   s.slam_time_s = Seconds(t_slam, t_slam_end);
   s.wall_time_s = Seconds(t0, Clock::now());
@@ -182,7 +183,7 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
   r.single_file = (*source)->RobotOrder().empty() && r.output.tracks.size() == 1 &&
                   r.output.tracks.front().name == "robot";
   r.info.mission = MissionNameOf(log_path);
-  r.info.date_time = UtcNow();
+  r.info.date_time = FormatWallClockNow("%Y-%m-%dT%H:%M:%SZ", true);
   r.info.mission_time_s = s.data_duration_s;
   return r;
 }
@@ -200,11 +201,12 @@ Result<ReplaySummary> WriteReplayOutputs(const std::string& log_path, const std:
   const auto t0 = Clock::now();
   ReplaySummary s = replayed.summary;
   const OutputGraph& out = replayed.output;
-  const MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay"};
+  const MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay",
+                       options.config.map_max_megapixels * 1e6};
   const grid::OccupancyGrid grid = RenderMap(*out.graph, map, out.tracks);
-  if (Status st = WriteMapAndGraph(out_dir, grid, *out.graph, out.tracks, map.title); !st) {
-    return st.error();
-  }
+  auto written = WriteMapAndGraph(out_dir, grid, *out.graph, out.tracks, map.title);
+  if (!written) return written.error();
+  if (*written > map.grid.resolution_m) s.map_coarsened_to_m = *written;
   if (Status st = WriteTrajectories(out_dir, out.tracks, replayed.single_file); !st) {
     return st.error();
   }

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "common/result.h"
 #include "config/slam_config.h"
 #include "slam/robot_slam.h"
+#include "station/health.h"
 #include "station/outputs.h"
 #include "station/report_export.h"
 
@@ -39,6 +41,10 @@ struct ReplaySummary {
   double real_time_factor = 0.0;  // data_duration_s / wall_time_s
   std::vector<std::string> warnings;
   std::vector<std::string> report_notes;  // what the report had to assume (graph_report.h)
+  Health health;  // what the result's own figures say of it (health.h)
+  // Set when the map was too large for map.max_megapixels at its resolution: the coarser
+  // resolution it was written at.
+  std::optional<double> map_coarsened_to_m;
 };
 
 // The replay up to its output graph, nothing written: what `manifold export` needs of a log.

@@ -25,6 +25,7 @@ struct StreamDecoder::Robot {
   bool geo_pending = false;    // the same for GETGEO
   std::vector<usarsim::Message> waiting;  // readings that came while a reply was pending
   std::map<std::string, VictimSensorSettings> victim_sensors;  // by type: VictRFID, VictSensor
+  usarsim::DialectDetector dialect;       // from the server's lines
 };
 
 StreamDecoder::StreamDecoder() = default;
@@ -89,6 +90,7 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
   auto& slot = robots_[robot_name];
   if (!slot) slot = std::make_unique<Robot>();
   Robot& robot = *slot;
+  robot.dialect.Observe(m);
 
   if (const auto* get = std::get_if<usarsim::GetConf>(&m); get && get->type == "RangeScanner") {
     robot.conf_pending = true;
@@ -131,6 +133,19 @@ Status StreamDecoder::Feed(const std::string& robot_name, const usarsim::Message
     Release(robot_name, robot, out);
   }
   return st;
+}
+
+std::optional<usarsim::Dialect> StreamDecoder::dialect(const std::string& robot) const {
+  const auto it = robots_.find(robot);
+  if (it == robots_.end()) return std::nullopt;
+  return it->second->dialect.dialect();
+}
+
+bool StreamDecoder::AwaitingLaserReplies(const std::string& robot) const {
+  const auto it = robots_.find(robot);
+  if (it == robots_.end()) return false;
+  const Robot& r = *it->second;
+  return (r.conf_pending || r.geo_pending) && !r.waiting.empty();
 }
 
 void StreamDecoder::Release(const std::string& robot_name, Robot& robot,
