@@ -18,6 +18,7 @@ struct Args {
   std::string out;
   std::string config;
   std::string motion_prior;
+  bool report = false;
 };
 
 void Add(CLI::App& sub, Args& args) {
@@ -34,6 +35,8 @@ void Add(CLI::App& sub, Args& args) {
                  "override slam.motion_prior (default constant_velocity: the last scan-matched\n"
                  "displacement; none: the paper's way; odometry: the log's odometry)")
       ->check(CLI::IsMember({"none", "constant_velocity", "odometry"}));
+  sub.add_flag("--report", args.report,
+               "also the judges' report in DIR/report/ (as `manifold export LOG --out DIR/report`)");
   sub.footer(
       "Writes DIR/trajectory.tum (or trajectories/<robot>.tum for several robots), graph.g2o,\n"
       "map.pgm + map.yaml (map_server), map.png and summary.yaml. Loops are closed before\n"
@@ -58,6 +61,7 @@ int Run(const Args& args) {
   if (!args.motion_prior.empty()) {
     options.config.slam.motion_prior = *config::ParseMotionPrior(args.motion_prior);  // CLI-checked
   }
+  options.write_report = args.report;
   app::ProgressBar bar("replay");
   options.progress = [&bar](double f) { bar.Update(f); };
   auto result = station::Replay(args.log, args.out, options);
@@ -67,6 +71,7 @@ int Run(const Args& args) {
     return app::kExitBadInput;
   }
   const auto& s = *result;
+  for (const auto& n : s.report_notes) spdlog::info("report: {}", n);
   for (const auto& w : s.warnings) spdlog::warn("{}: {}", args.log, w);
   if (s.lines_skipped > s.warnings.size()) {
     spdlog::warn("{} more lines skipped", s.lines_skipped - s.warnings.size());
