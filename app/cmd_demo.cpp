@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -67,51 +68,73 @@ struct ReportScore {
   std::string text, yaml;
 };
 
+// The cleared layer and the victims in view, when the simulator's victim sensor ran (a world
+// without one, e.g. office-udk, has no victim-sensor truth: those lines say so).
+struct ClearedPart {
+  std::string text;
+  std::vector<std::pair<std::string, std::string>> yaml;
+  std::optional<std::vector<std::int64_t>> victims_in_view;
+};
+
+ClearedPart ScoreCleared(const std::string& out, const std::string& world,
+                         const std::string& truth_dir) {
+  using namespace manifold;
+  auto truth = evaluation::LoadClearedTruth(world, truth_dir);
+  if (!truth) return {"cleared layer: not scored (" + truth.error().Message() + ")\n", {}, {}};
+  auto cleared = evaluation::ScoreJuryLayer(out + "/report/jury.tif", *truth);
+  if (!cleared) return {"cleared layer: not scored (" + cleared.error().Message() + ")\n", {}, {}};
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "cleared layer: %.1f m² marked, %.1f%% of it truly in the victim sensor's view "
+                "(%.1f%% of the area truly in view marked)\n",
+                cleared->estimate_m2, 100.0 * cleared->precision, 100.0 * cleared->recall);
+  return {buf,
+          {{"cleared_m2", FixedDecimals(cleared->estimate_m2, 1)},
+           {"cleared_precision", FixedDecimals(cleared->precision, 4)},
+           {"cleared_recall", FixedDecimals(cleared->recall, 4)}},
+          truth->victims_in_view};
+}
+
 manifold::Result<ReportScore> ScoreReport(const std::string& out, const std::string& world,
-                                const std::string& truth_dir) {
+                                          const std::string& truth_dir) {
   using namespace manifold;
   auto lm = evaluation::ScoreLandmarkFiles(out + "/report", truth_dir + "/landmarks.csv");
   if (!lm) return lm.error();
-  auto truth = evaluation::LoadClearedTruth(world, truth_dir);
-  if (!truth) return truth.error();
-  auto cleared = evaluation::ScoreJuryLayer(out + "/report/jury.tif", *truth);
-  if (!cleared) return cleared.error();
+  const ClearedPart cleared = ScoreCleared(out, world, truth_dir);
   const auto& v = lm->victims;
-  std::size_t in_view_close = 0;  // victims in view reported within 0.5 m
-  for (const auto& p : v.pairs) {
-    const bool in_view = std::binary_search(truth->victims_in_view.begin(),
-                                            truth->victims_in_view.end(), p.truth.id);
-    if (in_view && p.error_m <= 0.5) ++in_view_close;
+  std::string in_view_text = "(no victim-sensor truth)";
+  std::vector<std::pair<std::string, std::string>> rows = {
+      {"victims_truth", std::to_string(v.truth)}};
+  if (cleared.victims_in_view) {
+    const auto& ids = *cleared.victims_in_view;
+    std::size_t close = 0;  // victims in view reported within 0.5 m
+    for (const auto& p : v.pairs) {
+      const bool in_view = std::binary_search(ids.begin(), ids.end(), p.truth.id);
+      if (in_view && p.error_m <= 0.5) ++close;
+    }
+    in_view_text = std::to_string(ids.size()) + " of " + std::to_string(v.truth) +
+                   " true victims were in the victim sensor's view; " + std::to_string(close) +
+                   " of them reported within 0.5 m;";
+    rows.push_back({"victims_in_view", std::to_string(ids.size())});
+    rows.push_back({"victims_in_view_within_0_5m", std::to_string(close)});
   }
-  const std::size_t in_view = truth->victims_in_view.size();
-  char buf[640];
+  char buf[512];
   std::snprintf(buf, sizeof buf,
                 "report: %s/report/ (victims.txt, jury.tif, annotated.png, ...)\n"
-                "victims vs truth: %zu of %zu true victims were in the victim sensor's view; "
-                "%zu of them reported within 0.5 m; %zu reported, %zu false; RMS %.3f m, max %.3f "
-                "m\nRFID tags vs truth: %zu reported, %zu found, %zu false; RMS %.3f m\n"
-                "cleared layer: %.1f m² marked, %.1f%% of it truly in the victim sensor's view "
-                "(%.1f%% of the area truly in view marked)\n",
-                out.c_str(), in_view, v.truth, in_view_close, v.estimates, v.false_reports,
-                v.rms_m, v.max_m, lm->tags.estimates, lm->tags.found, lm->tags.false_reports,
-                lm->tags.rms_m, cleared->estimate_m2, 100.0 * cleared->precision,
-                100.0 * cleared->recall);
-  const std::string yaml = io::FormatFlatYaml(
-      {{"victims_truth", std::to_string(v.truth)},
-       {"victims_in_view", std::to_string(in_view)},
-       {"victims_in_view_within_0_5m", std::to_string(in_view_close)},
-       {"victims_reported", std::to_string(v.estimates)},
-       {"victims_false", std::to_string(v.false_reports)},
-       {"victims_rms_m", FixedDecimals(v.rms_m, 4)},
-       {"victims_max_m", FixedDecimals(v.max_m, 4)},
-       {"tags_reported", std::to_string(lm->tags.estimates)},
-       {"tags_found", std::to_string(lm->tags.found)},
-       {"tags_false", std::to_string(lm->tags.false_reports)},
-       {"tags_rms_m", FixedDecimals(lm->tags.rms_m, 4)},
-       {"cleared_m2", FixedDecimals(cleared->estimate_m2, 1)},
-       {"cleared_precision", FixedDecimals(cleared->precision, 4)},
-       {"cleared_recall", FixedDecimals(cleared->recall, 4)}});
-  return ReportScore{buf, yaml};
+                "victims vs truth: %s %zu reported, %zu false; RMS %.3f m, max %.3f m\n"
+                "RFID tags vs truth: %zu reported, %zu found, %zu false; RMS %.3f m\n",
+                out.c_str(), in_view_text.c_str(), v.estimates, v.false_reports, v.rms_m, v.max_m,
+                lm->tags.estimates, lm->tags.found, lm->tags.false_reports, lm->tags.rms_m);
+  rows.insert(rows.end(), {{"victims_reported", std::to_string(v.estimates)},
+                           {"victims_false", std::to_string(v.false_reports)},
+                           {"victims_rms_m", FixedDecimals(v.rms_m, 4)},
+                           {"victims_max_m", FixedDecimals(v.max_m, 4)},
+                           {"tags_reported", std::to_string(lm->tags.estimates)},
+                           {"tags_found", std::to_string(lm->tags.found)},
+                           {"tags_false", std::to_string(lm->tags.false_reports)},
+                           {"tags_rms_m", FixedDecimals(lm->tags.rms_m, 4)}});
+  rows.insert(rows.end(), cleared.yaml.begin(), cleared.yaml.end());
+  return ReportScore{buf + cleared.text, io::FormatFlatYaml(rows)};
 }
 
 // Removes what an earlier demo left in `dir` (only the files a demo writes).

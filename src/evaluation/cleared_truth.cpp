@@ -67,9 +67,12 @@ Result<ClearedTruth> LoadClearedTruth(const std::string& world_yaml, const std::
   if (!map) return map.error();
   auto poses = TruePoses(truth_dir);
   if (!poses) return poses.error();
-  mapping::VictimSensorView view;  // the simulator's VictRFID sits at the robot's centre
-  view.range_m = sim_options.victim.range_m;
-  view.fov_rad = sim_options.victim.fov_rad;
+  // The simulator's victim sensors sit at the robot's centre: its VictRFID's view, or its
+  // VictSensor's when only that one runs.
+  mapping::VictimSensorView view;
+  const bool parts = !sim_options.victim.enabled && sim_options.victim_parts.enabled;
+  view.range_m = parts ? sim_options.victim_parts.range_m : sim_options.victim.range_m;
+  view.fov_rad = parts ? sim_options.victim_parts.fov_rad : sim_options.victim.fov_rad;
   mapping::ClearedArea in_view = mapping::ComputeClearedArea(map->grid, view, *poses);
   ClearedTruth t{{std::move(map->grid), std::move(in_view.cells)},
                  poses->size(),

@@ -1,11 +1,12 @@
 // The truth of a mission's cleared layer and of its victims in view, from the simulator's truth
 // files (`--truth-out DIR`: DIR/victim_sensor/<robot>.tum, the true pose at every report of the
-// robot's VictRFID) and the world it ran in: the area truly in the victim sensor's view is
-// mapping/cleared_area.h's computation on the world's true map from those poses, with the
-// sensor's range and field of view of the world's simulator options (sim.victim, config/sim.yaml
-// or the world's own sim: section); a victim was in view when some true pose had it within
-// range, inside the cone and in line of sight (the simulator's own test). An exported jury layer
-// is read back (io/geo_raster.h) and its pure green pixels are what it marks cleared.
+// robot's VictRFID or VictSensor) and the world it ran in: the area truly in the victim sensor's
+// view is mapping/cleared_area.h's computation on the world's true map from those poses, with
+// the sensor's range and field of view of the world's simulator options (sim.victim, or
+// sim.victim_parts when only that one is on; config/sim.yaml or the world's own sim: section);
+// a victim was in view when some true pose had it within range, inside the cone and in line of
+// sight (the simulator's own test). An exported jury layer is read back (io/geo_raster.h) and
+// its pure green pixels are what it marks cleared.
 #pragma once
 
 #include <cstdint>

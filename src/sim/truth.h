@@ -1,7 +1,7 @@
 // Ground truth of a simulator run, for scoring a station's output: each robot's true pose at
-// every laser scan time and at every report of its victim sensor (VictRFID, with or without
-// victims: where the sensor truly looked, the truth of the cleared area), and every landmark
-// (RFID tags, including released ones, and victims).
+// every laser scan time and at every report of its victim sensor (VictRFID or VictSensor, with
+// or without victims: where the sensor truly looked, the truth of the cleared area), and every
+// landmark (RFID tags, including released ones, and victims).
 // Pure values; writing them to files is sim/truth_files.h (it needs io, which sim does not use).
 #pragma once
 

@@ -307,6 +307,11 @@ void SimHost::Step(double dt_s, std::vector<ClientOutput>* outputs) {
         truth_.AddVictimSensorPose(names_[robot], victims->time_s, *pose);
       }
     }
+    if (const auto* parts = std::get_if<VictimPartsReading>(&event)) {
+      if (const auto pose = sim_.truth(parts->robot)) {
+        truth_.AddVictimSensorPose(names_[robot], parts->time_s, *pose);
+      }
+    }
     // Lines of one client go into one buffer per call; few robots, so a linear search.
     ClientOutput* target = nullptr;
     for (std::size_t i = first; i < outputs->size(); ++i) {
