@@ -24,6 +24,7 @@ struct Args {
   std::string web;
   std::string web_token;
   double speed = -1.0;  // < 0: 1 with --web, else 0
+  bool report = false;
 };
 
 void Add(CLI::App& sub, Args& args) {
@@ -50,6 +51,8 @@ void Add(CLI::App& sub, Args& args) {
                  "play at X times the log's own time (its scans' stamps); 0: as fast as "
                  "possible (default: 1 with --web, else 0)")
       ->check(CLI::NonNegativeNumber);
+  sub.add_flag("--report", args.report,
+               "also the judges' report in DIR/report/ (as `manifold export LOG --out DIR/report`)");
   sub.footer(
       "Writes DIR/trajectory.tum (or trajectories/<robot>.tum for several robots), graph.g2o,\n"
       "map.pgm + map.yaml (map_server), map.png and summary.yaml. Loops are closed before\n"
@@ -90,6 +93,7 @@ int Run(const Args& args) {
     return app::kExitFailure;
   }
   options.web = view->get();
+  options.write_report = args.report;
   app::ProgressBar bar("replay");
   options.progress = [&bar](double f) { bar.Update(f); };
   auto result = station::Replay(args.log, args.out, options);
@@ -101,6 +105,7 @@ int Run(const Args& args) {
   }
   const auto& s = *result;
   if (!s.input.empty()) std::printf("input: %s; motion prior %s\n", s.input.c_str(), s.motion_prior.c_str());
+  for (const auto& n : s.report_notes) spdlog::info("report: {}", n);
   for (const auto& w : s.warnings) spdlog::warn("{}: {}", args.log, w);
   if (s.lines_skipped > s.warnings.size()) {
     spdlog::warn("{} more lines skipped", s.lines_skipped - s.warnings.size());

@@ -1,11 +1,12 @@
 # station: replay and missions: sessions, SLAM threads, exploration, autosave, status, the
-# operator's live view (the web server's views and actions). The only
+# operator's live view (the web server's views and actions), the judges' report export. The only
 # module with threads (besides the servers' I/O contexts). It never sees the truth (evaluation).
 manifold_module(station
-  SOURCES action_queue.cpp autosaver.cpp exploration_control.cpp exploration_debug.cpp health.cpp
-          live_map.cpp mission.cpp mission_clock.cpp mission_report.cpp mission_web.cpp
-          operator_actions.cpp operator_view.cpp outputs.cpp reading_validator.cpp reconnection.cpp
-          replay.cpp replay_view.cpp robot_tracks.cpp robot_session.cpp scan_source.cpp
+  SOURCES action_queue.cpp autosaver.cpp exploration_control.cpp exploration_debug.cpp
+          graph_report.cpp health.cpp live_map.cpp mission.cpp mission_clock.cpp
+          mission_report.cpp mission_web.cpp operator_actions.cpp operator_view.cpp outputs.cpp
+          reading_validator.cpp reconnection.cpp recent_poses.cpp replay.cpp replay_view.cpp
+          report_export.cpp robot_tracks.cpp robot_session.cpp scan_source.cpp
           session_recorder.cpp sim_clock.cpp startup.cpp stream_decoder.cpp tag_drop.cpp
           team_mask.cpp view_builder.cpp watchdog.cpp
   DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph

@@ -5,18 +5,23 @@
 #include <chrono>
 
 #include "io/atomic_file.h"
+#include "station/graph_report.h"
 #include "station/mission_report.h"
 
 namespace manifold::station {
 
 Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJob& job,
-                                           const config::SlamConfig& slam) {
+                                           const config::SlamConfig& slam,
+                                           const BundleOptions& report,
+                                           std::vector<std::string>* notes) {
   auto output_graph = MakeOutputGraph(job.graph, job.tracks, slam, true);
   if (!output_graph) return output_graph.error();
   const slam::LoopClosureReport& loops = output_graph->loops;
   const MapOptions map{slam.map, slam.map_margin_m, "manifold mission",
                        slam.map_max_megapixels * 1e6};
-  if (auto st = WriteMapAndGraph(dir, *output_graph->graph, output_graph->tracks, map); !st) {
+  const grid::OccupancyGrid grid = RenderMap(*output_graph->graph, map, output_graph->tracks);
+  if (auto st = WriteMapAndGraph(dir, grid, *output_graph->graph, output_graph->tracks, map.title);
+      !st) {
     return st.error();
   }
   if (Status st = WriteTrajectories(dir, output_graph->tracks, false); !st) return st.error();
@@ -28,11 +33,27 @@ Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJ
   const std::string summary = job.summary + LoopClosureYaml(loops, health.components) +
                               HealthYaml(written.health);
   if (Status st = io::WriteFileAtomically(dir + "/summary.yaml", summary); !st) return st.error();
+  auto report_written =
+      WriteGraphReport(dir + "/report", grid, *output_graph, job.tracks, job.info, report, notes);
+  if (!report_written) return report_written.error().In("report");
   return written;
 }
 
-Autosaver::Autosaver(std::string dir, config::SlamConfig slam)
-    : dir_(std::move(dir)), slam_(std::move(slam)) {}
+Autosaver::Autosaver(std::string dir, config::SlamConfig slam, BundleOptions report)
+    : dir_(std::move(dir)), slam_(std::move(slam)), report_(std::move(report)) {}
+
+Result<WrittenOutputs> Autosaver::Write(const OutputJob& job) {
+  std::vector<std::string> notes;
+  auto written = WriteMissionOutputs(dir_, job, slam_, report_, &notes);
+  for (const std::string& n : notes) {
+    if (logged_notes_.insert(n).second) spdlog::info("report: {}", n);
+  }
+  if (written) {
+    std::lock_guard lock(closures_mu_);
+    closures_ = written->closures;
+  }
+  return written;
+}
 
 Autosaver::~Autosaver() { Join(); }
 
@@ -44,11 +65,8 @@ bool Autosaver::Start(OutputJob job) {
   thread_ = std::thread([this, job = std::move(job)] {
     const auto t = std::chrono::steady_clock::now();
     if (job.graph->num_nodes() > 0) {
-      if (auto written = WriteMissionOutputs(dir_, job, slam_); !written) {
-        spdlog::warn("autosave: {}", written.error().Message());
-      } else {
-        std::lock_guard lock(closures_mu_);
-        closures_ = std::move(written->closures);
+      if (auto st = Write(job); !st) {
+        spdlog::warn("autosave: {}", st.error().Message());
       }
     }
     time_s_ = time_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();

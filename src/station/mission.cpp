@@ -37,7 +37,7 @@ class MissionRun {
         config_(options.config),
         clock_(options.clock != nullptr ? *options.clock : SteadyMissionClock()),
         t0_s_(clock_.NowS()),
-        autosaver_(options.out_dir, options.config.slam),
+        autosaver_(options.out_dir, options.config.slam, options.report),
         web_(options.web, "mission on " + Server(), robots_, life_, drops_, statuses_) {}
 
   Result<MissionSummary> Run();
@@ -244,7 +244,7 @@ OutputJob MissionRun::MakeJob(const std::string& stop_reason) {
   OutputJob job;
   job.graph = graph_.Snapshot();
   for (const auto& r : robots_) {
-    job.tracks.push_back({r->spawn().name, r->id(), r->TrajectoryPoses()});
+    job.tracks.push_back({r->spawn().name, r->id(), r->TrajectoryPoses(), r->ReportedPoses()});
   }
   job.summary = SummaryYaml(stop_reason, Progress(), *job.graph, Reports());
   for (const auto& s : statuses_) {
@@ -253,6 +253,10 @@ OutputJob MissionRun::MakeJob(const std::string& stop_reason) {
     job.health.tracks += s.mapping.tracks;
     job.health.distance_m += s.mapping.distance_m;
   }
+  job.info.mission =
+      options_.mission_name.empty() ? "mission at " + Server() : options_.mission_name;
+  job.info.date_time = FormatWallClockNow("%Y-%m-%dT%H:%M:%SZ", true);
+  job.info.mission_time_s = SimElapsed();
   return job;
 }
 
@@ -386,7 +390,7 @@ Result<MissionSummary> MissionRun::Run() {
   const Status closed = recorder_->Close();
   WrittenOutputs written;
   if (job.graph->num_nodes() > 0) {
-    auto outputs = WriteMissionOutputs(options_.out_dir, job, config_.slam);
+    auto outputs = autosaver_.Write(job);
     if (!outputs) return outputs.error();
     written = std::move(*outputs);
   }

@@ -16,6 +16,9 @@
 #include "station/health.h"
 #include "station/outputs.h"
 #include "station/replay_view.h"
+#include "station/graph_report.h"
+#include "station/health.h"
+#include "station/outputs.h"
 #include "station/robot_tracks.h"
 #include "station/scan_source.h"
 
@@ -92,6 +95,16 @@ const char* PriorName(slam::MotionPrior p) {
   return "?";
 }
 
+// The report's mission name: the log's folder for a session.log (a mission's output folder),
+// else the log's file name without its extension.
+std::string MissionNameOf(const std::string& log_path) {
+  const std::filesystem::path p(log_path);
+  if (p.filename() == "session.log" && p.has_parent_path()) {
+    return std::filesystem::absolute(p).parent_path().filename().string();
+  }
+  return p.stem().string();
+}
+
 bool MadeANode(slam::ScanEvent e) {
   return e == slam::ScanEvent::kFirstNode || e == slam::ScanEvent::kNewNode ||
          e == slam::ScanEvent::kBridged || e == slam::ScanEvent::kLost;
@@ -99,13 +112,10 @@ bool MadeANode(slam::ScanEvent e) {
 
 }  // namespace
 
-Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out_dir,
-                             const ReplayOptions& options) {
+Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOptions& options) {
   const auto t0 = Clock::now();
   auto source = OpenScanSource(log_path);
   if (!source) return source.error();
-  // The output folder before the work, not after it (issue 13).
-  if (Status st = io::PrepareOutputFolder(out_dir); !st) return st.error();
   const InputFacts facts = (*source)->Facts();
   config::SlamConfig config = options.config;
   const bool choose_prior = facts.measured && config.motion_prior_auto;
@@ -136,10 +146,9 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   ReplayView watch(options.web, "replay of " + std::filesystem::path(log_path).filename().string(),
                    options.speed);
   while (auto e = (*source)->Next()) {
-    if (const auto* scan = std::get_if<ScanInput>(&*e)) {
-      const slam::ScanEvent event = tracks_of(scan->robot).OnScan(*scan);
+    if (const auto event = tracks_of(RobotOf(*e)).OnInput(*e)) {
       any_scan = true;
-      if (every > 0 && MadeANode(event) && ++new_nodes >= every) {
+      if (every > 0 && MadeANode(*event) && ++new_nodes >= every) {
         new_nodes = 0;
         auto added = CloseLoopsOnline(graph, config, (*source)->SharesWorldFrame());
         if (!added) return added.error();
@@ -148,46 +157,44 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
         const auto refitted = graph.Snapshot();
         for (auto& [name, robot] : robots) robot->Resync(*refitted);
       }
-    } else {
-      const auto& sighting = std::get<SightingInput>(*e);
-      tracks_of(sighting.robot).OnSighting(sighting);
     }
     if (watched) watch.OnInput(*e, (*source)->Progress(), graph, robots);
     if (options.progress && (++events % 64) == 0) options.progress((*source)->Progress());
   }
+  for (auto& [name, robot] : robots) robot->FinishTrack();
   const auto t_slam_end = Clock::now();
   if (!any_scan) {
     if (auto error = (*source)->ReadError()) return *error;  // e.g. "line 3 too long"
     return Error{"no laser scans to replay", log_path};
   }
 
-  std::vector<AnchoredTrajectory> entries;
-  ReplaySummary s;
+  ReplayedGraph r;
+  ReplaySummary& s = r.summary;
   std::size_t tracks_started = 0;
   double distance_m = 0.0;
   for (const auto& [name, robot] : robots) {
     if (!robot->started()) continue;
-    entries.push_back({name, robot->robot(), robot->TrajectoryEntries()});
+    r.tracks.push_back({name, robot->robot(), robot->TrajectoryEntries(), robot->report_poses()});
     s.slam += robot->stats().slam;
     s.landmark_sightings += robot->stats().sightings;
     tracks_started += robot->stats().tracks;
     distance_m += robot->stats().distance_m;
   }
   auto output_graph =
-      MakeOutputGraph(graph.Snapshot(), entries, config, (*source)->SharesWorldFrame());
+      MakeOutputGraph(graph.Snapshot(), r.tracks, config, (*source)->SharesWorldFrame());
   if (!output_graph) return output_graph.error();
-  const auto& snapshot = output_graph->graph;
+  r.output = std::move(*output_graph);
+  const auto& snapshot = r.output.graph;
   s.graph = snapshot;
-  const std::vector<RobotTrajectory>& tracks = output_graph->tracks;
   s.online_closure_links = online_links;
   s.online_closings = online_passes;
-  s.loop_links = output_graph->loops.links;
-  s.loop_candidates = output_graph->loops.candidates;
-  s.loop_landmarks = output_graph->loops.landmarks;
-  s.proximity_candidates = output_graph->loops.proximity_candidates;
-  s.proximity_links = output_graph->loops.proximity_links;
+  s.loop_links = r.output.loops.links;
+  s.loop_candidates = r.output.loops.candidates;
+  s.loop_landmarks = r.output.loops.landmarks;
+  s.proximity_candidates = r.output.loops.proximity_candidates;
+  s.proximity_links = r.output.loops.proximity_links;
   const SourceStats& in = (*source)->stats();
-  s.robots = tracks.size();
+  s.robots = r.output.tracks.size();
   s.landmarks = EstimateLandmarks(*snapshot).size();
   s.scans = in.scans;
   s.nodes = snapshot->num_nodes();
@@ -204,17 +211,53 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
   s.times_usable = facts.times_usable;
   s.data_duration_s = facts.times_usable ? in.last_scan_time_s - in.first_scan_time_s : 0.0;
   s.slam_time_s = Seconds(t_slam, t_slam_end);
+  s.wall_time_s = Seconds(t0, Clock::now());
+  // A CARMEN log's one robot gets trajectory.tum; a session log's robots keep their names.
+  r.single_file = (*source)->RobotOrder().empty() && r.output.tracks.size() == 1 &&
+                  r.output.tracks.front().name == "robot";
+  r.info.mission = MissionNameOf(log_path);
+  r.info.date_time = FormatWallClockNow("%Y-%m-%dT%H:%M:%SZ", true);
+  r.info.mission_time_s = s.data_duration_s;
+  if (watched) watch.Finish(graph, robots);  // the last view: the replay's graph, before writing
+  return r;
+}
 
-  const MapOptions map{config.map, config.map_margin_m, "manifold replay",
-                       config.map_max_megapixels * 1e6};
-  auto written = WriteMapAndGraph(out_dir, *snapshot, tracks, map);
+Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out_dir,
+                             const ReplayOptions& options) {
+  // The output folder before the work, not after it (issue 13); one made here and left empty by
+  // a replay that failed is removed again.
+  std::error_code ec;
+  const bool existed = std::filesystem::exists(out_dir, ec);
+  if (Status st = io::PrepareOutputFolder(out_dir); !st) return st.error();
+  auto replayed = ReplayToGraph(log_path, options);
+  if (!replayed) {
+    if (!existed && std::filesystem::is_empty(out_dir, ec)) std::filesystem::remove(out_dir, ec);
+    return replayed.error();
+  }
+  return WriteReplayOutputs(log_path, out_dir, *replayed, options);
+}
+
+Result<ReplaySummary> WriteReplayOutputs(const std::string& log_path, const std::string& out_dir,
+                                         const ReplayedGraph& replayed,
+                                         const ReplayOptions& options) {
+  const auto t0 = Clock::now();
+  ReplaySummary s = replayed.summary;
+  const OutputGraph& out = replayed.output;
+  const MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay",
+                       options.config.map_max_megapixels * 1e6};
+  const grid::OccupancyGrid grid = RenderMap(*out.graph, map, out.tracks);
+  auto written = WriteMapAndGraph(out_dir, grid, *out.graph, out.tracks, map.title);
   if (!written) return written.error();
   if (*written > map.grid.resolution_m) s.map_coarsened_to_m = *written;
-  // A CARMEN log's one robot gets trajectory.tum; a session log's robots keep their names.
-  const bool single_file = (*source)->RobotOrder().empty() && tracks.size() == 1 &&
-                           tracks.front().name == "robot";
-  if (Status st = WriteTrajectories(out_dir, tracks, single_file); !st) return st.error();
-  s.wall_time_s = Seconds(t0, Clock::now());
+  if (Status st = WriteTrajectories(out_dir, out.tracks, replayed.single_file); !st) {
+    return st.error();
+  }
+  if (options.write_report) {
+    auto report = WriteGraphReport(out_dir + "/report", grid, out, replayed.tracks, replayed.info,
+                                   options.report, &s.report_notes);
+    if (!report) return report.error().In("report");
+  }
+  s.wall_time_s += Seconds(t0, Clock::now());
   s.real_time_factor =
       s.times_usable && s.wall_time_s > 0 ? s.data_duration_s / s.wall_time_s : 0.0;
   if (Status st = io::WriteFileAtomically(out_dir + "/summary.yaml", SummaryText(s, log_path));
@@ -222,7 +265,6 @@ Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out
     return st.error();
   }
   if (options.progress) options.progress(1.0);
-  if (watched) watch.Finish(graph, robots);
   return s;
 }
 

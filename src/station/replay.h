@@ -15,6 +15,8 @@
 #include "slam/robot_slam.h"
 #include "station/health.h"
 #include "station/operator_view.h"
+#include "station/outputs.h"
+#include "station/report_export.h"
 
 namespace manifold::station {
 
@@ -27,6 +29,9 @@ struct ReplayOptions {
   // The operator's page (operator_view.h, started by the caller): a view of the replay every
   // view period, the last one when the outputs are written. Null: none.
   OperatorView* web = nullptr;
+  // Also the judges' report in out_dir/report/ (report_export.h), with these options.
+  bool write_report = false;
+  BundleOptions report;
 };
 
 struct ReplaySummary {
@@ -47,6 +52,7 @@ struct ReplaySummary {
   double wall_time_s = 0.0;      // wall time including reading and writing the outputs
   double real_time_factor = 0.0;  // data_duration_s / wall_time_s
   std::vector<std::string> warnings;
+  std::vector<std::string> report_notes;  // what the report had to assume (graph_report.h)
   Health health;  // what the result's own figures say of it (health.h)
   // Set when the map was too large for map.max_megapixels at its resolution: the coarser
   // resolution it was written at.
@@ -55,9 +61,23 @@ struct ReplaySummary {
   std::shared_ptr<const graph::GraphData> graph;
 };
 
+// The replay up to its output graph, nothing written: what `manifold export` needs of a log.
+struct ReplayedGraph {
+  OutputGraph output;
+  std::vector<AnchoredTrajectory> tracks;  // with their report poses
+  ReplaySummary summary;                   // wall_time_s: up to the output graph
+  bool single_file = false;                // a CARMEN log's one robot (trajectory.tum)
+  mapping::MissionInfo info;               // the log's name, now, its duration
+};
+Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOptions& options);
+// The replay's outputs of `replayed` (as Replay writes them) into out_dir.
+Result<ReplaySummary> WriteReplayOutputs(const std::string& log_path, const std::string& out_dir,
+                                         const ReplayedGraph& replayed,
+                                         const ReplayOptions& options);
+
 // Runs the SLAM on `log_path` and writes out_dir/{trajectory.tum (a CARMEN log) |
 // trajectories/<robot>.tum (a session log), graph.g2o, map.pgm, map.yaml, map.png,
-// landmarks.csv, summary.yaml}. An unreadable input is an error
+// landmarks.csv, summary.yaml}, and out_dir/report/ when asked. An unreadable input is an error
 // before anything is written.
 Result<ReplaySummary> Replay(const std::string& log_path, const std::string& out_dir,
                              const ReplayOptions& options);

@@ -1,8 +1,8 @@
 manifold_test(station_replay_test SOURCES replay_test.cpp
               DEPS manifold::station manifold::test_support web_test_support)
 manifold_test(station_stream_test SOURCES stream_decoder_test.cpp reading_validator_test.cpp
-              live_map_test.cpp team_mask_test.cpp
-              DEPS manifold::station)
+              live_map_test.cpp team_mask_test.cpp recent_poses_test.cpp robot_tracks_test.cpp
+              DEPS manifold::station manifold::test_support)
 # The mission's units, each on its own with fakes and a manual clock.
 manifold_test(station_mission_units_test
   SOURCES startup_test.cpp reconnection_test.cpp tag_drop_test.cpp mission_report_test.cpp
@@ -29,3 +29,6 @@ manifold_test(station_mission_browser_test SOURCES mission_browser_test.cpp
 manifold_benchmark(slam_log_benchmark
   SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/slam_log_benchmark.cpp
   DEPS manifold::station manifold::config manifold::evaluation manifold::io manifold::slam)
+# The judges' report bundle (GeoTIFFs, jury layer, reports), written by the station.
+manifold_test(station_report_test SOURCES report_export_test.cpp graph_report_test.cpp
+              DEPS manifold::station manifold::test_support)

@@ -1,5 +1,6 @@
-#include "io/report_bundle.h"
+#include "station/report_export.h"
 
+#include <algorithm>
 #include <opencv2/core.hpp>
 
 #include "io/atomic_file.h"
@@ -10,8 +11,11 @@
 #include "mapping/jury_layer.h"
 #include "mapping/victim_merge.h"
 
-namespace manifold::io {
+namespace manifold::station {
 namespace {
+
+using io::GeoReference;
+using io::ReportSummary;
 
 GeoReference GeoOf(const mapping::RasterFrame& f, int epsg) {
   return {f.top_left_world, f.pixel_size_m, epsg};
@@ -23,13 +27,13 @@ class Writer {
   Writer(std::string dir, std::vector<std::string>& files) : dir_(std::move(dir)), files_(files) {}
 
   Status Text(const std::string& name, const std::string& text) {
-    return Done(WriteFileAtomically(Path(name), text), {name});
+    return Done(io::WriteFileAtomically(Path(name), text), {name});
   }
   Status Tiff(const std::string& name, const cv::Mat& img, const GeoReference& ref) {
-    return Done(WriteGeoTiff(img, ref, Path(name)), {name, WorldFilePath(name)});
+    return Done(io::WriteGeoTiff(img, ref, Path(name)), {name, io::WorldFilePath(name)});
   }
   Status Png(const std::string& name, const cv::Mat& img) {
-    return Done(WritePng(img, Path(name)), {name});
+    return Done(io::WritePng(img, Path(name)), {name});
   }
 
  private:
@@ -57,25 +61,39 @@ Status WritePictures(Writer& w, const grid::OccupancyGrid& grid, const mapping::
 }
 
 Status WriteTexts(Writer& w, const mapping::ReportInput& in) {
-  if (Status s = w.Text("victims.txt", FormatVictimsTxt(in.victims)); !s) return s;
-  if (Status s = w.Text("victims.csv", FormatVictimsCsv(in.victims)); !s) return s;
-  if (Status s = w.Text("tags.csv", FormatTagsCsv(in.tags)); !s) return s;
-  if (Status s = w.Text("paths.geojson", FormatPathsGeoJson(in.paths)); !s) return s;
-  if (Status s = w.Text("victims.geojson", FormatVictimsGeoJson(in.victims)); !s) return s;
-  return w.Text("tags.geojson", FormatTagsGeoJson(in.tags));
+  if (Status s = w.Text("victims.txt", io::FormatVictimsTxt(in.victims)); !s) return s;
+  if (Status s = w.Text("victims.csv", io::FormatVictimsCsv(in.victims)); !s) return s;
+  if (Status s = w.Text("tags.csv", io::FormatTagsCsv(in.tags)); !s) return s;
+  if (Status s = w.Text("paths.geojson", io::FormatPathsGeoJson(in.paths)); !s) return s;
+  if (Status s = w.Text("victims.geojson", io::FormatVictimsGeoJson(in.victims)); !s) return s;
+  return w.Text("tags.geojson", io::FormatTagsGeoJson(in.tags));
 }
 
 }  // namespace
 
+mapping::ClearedArea ClearedAreaOf(const grid::OccupancyGrid& grid,
+                                   std::span<const VictimSensorSweep> sweeps,
+                                   const mapping::ClearedOptions& options) {
+  mapping::ClearedArea all;
+  all.cells.assign(grid.cells().size(), 0);
+  for (const VictimSensorSweep& s : sweeps) {
+    const mapping::ClearedArea one =
+        mapping::ComputeClearedArea(grid, s.view, s.world_T_robot, options);
+    for (std::size_t i = 0; i < all.cells.size(); ++i) all.cells[i] |= one.cells[i];
+  }
+  all.cleared_cells = static_cast<std::size_t>(std::count(all.cells.begin(), all.cells.end(), 1));
+  all.area_m2 = static_cast<double>(all.cleared_cells) * grid.resolution_m() * grid.resolution_m();
+  return all;
+}
+
 Result<ReportSummary> WriteReportBundle(const std::string& dir, const grid::OccupancyGrid& grid,
                                         const mapping::ReportInput& input,
-                                        std::span<const geometry::SE2> victim_sensor_poses,
+                                        std::span<const VictimSensorSweep> sweeps,
                                         const BundleOptions& options) {
   if (!(options.pixels_per_m > 0.0)) return Error{"pixels_per_m must be positive", dir};
   mapping::ReportInput in = input;
   in.victims = mapping::MergeNearbyVictims(in.victims, options.victim_merge_radius_m);
-  const mapping::ClearedArea cleared = mapping::ComputeClearedArea(
-      grid, options.victim_sensor, victim_sensor_poses, options.cleared);
+  const mapping::ClearedArea cleared = ClearedAreaOf(grid, sweeps, options.cleared);
   ReportSummary summary;
   summary.info = in.info;
   summary.explored_m2 = mapping::FreeArea(grid);
@@ -87,10 +105,10 @@ Result<ReportSummary> WriteReportBundle(const std::string& dir, const grid::Occu
   if (Status s = WritePictures(w, grid, in, cleared, options); !s) return s.error();
   if (Status s = WriteTexts(w, in); !s) return s.error();
   summary.files.push_back("report.yaml");
-  if (Status s = WriteFileAtomically(dir + "/report.yaml", FormatReportYaml(summary)); !s) {
+  if (Status s = io::WriteFileAtomically(dir + "/report.yaml", io::FormatReportYaml(summary)); !s) {
     return s.error();
   }
   return summary;
 }
 
-}  // namespace manifold::io
+}  // namespace manifold::station

@@ -1,4 +1,4 @@
-#include "io/report_bundle.h"
+#include "station/report_export.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include "io/geotiff.h"
 #include "support/files.h"
 
-namespace manifold::io {
+namespace manifold::station {
 namespace {
 
 namespace fs = std::filesystem;
@@ -48,12 +48,18 @@ mapping::ReportInput Input() {
   return in;
 }
 
+// The default victim sensor at every pose of the paths.
+std::vector<VictimSensorSweep> SweepsOf(const mapping::ReportInput& in) {
+  VictimSensorSweep sweep;
+  for (const auto& p : in.paths[0].poses) sweep.world_T_robot.push_back(p.world_T_robot);
+  return {sweep};
+}
+
 TEST(ReportBundle, WritesEveryFileItLists) {
   const fs::path dir = TempDir();
   const mapping::ReportInput in = Input();
-  std::vector<geometry::SE2> poses;
-  for (const auto& p : in.paths[0].poses) poses.push_back(p.world_T_robot);
-  const auto summary = WriteReportBundle(dir.string(), Room(), in, poses);
+  const std::vector<VictimSensorSweep> sweeps = SweepsOf(in);
+  const auto summary = WriteReportBundle(dir.string(), Room(), in, sweeps);
   ASSERT_TRUE(summary.ok()) << summary.error().Message();
   const std::set<std::string> expected = {
       "map.tif",       "map.tfw",         "jury.tif",     "jury.tfw",    "annotated.png",
@@ -68,7 +74,7 @@ TEST(ReportBundle, WritesEveryFileItLists) {
   EXPECT_NEAR(summary->explored_m2, 9.8 * 5.8, 0.5);
   EXPECT_GT(summary->cleared_m2, 5.0);
   EXPECT_LT(summary->cleared_m2, summary->explored_m2);
-  const auto txt = ReadFile((dir / "victims.txt").string());
+  const auto txt = io::ReadFile((dir / "victims.txt").string());
   ASSERT_TRUE(txt.ok());
   EXPECT_EQ(*txt, "1, 2.50, 2.25, 0, VictRFID\n3, 6.00, 6.00, 0, VictRFID\nEND\n");
 }
@@ -76,9 +82,7 @@ TEST(ReportBundle, WritesEveryFileItLists) {
 TEST(ReportBundle, TheJuryTiffHoldsOnlyItsFourColoursAtThirtyPixelsPerMetre) {
   const fs::path dir = TempDir();
   const mapping::ReportInput in = Input();
-  std::vector<geometry::SE2> poses;
-  for (const auto& p : in.paths[0].poses) poses.push_back(p.world_T_robot);
-  ASSERT_TRUE(WriteReportBundle(dir.string(), Room(), in, poses).ok());
+  ASSERT_TRUE(WriteReportBundle(dir.string(), Room(), in, SweepsOf(in)).ok());
   const cv::Mat jury = cv::imread((dir / "jury.tif").string(), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(jury.type(), CV_8UC3);
   EXPECT_EQ(jury.cols, 12 * 30);
@@ -92,9 +96,9 @@ TEST(ReportBundle, TheJuryTiffHoldsOnlyItsFourColoursAtThirtyPixelsPerMetre) {
   }
   EXPECT_EQ(colours, (std::set<std::tuple<int, int, int>>{
                          {255, 0, 0}, {255, 255, 255}, {0, 0, 0}, {0, 255, 0}}));  // BGR
-  const auto tfw = ReadFile((dir / "jury.tfw").string());
+  const auto tfw = io::ReadFile((dir / "jury.tfw").string());
   ASSERT_TRUE(tfw.ok());
-  EXPECT_EQ(*tfw, FormatWorldFile({{-3.0, 8.0}, 1.0 / 30.0, 0}));
+  EXPECT_EQ(*tfw, io::FormatWorldFile({{-3.0, 8.0}, 1.0 / 30.0, 0}));
 }
 
 TEST(ReportBundle, RefusesANonPositiveResolution) {
@@ -104,4 +108,4 @@ TEST(ReportBundle, RefusesANonPositiveResolution) {
 }
 
 }  // namespace
-}  // namespace manifold::io
+}  // namespace manifold::station
