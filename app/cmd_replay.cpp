@@ -35,8 +35,8 @@ void Add(CLI::App& sub, Args& args) {
   sub.add_option("--config", args.config,
                  "SLAM configuration YAML (default: for a session log the live missions' settings, "
                  "as in config/missions/slam-live.yaml; else the built-in defaults, as in "
-                 "config/slam.yaml; config/slam-keyframes.yaml for logs of sparse keyframes, "
-                 "such as the GMapping-corrected Intel and ACES logs)");
+                 "config/slam.yaml, one default for dense logs and sparse keyframe logs alike: "
+                 "the log is measured first and the replay says what it chose)");
   sub.add_option("--motion-prior", args.motion_prior,
                  "override slam.motion_prior (default auto: a CARMEN log is measured first and\n"
                  "gets odometry when it has real odometry, else constant_velocity, the last\n"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SLAM benchmark table on the public logs in ../shared/datasets (skipped, saying why, when
 # absent): accuracy (Kümmerle relations on MIT CSAIL; agreement with GMapping-corrected poses
-# on Intel and ACES, with the default settings and with config/slam-keyframes.yaml, made for
-# such keyframe logs; MIT CSAIL without and with loop closing) and speed (real-time factor of
+# on Intel and ACES with the default settings and either motion prior; MIT CSAIL without and
+# with loop closing) and speed (real-time factor of
 # the whole replay incl. map export, median of N runs). Needs a Release build in build/
 # (scripts/setup.sh).
 #   scripts/bench.sh [runs=3] [out=out/bench]
@@ -56,11 +56,8 @@ fi
 for name in intel aces; do
   log="$data/$name/$name-corrected.log.gz"
   if [ ! -f "$log" ]; then echo "$name: skipped: $log is absent"; continue; fi
-  for variant in constant_velocity odometry odometry+keyframes; do
-    prior="${variant%+keyframes}" cfg="" label="$variant" run="$name"
-    if [ "$variant" != "$prior" ]; then
-      cfg="$root/config/slam-keyframes.yaml" label="$prior, slam-keyframes" run="$name-keyframes"
-    fi
+  for prior in constant_velocity odometry; do
+    cfg="" label="$prior" run="$name"
     read -r wall rtf < <(replay "$log" "$run" "$prior" "$cfg")  # outputs in $out/$run-$prior
     acc=$("$bin" eval poses --trajectory "$out/$run-$prior/trajectory.tum" --reference "$log" --align |
           awk '/^aligned/ {$1=""; print "aligned" $0; exit}')

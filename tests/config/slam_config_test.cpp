@@ -18,18 +18,6 @@ TEST(SlamConfig, OnlineLoopClosingIsOptIn) {  // every other default: round_trip
   EXPECT_EQ(DefaultSlamConfig().online_every_nodes, 0);
 }
 
-TEST(SlamConfig, KeyframeLogSettingsLoad) {
-  auto c = LoadSlamConfig(std::string(MANIFOLD_SOURCE_DIR) + "/config/slam-keyframes.yaml");
-  ASSERT_TRUE(c.ok()) << c.error().Message();
-  EXPECT_NEAR(c->slam.matcher.min_overlap_ratio, 0.15, 1e-12);
-  EXPECT_NEAR(c->loop_closure.loss_scale, 10.0, 1e-12);
-  EXPECT_EQ(c->online_every_nodes, 25);
-  EXPECT_EQ(c->loop_closure.proximity_stride, 1);
-  EXPECT_NEAR(c->loop_closure.proximity_radius_m, 2.0, 1e-12);
-  // Everything else is slam.yaml's default.
-  EXPECT_EQ(c->slam.motion_prior, DefaultSlamConfig().slam.motion_prior);
-}
-
 // A replayed log is measured and gets its prior chosen unless a file names one.
 TEST(SlamConfig, MotionPriorAutoIsTheDefaultUntilAPriorIsNamed) {
   EXPECT_TRUE(DefaultSlamConfig().motion_prior_auto);
