@@ -13,6 +13,8 @@ bool IsFinite(const geometry::SE2& p) {
 
 Result<NodeId> Graph::AddNode(const NewNode& node) {
   std::lock_guard lock(mu_);
+  // Refused before a new component is made for it, so a refused node leaves no empty component.
+  if (!IsFinite(node.world_T_node)) return Error{"non-finite pose", "Graph::AddNode"};
   ComponentId component;
   if (node.component) {
     if (data_.FindComponent(*node.component) == nullptr) {

@@ -23,6 +23,7 @@ SlamStats& SlamStats::operator+=(const SlamStats& o) {
   prior_rejections += o.prior_rejections;
   map_searches += o.map_searches;
   map_matches += o.map_matches;
+  refused += o.refused;
   return *this;
 }
 
@@ -37,6 +38,7 @@ const char* ToString(ScanEvent e) {
     case ScanEvent::kMatchFailed: return "match_failed";
     case ScanEvent::kBridged: return "bridged";
     case ScanEvent::kLost: return "lost";
+    case ScanEvent::kRefused: return "refused";
   }
   return "?";
 }
@@ -198,11 +200,17 @@ void RobotSlam::Record(double timestamp_s) {
   trajectory_.push_back({timestamp_s, *current_, node_T_robot_});
 }
 
+ScanEvent RobotSlam::Refused(const Error& error) {
+  ++stats_.refused;
+  last_error_ = error.Message();
+  return ScanEvent::kRefused;
+}
+
 ScanEvent RobotSlam::StartComponent(std::shared_ptr<const scan::LaserScan> scan,
                                     const SE2& world_T_robot, ScanEvent event) {
   graph::NewNode n{robot_, scan->timestamp_s, world_T_robot, scan, std::nullopt};
   auto id = graph_->AddNode(n);
-  assert(id.ok());  // a node without component cannot be refused
+  if (!id.ok()) return Refused(id.error());
   prepared_.emplace(*id, matcher_.Prepare(*scan));
   current_ = *id;
   recent_.clear();
@@ -220,7 +228,7 @@ ScanEvent RobotSlam::AddNodeHere(std::shared_ptr<const scan::LaserScan> scan,
   const SE2 world_T_node = world_T_current_ * m.reference_T_current;
   graph::NewNode n{robot_, scan->timestamp_s, world_T_node, scan, std::nullopt};
   auto id = graph_->AddLinkedNode(n, *current_, m.reference_T_current, m.covariance);
-  assert(id.ok());  // the current node exists: the graph cannot refuse it
+  if (!id.ok()) return Refused(id.error());
   prepared_.emplace(*id, std::move(prepared));
   current_ = *id;
   Visit(*id);
@@ -348,9 +356,10 @@ matching::MatchResult RobotSlam::MatchNode(const matching::PreparedScan& prepare
     // the match is tried again from there.
     LastGood good = std::move(*last_good_);
     last_good_.reset();
-    AddNodeHere(good.scan, std::move(good.prepared), good.match);
-    guess = Between(good.match.reference_T_current, guess);
-    m = MatchWithPrior(PreparedOf(*current_), prepared, guess);
+    if (AddNodeHere(good.scan, std::move(good.prepared), good.match) != ScanEvent::kRefused) {
+      guess = Between(good.match.reference_T_current, guess);
+      m = MatchWithPrior(PreparedOf(*current_), prepared, guess);
+    }
   }
   if (!m.ok() && options_.correlative_fallback) {
     m = fallback_.Match(PreparedOf(*current_), prepared, guess);
@@ -435,6 +444,7 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
   ScanEvent event;
   if (!current_) {
     event = StartComponent(scan, world_T_start_, ScanEvent::kFirstNode);
+    if (event == ScanEvent::kRefused) return event;  // no node yet: nothing to record against
   } else {
     const SE2 before = world_T_robot();
     StepPrior prior = MakePrior(odom);
@@ -472,9 +482,11 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
           bridge.reference_T_current = guess;
           bridge.covariance = OdometryCovariance(guess);
           last_good_.reset();
-          AddNodeHere(scan, std::move(prepared), bridge);
-          ++stats_.bridges;
-          event = ScanEvent::kBridged;
+          event = AddNodeHere(scan, std::move(prepared), bridge);
+          if (event != ScanEvent::kRefused) {
+            ++stats_.bridges;
+            event = ScanEvent::kBridged;
+          }
         }
       } else if (++failures_ >= options_.lost_after_failures && anchors) {
         event = StartComponent(scan, world_T_robot(), ScanEvent::kLost);

@@ -14,6 +14,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -133,6 +134,8 @@ enum class ScanEvent {
   kMatchFailed,   // no trustworthy match: the estimate is the prediction
   kBridged,       // no match, but odometry carried the robot to a new node (linked by it)
   kLost,          // too many failures: a new component was started
+  kRefused,       // the graph refused the scan's node (a non-finite pose or link): the scan is
+                  // left out, the estimate kept; RobotSlam::last_error() says why
 };
 const char* ToString(ScanEvent event);
 
@@ -152,6 +155,7 @@ struct SlamStats {
   std::size_t prior_rejections = 0;     // matches refused by the prior's sanity test
   std::size_t map_searches = 0;         // scan-to-map searches, and how many gave the match
   std::size_t map_matches = 0;
+  std::size_t refused = 0;              // nodes the graph refused (ScanEvent::kRefused)
 
   // Sums another track's counts into these (a robot's tracks, a replay's robots).
   SlamStats& operator+=(const SlamStats& other);
@@ -177,6 +181,8 @@ class RobotSlam {
   const geometry::SE2& node_T_robot() const { return node_T_robot_; }
   const std::vector<TrajectoryEntry>& trajectory() const { return trajectory_; }
   const SlamStats& stats() const { return stats_; }
+  // Why the graph last refused a node ("" if it never did).
+  const std::string& last_error() const { return last_error_; }
   RobotId robot() const { return robot_; }
 
  private:
@@ -200,6 +206,8 @@ class RobotSlam {
   ScanEvent Track(std::shared_ptr<const scan::LaserScan> scan, matching::PreparedScan prepared,
                   const matching::MatchResult& m);
   const matching::PreparedScan& PreparedOf(NodeId id);
+  // Counts a node the graph refused and keeps why; returns kRefused.
+  ScanEvent Refused(const Error& error);
   ScanEvent StartComponent(std::shared_ptr<const scan::LaserScan> scan, const geometry::SE2& world_T_robot,
                            ScanEvent event);
   bool TryRelocalize(const matching::PreparedScan& current, const geometry::SE2& world_T_robot,
@@ -259,6 +267,7 @@ class RobotSlam {
   std::deque<NodeId> recent_;  // nodes the robot was last at, newest first (the local map)
   std::vector<TrajectoryEntry> trajectory_;
   SlamStats stats_;
+  std::string last_error_;
 };
 
 // World poses of a trajectory at the nodes' poses in `data` (after any refit).

@@ -64,6 +64,25 @@ TEST(RobotSlam, TracksALapFromTheStartPoseWithFewNodes) {
   EXPECT_EQ(slam.stats().failures, 0u);
 }
 
+// A node the graph refuses (here: a non-finite start pose, as a corrupt spawn would give) is an
+// outcome the caller sees and counts, not an assertion: no node, no empty component, and why.
+TEST(RobotSlam, ANodeTheGraphRefusesIsAnOutcomeNotACrash) {
+  const auto world = Loop();
+  const auto path = LoopPath(1);
+  graph::Graph graph;
+  RobotSlam slam(RobotId{0}, &graph, SlamOptions{}, SE2(std::nan(""), 0.0, 0.0));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(slam.AddScan(ScanAt(world, path[i], i, 0.2 * i)), ScanEvent::kRefused);
+  }
+  EXPECT_EQ(slam.stats().refused, 3u);
+  EXPECT_NE(slam.last_error().find("non-finite"), std::string::npos) << slam.last_error();
+  EXPECT_STREQ(ToString(ScanEvent::kRefused), "refused");
+  const auto snap = graph.Snapshot();
+  EXPECT_EQ(snap->num_nodes(), 0u);
+  EXPECT_TRUE(snap->components().empty());
+  EXPECT_TRUE(slam.trajectory().empty());
+}
+
 TEST(RobotSlam, RelocalizesOnItsOwnNodesInsteadOfPilingUpNew) {
   const auto world = Loop();
   const auto one = LoopPath(1);
