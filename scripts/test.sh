@@ -9,6 +9,9 @@ setup_args=()
 if [ "${1:-}" = "--sanitize" ]; then
   san="$2"; shift 2
   build_dir="$root/build-${san//,/-}"
+  # A sanitizer slows every thread: the live-mission tests run their simulator that many times
+  # slower (tests/station/sim_fixture.h), so their SLAM keeps up as in Release.
+  export MANIFOLD_TEST_SLOWDOWN="${MANIFOLD_TEST_SLOWDOWN:-$([ "$san" = thread ] && echo 4 || echo 2)}"
   setup_args=(--build-dir "$build_dir" --build-type RelWithDebInfo --
               "-DMANIFOLD_SANITIZE=$san" -DMANIFOLD_BUILD_BENCHMARKS=OFF)
 fi

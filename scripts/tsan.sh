@@ -3,9 +3,9 @@
 # concurrent writers and snapshot readers, the client connection, the simulator server, and the
 # live missions (a connection thread and a SLAM thread per robot, the control loop, autosaves).
 # Builds only those test programs into build-thread/ and runs each; any ThreadSanitizer report
-# fails it. A program that fails an assertion without a report (the mission tests assert map
-# accuracy, which depends on timing, and TSan slows every thread several times) is run once
-# more, saying so; a second failure fails the stage.
+# fails it, and so does a failed assertion (no second chance). The live missions run their
+# simulator MANIFOLD_TEST_SLOWDOWN (default here 4) times slower than in the Release suite, so
+# that the slowed SLAM threads keep up as they do there (tests/station/sim_fixture.h).
 #   scripts/tsan.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -18,6 +18,7 @@ cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMANIFOLD_SANITIZE
 targets=()
 for t in "${tests[@]}"; do targets+=(--target "$(basename "$t")"); done
 cmake --build "$dir" -j "${MANIFOLD_JOBS:-$(nproc)}" "${targets[@]}"
+export MANIFOLD_TEST_SLOWDOWN="${MANIFOLD_TEST_SLOWDOWN:-4}"
 export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:exitcode=66:suppressions=$root/scripts/tsan.supp}"
 cd "$root"  # the tests read maps/ relative to the source tree, like ctest runs them
 status=0
@@ -25,11 +26,6 @@ for t in "${tests[@]}"; do
   echo "== tsan: $t"
   code=0
   "$dir/tests/$t" --gtest_brief=1 || code=$?
-  if [ "$code" -ne 0 ] && [ "$code" -ne 66 ]; then
-    echo "== tsan: $t failed an assertion without a ThreadSanitizer report; running it once more"
-    code=0
-    "$dir/tests/$t" --gtest_brief=1 || code=$?
-  fi
   if [ "$code" -ne 0 ]; then
     [ "$code" -eq 66 ] && echo "== tsan: $t: ThreadSanitizer report"
     status=1

@@ -7,6 +7,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <thread>
@@ -36,7 +37,17 @@ inline std::uint16_t FreePort() {
   return ntohs(a.sin_port);
 }
 
+// How many times slower than a test asks the simulator runs: MANIFOLD_TEST_SLOWDOWN (>= 1,
+// default 1). scripts/tsan.sh sets it: ThreadSanitizer slows every thread several times, and a
+// live mission's accuracy depends on its SLAM threads keeping up with the simulator's clock.
+inline double TestSlowdown() {
+  const char* v = std::getenv("MANIFOLD_TEST_SLOWDOWN");
+  const double f = v != nullptr ? std::atof(v) : 1.0;
+  return f >= 1.0 ? f : 1.0;
+}
+
 // The simulator on the testroom, serving from a thread until Stop() (which writes the truth).
+// `time_scale`: simulated seconds per wall second, divided by TestSlowdown().
 class Simulator {
  public:
   Simulator(double time_scale, const std::string& truth_dir, std::uint16_t port = 0) {
@@ -45,7 +56,7 @@ class Simulator {
     EXPECT_TRUE(world.ok());
     sim::server::ServerOptions o;
     o.port = port;
-    o.time_scale = time_scale;
+    o.time_scale = time_scale / TestSlowdown();
     o.physics_step_s = sim_options.physics_step_s;
     o.write_truth = [truth_dir](const sim::Truth& t) { return sim::WriteTruthFiles(truth_dir, t); };
     server_ = std::make_unique<sim::server::Server>(
