@@ -141,7 +141,11 @@ void MissionRun::WatchRobots() {
     const WatchdogEvent e =
         watchdogs_[i].Step({config_.stall_after_s}, statuses_[i], clock_.NowS());
     const std::string& name = robots_[i]->spawn().name;
-    if (e == WatchdogEvent::kStalled) {
+    if (e == WatchdogEvent::kStalled && !watchdogs_[i].spawned()) {
+      life_[i].state = "not spawned";
+      EmitStatus(name + ": " + watchdogs_[i].reason() + "; its start: " +
+                 DescribeStart(robots_[i]->spawn()));
+    } else if (e == WatchdogEvent::kStalled) {
       static_cast<void>(robots_[i]->Send(usarsim::Drive{}));
       life_[i].state = "stalled";
       EmitStatus(name + ": stalled, stopped (" + watchdogs_[i].reason() + ")");

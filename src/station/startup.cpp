@@ -85,4 +85,14 @@ Result<std::vector<config::MissionRobot>> ResolveRobots(const config::MissionCon
   return robots;
 }
 
+std::string DescribeStart(const RobotSpawn& spawn) {
+  if (spawn.start_tag) return "start tag '" + *spawn.start_tag + "'";
+  if (spawn.world_T_start) {
+    const geometry::SE2& p = *spawn.world_T_start;
+    return "location (" + FixedDecimals(p.x(), 2) + ", " + FixedDecimals(p.y(), 2) + ", " +
+           FixedDecimals(p.theta(), 2) + " rad)";
+  }
+  return "the server's default";
+}
+
 }  // namespace manifold::station

@@ -42,4 +42,8 @@ Result<StartPoses> WaitForStartPoses(LiveRobot& first, const StartupOptions& opt
 Result<std::vector<config::MissionRobot>> ResolveRobots(const config::MissionConfig& config,
                                                         const std::vector<std::string>& start_tags);
 
+// Where `spawn` asks to start, for messages: "start tag 'P1'", "location (1.50, -2.00, 0.30 rad)"
+// or "the server's default".
+std::string DescribeStart(const RobotSpawn& spawn);
+
 }  // namespace manifold::station

@@ -21,9 +21,14 @@ WatchdogEvent RobotWatchdog::Step(const WatchdogOptions& options, const LiveRobo
     watching_ = true;
     session_ = s.sessions;
     stalled_ = false;
+    spawned_ = false;
+    session_scans_ = s.scans_received;
+    session_reading_s_ = s.reading_sim_s;
     restart();
     return WatchdogEvent::kNone;
   }
+  spawned_ = spawned_ || s.scans_received != session_scans_ ||
+             s.reading_sim_s != session_reading_s_ || s.validation.rejected > refused_seen_;
   if (s.scans_received != scans_seen_) {  // a good scan came
     restart();
     if (!stalled_) return WatchdogEvent::kNone;
@@ -38,6 +43,11 @@ WatchdogEvent RobotWatchdog::Step(const WatchdogOptions& options, const LiveRobo
   if (wall_s <= limit && sim_s <= limit) return WatchdogEvent::kNone;
   stalled_ = true;
   ++stalls_;
+  if (!spawned_) {
+    reason_ = "did not spawn: no reading " + FixedDecimals(wall_s, 1) +
+              " s after the session began (a server refuses an INIT without a word)";
+    return WatchdogEvent::kStalled;
+  }
   reason_ = "no accepted scan for " + FixedDecimals(wall_s > limit ? wall_s : sim_s, 1) + " s" +
             (wall_s > limit ? "" : " of sim time");
   if (s.validation.rejected > refused_seen_) {

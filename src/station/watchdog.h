@@ -28,6 +28,9 @@ class RobotWatchdog {
   WatchdogEvent Step(const WatchdogOptions& options, const LiveRobotStatus& status, double now_s);
 
   bool stalled() const { return stalled_; }
+  // Whether the robot has sent any reading in this session. A server refuses an INIT silently
+  // (UDK and UT2004 alike): a robot stalled without one did not spawn, and reason() says so.
+  bool spawned() const { return spawned_; }
   std::size_t stalls() const { return stalls_; }
   const std::string& reason() const { return reason_; }
 
@@ -38,6 +41,9 @@ class RobotWatchdog {
   std::size_t scans_seen_ = 0;  // status.scans_received at since_s_
   double sim_since_s_ = -1.0;   // the server's time then (-1: none yet)
   std::size_t refused_seen_ = 0, malformed_seen_ = 0;
+  bool spawned_ = false;
+  std::size_t session_scans_ = 0;  // the status's counters when the session came up
+  double session_reading_s_ = -1.0;
   bool stalled_ = false;
   std::size_t stalls_ = 0;
   std::string reason_;

@@ -7,6 +7,7 @@
 
 #include "fake_robot.h"
 #include "station/mission_clock.h"
+#include "station/startup.h"
 #include "station/sim_clock.h"
 
 namespace manifold::station {
@@ -76,12 +77,31 @@ TEST(RobotWatchdog, AServerSilentAfterInitStallsTheRobotAndANewSessionStartsAfre
   EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
   clock.SleepS(2.5);  // INIT sent, not a single reading back
   EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kStalled);
+  EXPECT_FALSE(dog.spawned());
+  EXPECT_NE(dog.reason().find("did not spawn: no reading 2.5 s after the session began"),
+            std::string::npos) << dog.reason();
   // Reconnected: a new session, watched from when it came up.
   s = Connected(2);
   EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
   EXPECT_FALSE(dog.stalled());
   clock.SleepS(1.0);
   EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+  // This time the robot exists (a reading came) and then its scans stop: a stall, not a spawn.
+  s.reading_sim_s = 12.0;
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+  EXPECT_TRUE(dog.spawned());
+  clock.SleepS(2.5);
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kStalled);
+  EXPECT_NE(dog.reason().find("no accepted scan for 3.5 s"), std::string::npos) << dog.reason();
+}
+
+TEST(DescribeStart, NamesTheTagTheLocationOrTheDefault) {
+  RobotSpawn spawn;
+  EXPECT_EQ(DescribeStart(spawn), "the server's default");
+  spawn.world_T_start = geometry::SE2(1.5, -2.0, 0.3);
+  EXPECT_EQ(DescribeStart(spawn), "location (1.50, -2.00, 0.30 rad)");
+  spawn.start_tag = "PlayerStart2";
+  EXPECT_EQ(DescribeStart(spawn), "start tag 'PlayerStart2'");
 }
 
 TEST(SimClock, CountsTheServersTimeWithoutItsJumpsAndFollowsAClockThatWentBack) {
