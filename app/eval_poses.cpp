@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "command.h"
 #include "eval_common.h"
+#include "io/carmen_profile.h"
 
 namespace manifold::app {
 
@@ -29,6 +31,16 @@ int Run(const Args& a) {
   if (!ref.ok()) {
     spdlog::error("cannot read reference: {}", ref.error().Message());
     return kExitBadInput;
+  }
+  // Poses are paired by time: stamps that cannot pair them are refused, not guessed at (the
+  // replay's rule for a log's times, io::ClassifyTimes).
+  for (const auto& [path, poses] : {std::pair{a.trajectory, &*est}, std::pair{a.reference, &*ref}}) {
+    std::vector<double> stamps;
+    for (const auto& p : *poses) stamps.push_back(p.timestamp_s);
+    if (const io::TimeQuality q = io::ClassifyTimes(stamps); q != io::TimeQuality::kUsable) {
+      spdlog::error("{}: cannot pair poses by time: the stamps are {}", path, io::ToString(q));
+      return kExitBadInput;
+    }
   }
   for (auto& p : *ref) p.timestamp_s += a.reference_time_offset_s;
   std::printf("trajectory %s (%zu poses)\nreference  %s (%zu poses)\n", a.trajectory.c_str(),

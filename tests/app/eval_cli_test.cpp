@@ -179,4 +179,25 @@ TEST_F(EvalTrajectory, BadInputIsExitCode2NamingTheFile) {
   EXPECT_NE(empty.out.find("no .tum files"), std::string::npos) << empty.out;
 }
 
+// Poses are paired by time: a trajectory whose stamps are all zero, or that go back, is refused
+// (exit 2, naming the file and why; the replay's rule, io::ClassifyTimes), not paired with
+// whatever lies nearest.
+TEST_F(EvalTrajectory, EvalPosesRefusesStampsThatCannotPairPoses) {
+  const fs::path zero = dir_ / "zero.tum", back = dir_ / "back.tum";
+  WriteTum(zero, {{0.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 2.0, 0.0, 0.0}});
+  WriteTum(back, {{5.0, 0.0, 0.0, 0.0}, {6.0, 1.0, 0.0, 0.0}, {1.0, 2.0, 0.0, 0.0}});
+  const std::string truth = (truth_dir() / "Alpha.tum").string();
+  const CommandRun z = Manifold("eval poses --trajectory " + zero.string() + " --reference " + truth);
+  EXPECT_EQ(z.exit_code, 2) << z.out;
+  EXPECT_NE(z.out.find("zero.tum: cannot pair poses by time: the stamps are all zero"),
+            std::string::npos) << z.out;
+  const CommandRun b = Manifold("eval poses --trajectory " + truth + " --reference " + back.string());
+  EXPECT_EQ(b.exit_code, 2) << b.out;
+  EXPECT_NE(b.out.find("back.tum: cannot pair poses by time: the stamps are not increasing"),
+            std::string::npos) << b.out;
+  const CommandRun ok = Manifold("eval poses --trajectory " + (trajectories() / "Alpha.tum").string() +
+                                 " --reference " + truth);
+  EXPECT_EQ(ok.exit_code, 0) << ok.out;
+}
+
 }  // namespace
