@@ -111,7 +111,9 @@ Section MapSection(SlamConfig& c) {
                  {}};
 }
 
-const char* PriorName(slam::MotionPrior p) {
+}  // namespace
+
+const char* MotionPriorName(slam::MotionPrior p) {
   switch (p) {
     case slam::MotionPrior::kOdometry: return "odometry";
     case slam::MotionPrior::kConstantVelocity: return "constant_velocity";
@@ -119,8 +121,6 @@ const char* PriorName(slam::MotionPrior p) {
   }
   return "none";
 }
-
-}  // namespace
 
 std::optional<slam::MotionPrior> ParseMotionPrior(const std::string& name) {
   if (name == "none") return slam::MotionPrior::kNone;
@@ -177,7 +177,7 @@ Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
   if (!loaded) return loaded.error();
   const YAML::Node& root = *loaded;
   SlamConfig c = DefaultSlamConfig();
-  std::string prior = c.motion_prior_auto ? "auto" : PriorName(c.slam.motion_prior);
+  std::string prior = c.motion_prior_auto ? "auto" : MotionPriorName(c.slam.motion_prior);
   try {
     if (root.IsNull()) return c;
     if (!root.IsMap()) {
@@ -200,7 +200,7 @@ Result<SlamConfig> LoadSlamConfig(const std::string& yaml_path) {
 
 std::string WriteSlamConfig(const SlamConfig& config) {
   SlamConfig c = config;
-  std::string prior = c.motion_prior_auto ? "auto" : PriorName(c.slam.motion_prior);
+  std::string prior = c.motion_prior_auto ? "auto" : MotionPriorName(c.slam.motion_prior);
   return WriteSection(SlamConfigSection(c, prior));
 }
 

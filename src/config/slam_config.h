@@ -54,6 +54,8 @@ struct SlamConfig {
 
 // "none", "constant_velocity" or "odometry"; nullopt for anything else.
 std::optional<slam::MotionPrior> ParseMotionPrior(const std::string& name);
+// The config's name of `prior` (ParseMotionPrior's inverse).
+const char* MotionPriorName(slam::MotionPrior prior);
 
 // The defaults of every struct, unchanged.
 SlamConfig DefaultSlamConfig();

@@ -86,15 +86,6 @@ Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const config::SlamConf
   return closed->added_links.size();
 }
 
-const char* PriorName(slam::MotionPrior p) {
-  switch (p) {
-    case slam::MotionPrior::kNone: return "none";
-    case slam::MotionPrior::kConstantVelocity: return "constant_velocity";
-    case slam::MotionPrior::kOdometry: return "odometry";
-  }
-  return "?";
-}
-
 // The report's mission name: the log's folder for a session.log (a mission's output folder),
 // else the log's file name without its extension.
 std::string MissionNameOf(const std::string& log_path) {
@@ -207,7 +198,8 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
                            s.loop_links + s.proximity_links});
   s.input = facts.description;
   s.motion_prior =
-      std::string(PriorName(config.slam.motion_prior)) + (choose_prior ? " (measured)" : "");
+      std::string(config::MotionPriorName(config.slam.motion_prior)) +
+      (choose_prior ? " (measured)" : "");
   s.times_usable = facts.times_usable;
   s.data_duration_s = facts.times_usable ? in.last_scan_time_s - in.first_scan_time_s : 0.0;
   s.slam_time_s = Seconds(t_slam, t_slam_end);

@@ -12,27 +12,17 @@
 #include <regex>
 #include <string>
 #include <vector>
+#include "support/command.h"
 #include "support/files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string out;
-};
+using manifold::testing::CommandRun;
 
 CommandRun Manifold(const std::string& args) {
-  CommandRun r;
-  const std::string cmd = std::string(MANIFOLD_BINARY) + " " + args + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return manifold::testing::RunCommand(std::string(MANIFOLD_BINARY) + " " + args);
 }
 
 double Figure(const std::string& out, const std::string& name) {

@@ -11,16 +11,14 @@
 #include <fstream>
 #include <string>
 
+#include "support/command.h"
 #include "support/files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string out;
-};
+using manifold::testing::CommandRun;
 
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kAsan = true;  // ASan reserves terabytes of address space: no ulimit -v then
@@ -37,16 +35,8 @@ constexpr bool kAsan = false;
 // Runs the binary under a 2 GB address-space limit (the station's RSS target; not under ASan): an
 // input that made it allocate without bound fails the run instead of the machine.
 CommandRun RunManifold(const std::string& args) {
-  CommandRun r;
-  const std::string cmd = std::string(kAsan ? "" : "ulimit -v 2097152; ") + MANIFOLD_BINARY +
-                          " " + args + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return manifold::testing::RunCommand(std::string(kAsan ? "" : "ulimit -v 2097152; ") +
+                                       MANIFOLD_BINARY + " " + args);
 }
 
 bool Says(const CommandRun& r, const std::string& what) {

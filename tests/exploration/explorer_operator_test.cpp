@@ -18,15 +18,7 @@ using geometry::Point2;
 using geometry::SE2;
 using testing::World;
 
-// Two 4 x 4 m rooms side by side, a 1.2 m door between them, a crate in the right room.
-World TwoRooms() {
-  World w;
-  w.AddBox(0.0, 0.0, 8.0, 4.0);
-  w.segments.push_back({{4.0, 0.0}, {4.0, 1.4}});
-  w.segments.push_back({{4.0, 2.6}, {4.0, 4.0}});
-  w.AddBox(5.8, 0.8, 6.6, 1.6);
-  return w;
-}
+using testing::TwoRooms;
 
 bool InCrate(Point2 p) { return p.x > 5.8 && p.x < 6.6 && p.y > 0.8 && p.y < 1.6; }
 

@@ -16,16 +16,7 @@ using geometry::Point2;
 using geometry::SE2;
 using testing::World;
 
-// Two 4 x 4 m rooms side by side, joined by a 1.2 m door in the middle wall, a crate in the
-// right room.
-World TwoRooms() {
-  World w;
-  w.AddBox(0.0, 0.0, 8.0, 4.0);
-  w.segments.push_back({{4.0, 0.0}, {4.0, 1.4}});
-  w.segments.push_back({{4.0, 2.6}, {4.0, 4.0}});
-  w.AddBox(5.8, 0.8, 6.6, 1.6);
-  return w;
-}
+using testing::TwoRooms;
 
 // Free space a robot can reach or see: inside the rooms, off the walls and outside the crate.
 bool ReachableFree(const World& w, Point2 p) {

@@ -20,6 +20,17 @@ using geometry::Point2;
 
 using manifold::testing::World;
 
+// Two 4 x 4 m rooms side by side, joined by a 1.2 m door in the middle wall, a crate in the
+// right room.
+inline World TwoRooms() {
+  World w;
+  w.AddBox(0.0, 0.0, 8.0, 4.0);
+  w.segments.push_back({{4.0, 0.0}, {4.0, 1.4}});
+  w.segments.push_back({{4.0, 2.6}, {4.0, 4.0}});
+  w.AddBox(5.8, 0.8, 6.6, 1.6);
+  return w;
+}
+
 // A 180-degree scan of the world from the pose (laser at the robot centre).
 inline scan::LaserScan SimulateScan(const World& world, const geometry::SE2& world_T_robot,
                                     int beams = 181, double range_max_m = 8.0) {

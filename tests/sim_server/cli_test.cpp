@@ -202,6 +202,12 @@ TEST_F(SimCliTest, DialectFlagPicksTheWireLayout) {
 // "accept failed" 10 MB/s; now it backs off (and logs at most a few lines a second).
 TEST_F(SimCliTest, AcceptBacksOffAtTheFileDescriptorLimit) {
   if (!fs::exists(world_)) GTEST_SKIP() << "no " << world_;
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // The sanitizers' runtime needs descriptors of its own (UBSan's vptr check probes memory
+  // through a pipe: with none left it reports a valid object as having an invalid vptr), and
+  // this test takes them all on purpose; the CPU bound also means little in a sanitized build.
+  GTEST_SKIP() << "runs in the Release suite: the sanitizers need file descriptors it exhausts";
+#endif
   const fs::path port_file = dir_ / "port";
   const pid_t pid =
       StartManifold({"sim", "--world", world_, "--port", "0", "--port-file", port_file.string()},

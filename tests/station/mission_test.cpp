@@ -47,17 +47,7 @@ MissionOptions Options(std::uint16_t port, const fs::path& out, int robots, doub
   return o;
 }
 
-// Collects status lines (the mission calls the sink from its control thread only).
-struct Lines {
-  std::mutex mu;
-  std::string text;
-  std::function<void(const std::string&)> Sink() {
-    return [this](const std::string& l) {
-      std::lock_guard lock(mu);
-      text += l + "\n";
-    };
-  }
-};
+using Lines = manifold::testing::StatusLines;
 
 TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
   const fs::path dir = testing::FreshTestDir("mission");
@@ -171,7 +161,9 @@ TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
   const RobotSummary& r2 = result->robots.at(1);
   EXPECT_EQ(r1.sessions, 1u);
   EXPECT_EQ(r1.tracks, 1u);
-  EXPECT_GT(r1.scans_processed, 130u);  // 30 sim s at 5 Hz: the other robot went on
+  // 30 sim s at 5 Hz is 150 scans: the other robot went on (had it stopped with Robot2's loss,
+  // ~12 s in, it would have ~60; a loaded or sanitized machine loses a few at the start).
+  EXPECT_GT(r1.scans_processed, 120u);
   EXPECT_EQ(r2.sessions, 2u);
   EXPECT_EQ(r2.tracks, 2u);  // its new track started a new component
   EXPECT_GE(result->components, 3u);

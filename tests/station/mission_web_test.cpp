@@ -36,20 +36,7 @@ using manifold::testing::SeenView;
 
 constexpr const char* kToken = "operator-test-token";
 
-struct StatusLines {
-  std::mutex mu;
-  std::string text;
-  std::function<void(const std::string&)> Sink() {
-    return [this](const std::string& l) {
-      std::lock_guard lock(mu);
-      text += l + "\n";
-    };
-  }
-  std::string Get() {
-    std::lock_guard lock(mu);
-    return text;
-  }
-};
+using manifold::testing::StatusLines;
 
 // Distance from p to the nearest point of a trajectory, among poses within [t0, t1].
 double DistanceToPath(const std::vector<io::StampedPose>& path, geometry::Point2 p,
@@ -117,9 +104,29 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
     }
     return true;
   };
-  // Both robots mapped for 8 simulated seconds.
-  while (next() && !(last->clock_s > 8.0 && last->Robot("Robot1") && last->Robot("Robot1")->pose &&
-                     last->Robot("Robot2") && last->Robot("Robot2")->pose)) {
+  // The goal of the goto below: the point of Robot1's trail farthest from both robots, and how
+  // far. Not near either start spot: no laser may have seen the floor under a robot yet, and the
+  // planner rightly gives up a goal that its map shows unknown ("operator goal unreachable").
+  const auto goal_on_trail = [](const SeenView& v) {
+    std::pair<std::optional<geometry::Point2>, double> out{std::nullopt, 0.0};
+    const auto* r1 = v.Robot("Robot1");
+    const auto* r2 = v.Robot("Robot2");
+    if (r1 == nullptr || r2 == nullptr || !r1->pose || !r2->pose) return out;
+    for (const auto& p : r1->trail) {
+      const auto near_start = [&](const auto* r) {
+        return !r->trail.empty() && (p - r->trail.front()).Norm() < 1.0;
+      };
+      if (near_start(r1) || near_start(r2)) continue;
+      const double d =
+          std::min((p - r1->pose->translation()).Norm(), (p - r2->pose->translation()).Norm());
+      if (d > out.second) out = {p, d};
+    }
+    return out;
+  };
+  // Both robots mapped for 8 simulated seconds, and Robot1 drove far enough for a goal (how far
+  // it gets in 8 s depends on the machine's load).
+  while (next() && !(last->clock_s > 8.0 && goal_on_trail(*last).second > 1.3) &&
+         last->clock_s < 40.0) {
   }
   ASSERT_TRUE(last.has_value()) << lines.Get();
   EXPECT_TRUE(last->has_map);
@@ -134,19 +141,9 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
   EXPECT_EQ(viewer.Reply(pause).value_or("no reply"), "");
 
   // While it stands, send Robot2 to a point Robot1 drove through, away from both.
-  std::optional<geometry::Point2> target;
-  {
-    const auto& r1 = *last->Robot("Robot1");
-    const auto& r2 = *last->Robot("Robot2");
-    double best = 0.0;
-    for (const auto& p : r1.trail) {
-      const double d =
-          std::min((p - r1.pose->translation()).Norm(), (p - r2.pose->translation()).Norm());
-      if (d > best) best = d, target = p;
-    }
-    ASSERT_TRUE(target.has_value());
-    EXPECT_GT(best, 1.0) << "Robot1's trail should reach away from both robots";
-  }
+  const auto [target, best] = goal_on_trail(*last);
+  ASSERT_TRUE(target.has_value());
+  EXPECT_GT(best, 1.0) << "Robot1's trail should reach away from both robots";
   const std::uint64_t go = viewer.Act(kToken, "goto", "Robot2", target);
   const double goal_at = sim.server().sim_time_s();
   bool going = false, reached = false;
@@ -210,7 +207,8 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
   }
   for (auto& [name, d] : offsets) {
     std::sort(d.begin(), d.end());
-    ASSERT_GT(d.size(), 20u) << name << ": too few poses arrived";
+    // Views come at 2 Hz of wall time: 20 over the ~10 s this mission takes at time-scale 4.
+    ASSERT_GE(d.size(), 12u) << name << ": too few poses arrived";
     std::printf(
         "%s: %zu poses seen; distance to the output trajectory: median %.3f m, max %.3f m\n",
         name.c_str(), d.size(), d[d.size() / 2], d.back());

@@ -8,7 +8,9 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -22,6 +24,22 @@ namespace manifold::testing {
 inline std::string Testroom() {
   return std::string(MANIFOLD_SOURCE_DIR) + "/maps/testroom/world.yaml";
 }
+
+// Collects a mission's status lines (its sink is called from the control thread; Get() from any).
+struct StatusLines {
+  std::mutex mu;
+  std::string text;
+  std::function<void(const std::string&)> Sink() {
+    return [this](const std::string& l) {
+      std::lock_guard lock(mu);
+      text += l + "\n";
+    };
+  }
+  std::string Get() {
+    std::lock_guard lock(mu);
+    return text;
+  }
+};
 
 // A loopback port nothing listens on right now.
 inline std::uint16_t FreePort() {
