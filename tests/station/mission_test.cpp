@@ -161,9 +161,10 @@ TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
   const RobotSummary& r2 = result->robots.at(1);
   EXPECT_EQ(r1.sessions, 1u);
   EXPECT_EQ(r1.tracks, 1u);
-  // 30 sim s at 5 Hz is 150 scans: the other robot went on (had it stopped with Robot2's loss,
-  // ~12 s in, it would have ~60; a loaded or sanitized machine loses a few at the start).
-  EXPECT_GT(r1.scans_processed, 120u);
+  // 30 sim s at 5 Hz is 150 scans: the other robot went on. Had it stopped with Robot2's loss,
+  // a few sim seconds in, it would have fewer than 60; under ThreadSanitizer it gets ~110 (its
+  // first seconds are slow), in Release ~150.
+  EXPECT_GT(r1.scans_processed, 80u);
   EXPECT_EQ(r2.sessions, 2u);
   EXPECT_EQ(r2.tracks, 2u);  // its new track started a new component
   EXPECT_GE(result->components, 3u);
