@@ -11,15 +11,12 @@
 #include <cerrno>
 #include <cstdlib>
 
+#include "support/socket_io.h"
+
 namespace manifold::sim::server::testing {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-
-int MillisLeft(Clock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-  return left.count() < 0 ? 0 : static_cast<int>(left.count());
-}
 }  // namespace
 
 TestClient::~TestClient() { Close(); }
@@ -56,32 +53,11 @@ bool TestClient::Connect(std::uint16_t port, int receive_buffer_bytes,
 }
 
 bool TestClient::SendRaw(std::string_view bytes) {
-  const auto deadline = Clock::now() + 2s;
-  while (!bytes.empty() && fd_ >= 0) {
-    const ssize_t n = ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL);
-    if (n > 0) {
-      bytes.remove_prefix(static_cast<std::size_t>(n));
-      continue;
-    }
-    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK) return false;
-    pollfd p{fd_, POLLOUT, 0};
-    if (::poll(&p, 1, MillisLeft(deadline)) != 1) return false;
-  }
-  return bytes.empty();
+  return manifold::testing::SendAll(fd_, bytes, 2s);
 }
 
 bool TestClient::Fill(Clock::time_point deadline) {
-  if (fd_ < 0 || eof_) return false;
-  pollfd p{fd_, POLLIN, 0};
-  if (::poll(&p, 1, MillisLeft(deadline)) != 1) return false;
-  char chunk[16384];
-  const ssize_t n = ::recv(fd_, chunk, sizeof chunk, 0);
-  if (n <= 0) {
-    if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) eof_ = true;
-    return false;
-  }
-  buffer_.append(chunk, static_cast<std::size_t>(n));
-  return true;
+  return manifold::testing::ReceiveSome(fd_, deadline, &buffer_, &eof_);
 }
 
 std::optional<std::string> TestClient::ReadLine(std::chrono::milliseconds timeout) {

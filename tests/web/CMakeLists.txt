@@ -9,7 +9,7 @@ manifold_test(web_test
 # The server over loopback sockets, fed by a fake station, watched by the tests' own WebSocket
 # client (threads: also run under ThreadSanitizer).
 add_library(web_test_support STATIC ws_client.cpp fake_station.cpp)
-target_link_libraries(web_test_support PUBLIC manifold::web)
+target_link_libraries(web_test_support PUBLIC manifold::web manifold::test_support)
 target_include_directories(web_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Headless Chromium over its DevTools protocol (also for the live-mission browser test in
 # tests/station).

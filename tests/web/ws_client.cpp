@@ -12,16 +12,13 @@
 #include <cerrno>
 #include <random>
 
+#include "support/socket_io.h"
+
 namespace manifold::web::testing {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-int MillisLeft(Clock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-  return left.count() < 0 ? 0 : static_cast<int>(left.count());
-}
 
 std::string Lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -61,32 +58,11 @@ bool WsClient::ConnectTcp(std::uint16_t port, int receive_buffer_bytes) {
 }
 
 bool WsClient::SendRaw(std::string_view bytes) {
-  const auto deadline = Clock::now() + 3s;
-  while (!bytes.empty() && fd_ >= 0) {
-    const ssize_t n = ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL);
-    if (n > 0) {
-      bytes.remove_prefix(static_cast<std::size_t>(n));
-      continue;
-    }
-    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK) return false;
-    pollfd p{fd_, POLLOUT, 0};
-    if (::poll(&p, 1, MillisLeft(deadline)) != 1) return false;
-  }
-  return bytes.empty();
+  return manifold::testing::SendAll(fd_, bytes, 3s);
 }
 
 bool WsClient::Fill(Clock::time_point deadline) {
-  if (fd_ < 0 || eof_) return false;
-  pollfd p{fd_, POLLIN, 0};
-  if (::poll(&p, 1, MillisLeft(deadline)) != 1) return false;
-  char chunk[65536];
-  const ssize_t n = ::recv(fd_, chunk, sizeof chunk, 0);
-  if (n <= 0) {
-    if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) eof_ = true;
-    return false;
-  }
-  buffer_.append(chunk, static_cast<std::size_t>(n));
-  return true;
+  return manifold::testing::ReceiveSome(fd_, deadline, &buffer_, &eof_);
 }
 
 bool WsClient::Need(std::size_t n, Clock::time_point deadline) {
