@@ -112,15 +112,10 @@ TEST_F(MissionBrowserTest, ThePageDrawsTheLiveMissionAndItsButtonsActOnIt) {
   web.server.token = kToken;
   OperatorView view(web);
   ASSERT_TRUE(view.Start().ok());
-  MissionOptions o;
-  o.config = config::DefaultMissionConfig();
-  o.config.port = sim.port();
-  o.config.robot_count = 2;
-  o.config.duration_s = 1000.0;      // the page's End button ends it
+  MissionOptions o = manifold::testing::TestMission(sim.port(), dir_ / "out", 2,
+                                                    1000.0);  // the page's End button ends it
   o.config.autosave_period_s = 8.0;  // loop closures to show
   o.config.status_period_s = 5.0;
-  o.out_dir = (dir_ / "out").string();
-  o.startup_timeout_s = 20.0;
   o.web = &view;
   std::atomic<bool> stop{false};
   o.stop = &stop;

@@ -35,16 +35,7 @@ using testing::Simulator;
 using testing::Testroom;
 
 MissionOptions Options(std::uint16_t port, const fs::path& out, int robots, double duration_s) {
-  MissionOptions o;
-  o.config = config::DefaultMissionConfig();
-  o.config.port = port;
-  o.config.robot_count = robots;
-  o.config.duration_s = duration_s;
-  o.config.autosave_period_s = 10.0;
-  o.config.status_period_s = 1.0;
-  o.out_dir = out.string();
-  o.startup_timeout_s = 20.0;
-  return o;
+  return testing::TestMission(port, out, robots, duration_s);
 }
 
 using Lines = manifold::testing::StatusLines;

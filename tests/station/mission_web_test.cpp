@@ -72,16 +72,10 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
   OperatorView view(web);
   ASSERT_TRUE(view.Start().ok());
 
-  MissionOptions o;
-  o.config = config::DefaultMissionConfig();
-  o.config.port = sim.port();
-  o.config.robot_count = 2;
-  o.config.duration_s = 1000.0;      // the operator ends it
+  MissionOptions o = manifold::testing::TestMission(sim.port(), dir / "out", 2,
+                                                    1000.0);  // the operator ends it
   o.config.autosave_period_s = 0.0;  // outputs only when the operator exports, and at the end
-  o.config.status_period_s = 1.0;
   o.config.rfid_drop.enabled = false;  // the one tag is the operator's
-  o.out_dir = (dir / "out").string();
-  o.startup_timeout_s = 20.0;
   o.web = &view;
   StatusLines lines;
   o.status = lines.Sink();

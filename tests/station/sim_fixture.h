@@ -8,21 +8,40 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 
+#include "config/mission_config.h"
 #include "config/world_config.h"
 #include "sim/server/host_impl.h"
 #include "sim/server/server.h"
 #include "sim/truth_files.h"
+#include "station/mission.h"
 
 namespace manifold::testing {
 
 inline std::string Testroom() {
   return std::string(MANIFOLD_SOURCE_DIR) + "/maps/testroom/world.yaml";
+}
+
+// A mission of `robots` robots against the simulator on `port`, for `duration_s` sim seconds,
+// outputs in `out` (autosaves every 10 s, status every 1 s); the tests change what they need.
+inline station::MissionOptions TestMission(std::uint16_t port, const std::filesystem::path& out,
+                                           int robots, double duration_s) {
+  station::MissionOptions o;
+  o.config = config::DefaultMissionConfig();
+  o.config.port = port;
+  o.config.robot_count = robots;
+  o.config.duration_s = duration_s;
+  o.config.autosave_period_s = 10.0;
+  o.config.status_period_s = 1.0;
+  o.out_dir = out.string();
+  o.startup_timeout_s = 20.0;
+  return o;
 }
 
 // Collects a mission's status lines (its sink is called from the control thread; Get() from any).
