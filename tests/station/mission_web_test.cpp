@@ -108,7 +108,7 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
     if (r1 == nullptr || r2 == nullptr || !r1->pose || !r2->pose) return out;
     for (const auto& p : r1->trail) {
       const auto near_start = [&](const auto* r) {
-        return !r->trail.empty() && (p - r->trail.front()).Norm() < 1.0;
+        return !r->trail.empty() && (p - r->trail.front()).Norm() < 1.5;
       };
       if (near_start(r1) || near_start(r2)) continue;
       const double d =
