@@ -137,5 +137,29 @@ TEST(SimClock, CountsTheServersTimeWithoutItsJumpsAndFollowsAClockThatWentBack) 
   EXPECT_EQ(clock.backwards(), 1u);
 }
 
+TEST(SimClock, TwoRobotsReadInTurnCountTheServersTimeOnce) {
+  // Two robots at 5 Hz on one server clock whose readings reach the mission in different looks
+  // (the live case: each robot's session thread delivers on its own). 10 s of the server's time
+  // are 10 s of the mission's, not the sum of both robots' steps.
+  SimClock clock;
+  double wall = 0.0, r1 = 50.0, r2 = 50.1;
+  clock.Update({r1, r2}, wall);
+  for (int i = 0; i < 50; ++i) {
+    wall += 0.1;
+    r1 += 0.2;
+    clock.Update({r1, r2}, wall);  // R1's new scan
+    wall += 0.1;
+    r2 += 0.2;
+    clock.Update({r1, r2}, wall);  // then R2's
+  }
+  EXPECT_NEAR(clock.elapsed_s(), r2 - 50.0, 1e-9);
+  // A robot that joins later, on the same clock, neither advances nor holds the mission's time.
+  wall += 0.1;
+  clock.Update({r1 + 0.2, r2, 60.2}, wall);
+  EXPECT_NEAR(clock.elapsed_s(), 10.2, 1e-9);
+  EXPECT_EQ(clock.jumps(), 0u);
+  EXPECT_EQ(clock.backwards(), 0u);
+}
+
 }  // namespace
 }  // namespace manifold::station
