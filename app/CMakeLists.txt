@@ -9,3 +9,6 @@ target_link_libraries(manifold PRIVATE
   manifold::common manifold::geometry manifold::io manifold::config manifold::evaluation
   manifold::station manifold::sim manifold::sim_config manifold::sim_truth manifold::sim_server
   manifold::web CLI11::CLI11 spdlog::spdlog)
+# CLI11 is header-only and every subcommand's file includes it: parsed once, not 15 times.
+target_precompile_headers(manifold PRIVATE <CLI/CLI.hpp> <spdlog/spdlog.h> <filesystem> <string>
+                          <vector>)

@@ -216,7 +216,9 @@ TEST(DialectFormat, LaserAnglesKeepEnoughDigitsForTheBeamCount) {
       ASSERT_TRUE(back.ok());
       const auto& r = std::get<RangeScannerReading>(*back);
       EXPECT_EQ(BeamCount(r.fov_rad, r.resolution_rad), beams) << deg << " deg";
-      EXPECT_TRUE(ToLaserScan(r, LaserScanOptions{.max_count_mismatch = 0}).ok()) << deg;
+      LaserScanOptions exact;
+      exact.max_count_mismatch = 0;
+      EXPECT_TRUE(ToLaserScan(r, exact).ok()) << deg;
       const RangeScannerConf conf{{{"Scanner1", 20, 0.1, res, fov, true, false}}};
       auto c = Decode(Encode(Message(conf), ServerFormat(d, conf)));
       ASSERT_TRUE(c.ok());
