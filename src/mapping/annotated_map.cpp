@@ -10,6 +10,7 @@
 
 #include "mapping/cleared_area.h"
 #include "mapping/jury_layer.h"
+#include "mapping/label_placement.h"
 #include "mapping/map_legend.h"
 
 namespace manifold::mapping {
@@ -100,30 +101,61 @@ void DrawPaths(cv::Mat& map, const RasterFrame& f, const std::vector<RobotPath>&
   }
 }
 
-// Robot names centred above their end positions, over every marker but the victims'.
-void DrawPathLabels(cv::Mat& map, const RasterFrame& f, const std::vector<RobotPath>& paths) {
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    if (paths[i].poses.empty()) continue;
-    const cv::Point end = ToCv(f.ToPixel(paths[i].poses.back().world_T_robot.translation()));
-    int base = 0;
-    const cv::Size size = cv::getTextSize(paths[i].name, cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &base);
-    DrawLabel(map, paths[i].name, end + cv::Point(-size.width / 2, -12), PathColourOf(i), 0.5, 1);
-  }
-}
-
-void DrawTags(cv::Mat& map, const RasterFrame& f, const std::vector<TagEstimate>& tags) {
+void DrawTagMarkers(cv::Mat& map, const RasterFrame& f, const std::vector<TagEstimate>& tags) {
   for (const TagEstimate& t : tags) {
-    const cv::Point p = ToCv(f.ToPixel(t.world_p));
-    DrawTagMarker(map, p, !t.dropped_by.empty());
-    DrawLabel(map, std::to_string(t.id), p + cv::Point(7, 14), {60, 60, 60}, 0.38);
+    DrawTagMarker(map, ToCv(f.ToPixel(t.world_p)), !t.dropped_by.empty());
   }
 }
 
-void DrawVictims(cv::Mat& map, const RasterFrame& f, const std::vector<VictimEstimate>& victims) {
-  for (const VictimEstimate& v : victims) {
-    const cv::Point p = ToCv(f.ToPixel(v.world_p));
-    DrawVictimMarker(map, p);
-    DrawLabel(map, std::to_string(v.id), p + cv::Point(10, -8), kVictimRed, 0.6, 2);
+void DrawVictimMarkers(cv::Mat& map, const RasterFrame& f,
+                       const std::vector<VictimEstimate>& victims) {
+  for (const VictimEstimate& v : victims) DrawVictimMarker(map, ToCv(f.ToPixel(v.world_p)));
+}
+
+struct MapLabel {
+  std::string text;
+  cv::Point anchor;
+  Rgb colour;
+  double scale;
+  int thickness;
+  int marker_half_px;  // how far its marker reaches (map_legend's markers, halo included)
+};
+
+// Victim numbers first (they matter most to a judge), then robot names at their paths' ends,
+// then tag ids: the order PlaceLabels gives places in.
+std::vector<MapLabel> Labels(const RasterFrame& f, const ReportInput& input) {
+  std::vector<MapLabel> labels;
+  for (const VictimEstimate& v : input.victims) {
+    labels.push_back({std::to_string(v.id), ToCv(f.ToPixel(v.world_p)), kVictimRed, 0.6, 2, 12});
+  }
+  for (std::size_t i = 0; i < input.paths.size(); ++i) {
+    if (input.paths[i].poses.empty()) continue;
+    const Point2 end = input.paths[i].poses.back().world_T_robot.translation();
+    labels.push_back({input.paths[i].name, ToCv(f.ToPixel(end)), PathColourOf(i), 0.5, 1, 8});
+  }
+  for (const TagEstimate& t : input.tags) {
+    labels.push_back({std::to_string(t.id), ToCv(f.ToPixel(t.world_p)), {60, 60, 60}, 0.38, 1, 7});
+  }
+  return labels;
+}
+
+// Every label where it covers no other label and no marker if it can (mapping/label_placement),
+// drawn in reverse order so that a victim's number is drawn last, over anything.
+void DrawLabels(cv::Mat& map, const RasterFrame& f, const ReportInput& input) {
+  const std::vector<MapLabel> labels = Labels(f, input);
+  std::vector<LabelRequest> requests;
+  std::vector<int> ascent;
+  for (const MapLabel& l : labels) {
+    int base = 0;
+    const cv::Size size =
+        cv::getTextSize(l.text, cv::FONT_HERSHEY_SIMPLEX, l.scale, l.thickness, &base);
+    requests.push_back({l.anchor.x, l.anchor.y, size.width, size.height + base, l.marker_half_px});
+    ascent.push_back(size.height);
+  }
+  const std::vector<PixelBox> boxes = PlaceLabels(requests, map.cols, map.rows);
+  for (std::size_t k = labels.size(); k-- > 0;) {
+    const MapLabel& l = labels[k];
+    DrawLabel(map, l.text, {boxes[k].x, boxes[k].y + ascent[k]}, l.colour, l.scale, l.thickness);
   }
 }
 
@@ -162,6 +194,26 @@ void DrawAxes(cv::Mat& img, const RasterFrame& map_frame, cv::Point at) {
   }
   DrawCentredText(img, "x [m] (east)", {at.x + box.width / 2, box.br().y + 40}, 0.45);
   DrawRightAlignedText(img, "y [m]", {at.x - 10, at.y - 8}, 0.45);
+}
+
+// Text in which each "^2" is drawn as a raised, smaller 2 (Hershey fonts have no "²").
+void DrawLabelWithSquares(cv::Mat& img, const std::string& text, cv::Point at, Rgb colour,
+                          double scale) {
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t hat = text.find("^2", from);
+    const std::string piece = text.substr(from, hat == std::string::npos ? hat : hat - from);
+    int base = 0;
+    const cv::Size size = cv::getTextSize(piece, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &base);
+    DrawLabel(img, piece, at, colour, scale);
+    at.x += size.width;
+    if (hat == std::string::npos) break;
+    const double small = scale * 0.65;
+    const cv::Size two = cv::getTextSize("2", cv::FONT_HERSHEY_SIMPLEX, small, 1, &base);
+    DrawLabel(img, "2", {at.x + 1, at.y - size.height / 2}, colour, small);
+    at.x += two.width + 2;
+    from = hat + 2;
+  }
 }
 
 std::string TitleLine(const MissionInfo& info) {
@@ -209,13 +261,13 @@ RasterFrame RenderAnnotatedMap(const grid::OccupancyGrid& grid,
     Recolour(map);
     DrawGrid(map, map_frame, options.grid_spacing_m);
     DrawPaths(map, map_frame, input.paths);
-    DrawTags(map, map_frame, input.tags);
-    DrawPathLabels(map, map_frame, input.paths);
-    DrawVictims(map, map_frame, input.victims);  // last: nothing hides a victim
+    DrawTagMarkers(map, map_frame, input.tags);
+    DrawLabels(map, map_frame, input);
+    DrawVictimMarkers(map, map_frame, input.victims);  // last: nothing hides a victim
   }
   DrawAxes(out, map_frame, {kLeft, kTop});
   DrawLabel(out, TitleLine(input.info), {kLeft, 24}, {0, 0, 0}, 0.62, 2);
-  DrawLabel(out, CountsLine(grid, cleared, input), {kLeft, 46}, {60, 60, 60}, 0.45);
+  DrawLabelWithSquares(out, CountsLine(grid, cleared, input), {kLeft, 46}, {60, 60, 60}, 0.45);
   DrawLegend(out, {kLeft + map_frame.width_px + 24, kTop}, names, options.pixels_per_m,
              kPanel - 40);
   return frame;
