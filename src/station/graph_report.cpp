@@ -105,6 +105,55 @@ void PairDrops(const std::map<LandmarkId, std::vector<Seen>>& seen,
   }
 }
 
+// Every VictSensor part of every robot at its report's pose in `graph`.
+std::vector<slam::VictimPartSighting> PartSightings(const graph::GraphData& graph,
+                                                    const std::vector<AnchoredTrajectory>& tracks) {
+  std::vector<slam::VictimPartSighting> out;
+  for (const auto& t : tracks) {
+    for (const VictimPartEntry& e : t.report.victim_parts) {
+      const graph::Node* node = graph.FindNode(e.at.node);
+      if (node == nullptr) continue;
+      out.push_back({e.part_name, e.robot_p_part, e.at.timestamp_s, t.name,
+                     node->world_T_node * e.at.node_T_robot});
+    }
+  }
+  return out;
+}
+
+// A victim clustered from parts (graph_report.h): one sighting per report that saw it, at the
+// mean of that report's parts in the cluster.
+mapping::VictimEstimate PartsVictimOf(const slam::PartsVictim& v, std::int64_t id,
+                                      const std::vector<slam::VictimPartSighting>& parts) {
+  mapping::VictimEstimate out;
+  out.id = id;
+  out.method = "VictSensor";
+  out.world_p = v.world_p;
+  std::map<std::pair<double, std::string>, std::pair<Point2, int>> by_report;
+  for (std::size_t i : v.sightings) {
+    const auto& p = parts[i];
+    auto& [sum, n] = by_report[{p.time_s, p.robot}];
+    sum = sum + p.world_T_robot * p.robot_p_part;
+    ++n;
+  }
+  for (const auto& [key, sum_n] : by_report) {
+    out.sightings.push_back({key.first, key.second, sum_n.first * (1.0 / sum_n.second)});
+  }
+  return out;
+}
+
+// The victims of the VictSensor parts, numbered after the largest VictRFID id.
+void AddPartsVictims(const graph::GraphData& graph, const std::vector<AnchoredTrajectory>& tracks,
+                     const slam::VictimPartsOptions& options,
+                     std::vector<mapping::VictimEstimate>& victims) {
+  const auto parts = PartSightings(graph, tracks);
+  if (parts.empty()) return;
+  std::int64_t last = 0;
+  for (const auto& v : victims) last = std::max(last, v.id);
+  for (const slam::PartsVictim& v : slam::ClusterVictimParts(parts, options)) {
+    victims.push_back(PartsVictimOf(v, last + v.number, parts));
+  }
+}
+
 std::string Num(double v, int decimals) { return FixedDecimals(v, decimals); }
 
 // The sweep of one robot, its view completed from the default; a note when it was.
@@ -141,7 +190,8 @@ GraphReport MakeGraphReport(const graph::GraphData& graph,
                             const std::vector<RobotTrajectory>& world_tracks,
                             const std::vector<AnchoredTrajectory>& tracks,
                             const mapping::MissionInfo& info,
-                            const mapping::VictimSensorView& default_view) {
+                            const mapping::VictimSensorView& default_view,
+                            const slam::VictimPartsOptions& victim_parts) {
   GraphReport out;
   out.input.info = info;
   for (const RobotTrajectory& t : world_tracks) {
@@ -159,6 +209,7 @@ GraphReport MakeGraphReport(const graph::GraphData& graph,
       out.input.tags.push_back({id.id, Mean(s), s.size(), "", std::nullopt, std::nullopt});
     }
   }
+  AddPartsVictims(graph, tracks, victim_parts, out.input.victims);
   PairDrops(seen, ReleasesOf(graph, tracks), out.input.tags);
   for (const auto& t : tracks) {
     VictimSensorSweep sweep = SweepOf(graph, t, default_view, out.notes);
@@ -174,7 +225,8 @@ Result<io::ReportSummary> WriteGraphReport(const std::string& dir, const grid::O
                                            const BundleOptions& options,
                                            std::vector<std::string>* notes) {
   const GraphReport report =
-      MakeGraphReport(*output.graph, output.tracks, tracks, info, options.default_victim_sensor);
+      MakeGraphReport(*output.graph, output.tracks, tracks, info, options.default_victim_sensor,
+                      options.victim_parts);
   if (notes != nullptr) *notes = report.notes;
   return WriteReportBundle(dir, grid, report.input, report.sweeps, options);
 }

@@ -4,6 +4,12 @@
 // - victims: one per victim id, at the mean of its observations (each at its node's refitted
 //   pose); its sightings (time, robot, position), name and status from the sensor's text
 //   ("Victim3 alive"), method VictRFID;
+// - victims of a VictSensor (UT2004, 2007-2010), whose lines name no victim: every robot's
+//   parts, each at its report's refitted pose, clustered (slam/victim_parts.h); each victim is
+//   the parts' part-balanced centroid (the sensor reports each part's own centroid, so their
+//   mean is the body's middle, not the nearest part, which is the body's edge towards the
+//   robot); numbered after the largest VictRFID id, method VictSensor, no name or status (the
+//   sensor gives none), one sighting per report that saw it (at that report's parts' mean);
 // - RFID tags: one per tag id, at the mean of its observations; a tag the team dropped names
 //   the robot, the place (its pose at the release) and the time. The RES of a release names no
 //   tag, so a release is paired with the tag its robot saw first within kDropPairWindowS after
@@ -21,6 +27,7 @@
 #include "graph/graph_data.h"
 #include "io/mission_report.h"
 #include "mapping/report_input.h"
+#include "slam/victim_parts.h"
 #include "station/outputs.h"
 #include "station/report_export.h"
 
@@ -42,7 +49,8 @@ GraphReport MakeGraphReport(const graph::GraphData& graph,
                             const std::vector<RobotTrajectory>& world_tracks,
                             const std::vector<AnchoredTrajectory>& tracks,
                             const mapping::MissionInfo& info,
-                            const mapping::VictimSensorView& default_view);
+                            const mapping::VictimSensorView& default_view,
+                            const slam::VictimPartsOptions& victim_parts = {});
 
 // "Victim3 alive" -> {"Victim3", "alive"}; a text without a space is a name without status.
 std::pair<std::string, std::string> VictimNameAndStatus(const std::string& info);

@@ -20,6 +20,7 @@
 #include "io/mission_report.h"
 #include "mapping/cleared_area.h"
 #include "mapping/report_input.h"
+#include "slam/victim_parts.h"
 
 namespace manifold::station {
 
@@ -33,6 +34,8 @@ struct BundleOptions {
   // documented defaults of the simulator's VictRFID (config/sim.yaml, sim.victim: 6 m, 40°,
   // at the robot's centre), which are also USARSim's VictSensor's MOAST CONF.
   mapping::VictimSensorView default_victim_sensor;
+  // How VictSensor parts are clustered into victims (graph_report.h).
+  slam::VictimPartsOptions victim_parts;
 };
 
 // One victim sensor's view and every pose of its robot (world_T_robot) at which it reported.

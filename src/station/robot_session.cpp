@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstddef>
+#include <vector>
 
 #include "usarsim/dialect.h"
 #include "usarsim/frames.h"
@@ -15,13 +17,17 @@ using usarsim::client::ConnectionState;
 
 namespace {
 
-// Appends what `from` has beyond `to` (both only grow) and takes its latest settings.
+// Appends what `from` has beyond `to` (both only grow).
+template <typename T>
+void AppendNew(const std::vector<T>& from, std::vector<T>& to) {
+  to.insert(to.end(), from.begin() + static_cast<std::ptrdiff_t>(to.size()), from.end());
+}
+
+// The same for every list of the report poses; takes the latest settings.
 void CopyNewReportPoses(const ReportPoses& from, ReportPoses& to) {
-  to.victim_sensor.insert(to.victim_sensor.end(),
-                          from.victim_sensor.begin() + to.victim_sensor.size(),
-                          from.victim_sensor.end());
-  to.tag_releases.insert(to.tag_releases.end(), from.tag_releases.begin() + to.tag_releases.size(),
-                         from.tag_releases.end());
+  AppendNew(from.victim_sensor, to.victim_sensor);
+  AppendNew(from.victim_parts, to.victim_parts);
+  AppendNew(from.tag_releases, to.tag_releases);
   to.victim_sensor_settings = from.victim_sensor_settings;
 }
 

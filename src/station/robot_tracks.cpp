@@ -70,8 +70,11 @@ void RobotTracks::Anchor(const Reading& r, const slam::TrajectoryEntry& at) {
     o.timestamp_s = s->timestamp_s;
     o.info = s->info;
     if (!graph_->AddObservation(o)) ++stats_.sightings_dropped;
-  } else if (std::holds_alternative<VictimSensorInput>(r)) {
+  } else if (const auto* v = std::get_if<VictimSensorInput>(&r)) {
     report_.victim_sensor.push_back(at);
+    for (const VictimPartInput& p : v->parts) {
+      report_.victim_parts.push_back({at, p.part_name, p.robot_p_part});
+    }
   } else {
     report_.tag_releases.push_back(at);
   }

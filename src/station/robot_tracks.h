@@ -24,12 +24,20 @@
 
 namespace manifold::station {
 
+// A VictSensor part (stream_decoder.h) at the robot's pose of its report, relative to a node.
+struct VictimPartEntry {
+  slam::TrajectoryEntry at;  // stamped with the report's time
+  std::string part_name;
+  geometry::Point2 robot_p_part;
+};
+
 // What the judges' report needs of a robot besides its trajectory: the poses at which its
-// victim sensor reported (with victims or without: the cleared area) and at which it released
-// a tag, relative to nodes like its trajectory, and its victim sensor's view as the server gave
-// it (each field as last answered).
+// victim sensor reported (with victims or without: the cleared area), the VictSensor parts it
+// saw, and the poses at which it released a tag, relative to nodes like its trajectory, and its
+// victim sensor's view as the server gave it (each field as last answered).
 struct ReportPoses {
   std::vector<slam::TrajectoryEntry> victim_sensor;
+  std::vector<VictimPartEntry> victim_parts;
   std::vector<slam::TrajectoryEntry> tag_releases;
   VictimSensorSettings victim_sensor_settings;
 };

@@ -245,8 +245,13 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
       out->push_back(TagReleaseInput{robot_name, res->time_s.value_or(robot.last_time_s)});
     }
   } else if (const auto* parts = std::get_if<usarsim::VictSensorReading>(&m)) {
-    out->push_back(VictimSensorInput{robot_name, parts->time_s.value_or(robot.last_time_s),
-                                     robot.victim_sensors["VictSensor"]});
+    const VictimSensorSettings& sensor = robot.victim_sensors["VictSensor"];
+    VictimSensorInput report{robot_name, parts->time_s.value_or(robot.last_time_s), sensor, {}};
+    const geometry::SE2 mount = sensor.robot_T_sensor.value_or(geometry::SE2());
+    for (const auto& p : parts->parts) {
+      report.parts.push_back({p.part_name, mount * RobotPoint(p.location)});
+    }
+    out->push_back(std::move(report));
   } else if (const auto* laser = std::get_if<usarsim::RangeScannerReading>(&m)) {
     auto scan = usarsim::ToLaserScan(*laser, robot.laser);
     if (!scan) return scan.error();
@@ -268,7 +273,7 @@ Status StreamDecoder::Decode(const std::string& robot_name, Robot& robot,
     }
   } else if (const auto* vict = std::get_if<usarsim::VictRfidReading>(&m)) {
     const double t = vict->time_s.value_or(robot.last_time_s);
-    out->push_back(VictimSensorInput{robot_name, t, robot.victim_sensors["VictRFID"]});
+    out->push_back(VictimSensorInput{robot_name, t, robot.victim_sensors["VictRFID"], {}});
     for (const auto& v : vict->victims) {
       out->push_back(SightingInput{robot_name, LandmarkId{LandmarkType::kVictim, v.id},
                                 RobotPoint(v.location), t, v.name + " " + v.status});

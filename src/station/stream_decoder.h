@@ -71,12 +71,24 @@ struct VictimSensorSettings {
   std::optional<geometry::SE2> robot_T_sensor;  // REP-103 robot frame
 };
 
+// One body part a VictSensor reported (UT2004, 2007-2010 rules): {PartName p} {Location x,y,z}.
+// The Location is relative to the sensor (PROTOCOL.md Part 2: "Relative location, based on the
+// sensor's position and rotation"); robot_p_part is it through the sensor's GEO mount when the
+// server gave one (a sensor without GEO is taken at the robot's origin). The line names no
+// victim (its {Name} is the sensor's): parts become victims by clustering (slam/victim_parts.h).
+struct VictimPartInput {
+  std::string part_name;  // Head, Chest, Arm, Hand, Pelvis, Leg, Foot
+  geometry::Point2 robot_p_part;
+};
+
 // One report of a victim sensor (SEN VictRFID or VictSensor), with victims or without: the
-// sensor looked from the robot's pose at this time (the cleared area of the judges' map).
+// sensor looked from the robot's pose at this time (the cleared area of the judges' map). A
+// VictSensor's parts come with it; a VictRFID's victims are SightingInputs beside it.
 struct VictimSensorInput {
   std::string robot;
   double timestamp_s = 0.0;
   VictimSensorSettings settings;  // of this sensor, as known when it reported
+  std::vector<VictimPartInput> parts;
 };
 
 // A tag the robot released: RES {Type RFIDReleaser} {Status OK} (the reply names no tag id).

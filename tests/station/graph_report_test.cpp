@@ -131,6 +131,44 @@ TEST(GraphReport, EachRobotSweepsWithItsServersViewOrTheDefaultAndANote) {
   EXPECT_NE(r.notes[0].find("0.7000 rad"), std::string::npos) << r.notes[0];
 }
 
+// VictSensor parts (no victim id): a body at (3, 1) seen by Alpha from both nodes and by Bravo
+// (its node turned a quarter) becomes one victim at the parts' part-balanced centroid, numbered
+// after the VictRFID victim 3; a lone part elsewhere is none.
+TEST(GraphReport, VictSensorPartsOfBothRobotsClusterIntoOneVictimAtTheBodysMiddle) {
+  Fixture f;
+  f.See(LandmarkType::kVictim, 3, f.a0, {9.0, 9.0}, 10.0, "Victim3 alive");
+  // Head at (3.4, 1), Chest at (3.1, 1), Pelvis at (2.7, 1): the centroid of the three names is
+  // (3.0667, 1). Alpha's node a1 is at (2, 0), a0 at the origin; Bravo's b0 at (0, 5) facing +y.
+  auto& alpha = f.tracks[0].report.victim_parts;
+  alpha.push_back({{10.5, f.a0, SE2()}, "Head", {3.4, 1.0}});
+  alpha.push_back({{10.5, f.a0, SE2()}, "Chest", {3.1, 1.0}});
+  alpha.push_back({{20.5, f.a1, SE2()}, "Pelvis", {0.7, 1.0}});
+  alpha.push_back({{20.5, f.a1, SE2()}, "Head", {1.4, 1.0}});
+  // Bravo: robot frame x = world y - 5, robot y = -(world x): the Chest (3.1, 1) is (-4, -3.1).
+  f.tracks[1].report.victim_parts.push_back({{12.5, f.b0, SE2()}, "Chest", {-4.0, -3.1}});
+  f.tracks[1].report.victim_parts.push_back({{13.0, f.b0, SE2()}, "Foot", {5.0, 5.0}});  // alone
+  const GraphReport r = f.Report();
+  ASSERT_EQ(r.input.victims.size(), 2u);
+  const mapping::VictimEstimate& v = r.input.victims[1];
+  EXPECT_EQ(r.input.victims[0].method, "VictRFID");
+  EXPECT_EQ(v.method, "VictSensor");
+  EXPECT_EQ(v.id, 4);
+  EXPECT_TRUE(v.name.empty() && v.status.empty());  // the sensor gives neither
+  EXPECT_NEAR(v.world_p.x, (3.4 + 3.1 + 2.7) / 3.0, 1e-9);
+  EXPECT_NEAR(v.world_p.y, 1.0, 1e-9);
+  ASSERT_EQ(v.sightings.size(), 3u);  // one per report: Alpha at 10.5 and 20.5, Bravo at 12.5
+  const auto first = mapping::FirstSighting(v);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->robot, "Alpha");
+  EXPECT_NEAR(first->time_s, 10.5, 1e-12);
+  for (const auto& s : v.sightings) {
+    if (s.robot == "Bravo") {
+      EXPECT_NEAR(s.world_p.x, 3.1, 1e-9);
+      EXPECT_NEAR(s.world_p.y, 1.0, 1e-9);
+    }
+  }
+}
+
 TEST(GraphReport, VictimTextSplitsIntoNameAndStatus) {
   EXPECT_EQ(VictimNameAndStatus("Victim3 alive"),
             std::make_pair(std::string("Victim3"), std::string("alive")));

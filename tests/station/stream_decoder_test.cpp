@@ -289,6 +289,46 @@ TEST(StreamDecoder, EveryVictimSensorReportSaysWhenWithTheViewItsRepliesGave) {
   EXPECT_FALSE(vs.robot_T_sensor);
 }
 
+// UT2004's VictSensor names no victim ({Name} is the sensor's): its parts come with the report,
+// in the robot frame through the sensor's GEO mount (MOAST's grouped GEO; the manual's parts).
+TEST(StreamDecoder, VictSensorPartsComeWithTheReportThroughTheSensorsMount) {
+  StreamDecoder d;
+  const std::string parts =
+      "SEN {Time 5610.2} {Type VictSensor} {Name VictimSensor} {PartName Leg} "
+      "{Location 2.05,0.33,0.46} {PartName Arm} {Location 2.51,0.44,0.39}";
+  auto bare = Feed(d, "A", parts);  // no GEO yet: the sensor is taken at the robot's origin
+  ASSERT_EQ(bare.size(), 1u);
+  ASSERT_EQ(std::get<VictimSensorInput>(bare[0]).parts.size(), 2u);
+  EXPECT_NEAR(std::get<VictimSensorInput>(bare[0]).parts[0].robot_p_part.x, 2.05, 1e-9);
+  Feed(d, "A",
+       "GEO {Type VictSensor} {Name VictSensor Location 0.0600,0.0000,-0.0087 Orientation "
+       "0.0000,0.0000,0.0000 Mount CameraPanTilt_Link2}");
+  const auto out = Feed(d, "A", parts);
+  ASSERT_EQ(out.size(), 1u);  // no SightingInput: the parts carry no victim id
+  const auto& report = std::get<VictimSensorInput>(out[0]);
+  EXPECT_NEAR(report.timestamp_s, 5610.2, 1e-9);
+  ASSERT_EQ(report.parts.size(), 2u);
+  EXPECT_EQ(report.parts[0].part_name, "Leg");
+  EXPECT_NEAR(report.parts[0].robot_p_part.x, 2.11, 1e-9);   // 2.05 + the 0.06 m mount
+  EXPECT_NEAR(report.parts[0].robot_p_part.y, -0.33, 1e-9);  // wire y is to the right
+  EXPECT_EQ(report.parts[1].part_name, "Arm");
+  EXPECT_NEAR(report.parts[1].robot_p_part.x, 2.57, 1e-9);
+  // A sensor yawed a quarter turn clockwise (wire yaw): 1 m ahead of it is 1 m to the right.
+  Feed(d, "A",
+       "GEO {Type VictSensor} {Name VictSensor Location 0.0000,0.0000,0.0000 Orientation "
+       "0.0000,0.0000,1.5708 Mount HARD}");
+  const auto turned =
+      Feed(d, "A", "SEN {Time 5611} {Type VictSensor} {Name VictSensor} {PartName Head} "
+                   "{Location 1.00,0.00,0.10}");
+  ASSERT_EQ(turned.size(), 1u);
+  const auto& head = std::get<VictimSensorInput>(turned[0]).parts.at(0);
+  EXPECT_NEAR(head.robot_p_part.x, 0.0, 1e-4);
+  EXPECT_NEAR(head.robot_p_part.y, -1.0, 1e-4);
+  const auto none = Feed(d, "A", "SEN {Time 5612} {Type VictSensor} {Status NoVictims}");
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_TRUE(std::get<VictimSensorInput>(none[0]).parts.empty());
+}
+
 TEST(StreamDecoder, AnAcceptedTagReleaseIsAnInputAFailedOneIsNot) {
   StreamDecoder d;
   const auto ok = Feed(d, "A", "RES {Time 7.25} {Type RFIDReleaser} {Name Gun} {Status OK}");
@@ -325,7 +365,7 @@ std::string FixturePath(const std::string& name) {
 
 struct Decoded {
   std::vector<ScanInput> scans;
-  int sightings = 0, errors = 0;
+  int sightings = 0, errors = 0, victim_parts = 0;
   std::optional<usarsim::Dialect> dialect;
 };
 
@@ -349,6 +389,9 @@ Decoded DecodeSession(const std::string& name, const std::string& robot) {
   for (auto& e : out) {
     if (auto* scan = std::get_if<ScanInput>(&e)) result.scans.push_back(std::move(*scan));
     result.sightings += std::holds_alternative<SightingInput>(e);
+    if (const auto* v = std::get_if<VictimSensorInput>(&e)) {
+      result.victim_parts += static_cast<int>(v->parts.size());
+    }
   }
   result.dialect = d.dialect(robot);
   return result;
@@ -386,7 +429,8 @@ TEST(StreamDecoderSessions, HandWrittenUt2004Session) {
   EXPECT_NEAR(d.scans.front().world_T_start->y(), 1.0, 1e-9);  // {Location 1.00,-1.00,1.80}
   ASSERT_TRUE(d.scans.back().odom_T_robot.has_value());
   EXPECT_NEAR(d.scans.back().odom_T_robot->x(), 0.4, 1e-9);  // drove 0.4 m
-  EXPECT_EQ(d.sightings, 18);  // RFID (with Mem) and RFIDTag tags; VictSensor parts are not
+  EXPECT_EQ(d.sightings, 18);     // RFID (with Mem) and RFIDTag tags
+  EXPECT_EQ(d.victim_parts, 4);   // two VictSensor reports of a Head and an Arm
 }
 
 // `manifold replay` of each recorded session: one robot, every scan mapped.
