@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -15,6 +16,8 @@
 #include <sstream>
 #include <thread>
 
+#include "evaluation/cleared_truth.h"
+#include "evaluation/landmark_score.h"
 #include "evaluation/scoring.h"
 #include "sim_fixture.h"
 #include "station/replay.h"
@@ -100,6 +103,55 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
   for (const char* f : {"trajectories/Robot1.tum", "trajectories/Robot2.tum", "map.pgm",
                         "landmarks.csv", "graph.g2o", "report/victims.txt", "report/victims.csv",
                         "report/tags.csv", "report/paths.geojson", "report/jury.tif"}) {
+    EXPECT_EQ(testing::ReadText(dir / "out" / f), testing::ReadText(dir / "replay" / f)) << f;
+  }
+}
+
+// UT2004's VictSensor reports body parts and no victim: the report clusters them into victims.
+// Every victim truly in the sensor's view (the simulator's test on its true poses) is reported
+// within 0.5 m (the target), and nothing else; the replay of the session log gives the
+// same victims.
+TEST(Mission, Ut2004VictSensorPartsBecomeReportedVictimsAndReplayGivesTheSame) {
+  const fs::path dir = testing::FreshTestDir("mission");
+  const std::string world = std::string(MANIFOLD_SOURCE_DIR) + "/maps/office-ut2004/world.yaml";
+  Simulator sim(6.0, (dir / "truth").string(), 0, world);
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 30.0);
+  // Robot1 starts in Victim9's room, 2.6 m west of it and facing it (explored from the start
+  // poses alone, whether a victim comes into view within a short run depends on the planner's
+  // timing: 1 in one 60 s run, 0 in the next); Robot2 at the first start pose.
+  o.config.robots = {{"Robot1", "USARBot.P2AT", std::nullopt, geometry::SE2(4.0, 5.9, 0.0)},
+                     {"Robot2", "USARBot.P2AT", "Start1", std::nullopt}};
+  auto result = RunMission(o);
+  sim.Stop();
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  EXPECT_EQ(result->stop_reason, "duration");
+  auto truth = evaluation::LoadClearedTruth(world, (dir / "truth").string());
+  ASSERT_TRUE(truth.ok()) << truth.error().Message();
+  auto score = evaluation::ScoreLandmarkFiles((dir / "out" / "report").string(),
+                                              (dir / "truth" / "landmarks.csv").string());
+  ASSERT_TRUE(score.ok()) << score.error().Message();
+  const auto& v = score->victims;
+  std::printf("office-ut2004, 2 robots, 30 s: %zu victims in view, %zu reported, %zu false, "
+              "RMS %.3f m, max %.3f m\n",
+              truth->victims_in_view.size(), v.estimates, v.false_reports, v.rms_m, v.max_m);
+  // Measured: Victim9 (6.57, 5.90) in view, reported 0.067 m and 0.108 m off in two runs.
+  ASSERT_FALSE(truth->victims_in_view.empty()) << "no victim in view: the test proves nothing";
+  for (const std::int64_t id : truth->victims_in_view) {
+    const auto pair = std::find_if(v.pairs.begin(), v.pairs.end(),
+                                   [&](const evaluation::LandmarkPair& p) { return p.truth.id == id; });
+    ASSERT_NE(pair, v.pairs.end()) << "victim " << id << " was in view and is not reported";
+    EXPECT_LE(pair->error_m, 0.5) << "victim " << id;
+  }
+  EXPECT_EQ(v.false_reports, 0u);
+  const std::string txt = testing::ReadText(dir / "out" / "report" / "victims.txt");
+  EXPECT_NE(txt.find(", 0, VictSensor\n"), std::string::npos) << txt;
+
+  ReplayOptions ro;
+  ro.config = o.config.slam;
+  ro.write_report = true;
+  auto replayed = Replay((dir / "out" / "session.log").string(), (dir / "replay").string(), ro);
+  ASSERT_TRUE(replayed.ok()) << replayed.error().Message();
+  for (const char* f : {"report/victims.txt", "report/victims.csv"}) {
     EXPECT_EQ(testing::ReadText(dir / "out" / f), testing::ReadText(dir / "replay" / f)) << f;
   }
 }

@@ -83,14 +83,18 @@ inline double TestSlowdown() {
   return f >= 1.0 ? f : 1.0;
 }
 
-// The simulator on the testroom, serving from a thread until Stop() (which writes the truth).
-// `time_scale`: simulated seconds per wall second, divided by TestSlowdown().
+// The simulator on the testroom (or `world`), serving from a thread until Stop() (which writes
+// the truth). `time_scale`: simulated seconds per wall second, divided by TestSlowdown();
+// `tweak` changes the world's simulator options (e.g. server.spawn_delay_s).
 class Simulator {
  public:
-  Simulator(double time_scale, const std::string& truth_dir, std::uint16_t port = 0) {
+  Simulator(double time_scale, const std::string& truth_dir, std::uint16_t port = 0,
+            const std::string& world_file = Testroom(),
+            const std::function<void(sim::SimOptions&)>& tweak = {}) {
     sim::SimOptions sim_options;
-    auto world = config::LoadWorld(Testroom(), &sim_options);
+    auto world = config::LoadWorld(world_file, &sim_options);
     EXPECT_TRUE(world.ok());
+    if (tweak) tweak(sim_options);
     sim::server::ServerOptions o;
     o.port = port;
     o.time_scale = time_scale / TestSlowdown();
