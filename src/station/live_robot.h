@@ -45,6 +45,7 @@ struct LiveRobotStatus {
   std::size_t scans_received = 0, scans_processed = 0, scans_dropped = 0;
   std::size_t queue_depth = 0, max_queue_depth = 0;
   std::size_t tags_released = 0, releases_failed = 0;
+  std::size_t laser_reasks = 0;  // GETCONF/GETGEO of the laser sent again (laser_reask.h)
   MappingStats mapping;
   double last_lag_s = 0.0, max_lag_s = 0.0;  // receipt -> processed, wall seconds
   double slam_time_s = 0.0;  // wall time the SLAM thread spent processing (not waiting)

@@ -82,6 +82,7 @@ Status RobotSession::Spawn(const std::map<std::string, geometry::SE2>& start_pos
   {
     std::lock_guard lock(stream_mu_);
     decoder_.SetStartPoses(start_poses);
+    reask_ = LaserReask{};  // a new spawn: its own asks
   }
   usarsim::Init init;
   init.class_name = spawn_.class_name;
@@ -94,6 +95,10 @@ Status RobotSession::Spawn(const std::map<std::string, geometry::SE2>& start_pos
     init.rotation = wire.orientation;
   }
   if (Status st = Send(init); !st) return st;
+  return AskSensorDescriptions();
+}
+
+Status RobotSession::AskSensorDescriptions() {
   // The laser's CONF and GEO (its limits and mount), then the victim sensors' (their range, field
   // of view and mount: the cleared area of the report). A server without the sensor says nothing.
   for (const char* type : {"RangeScanner", "VictRFID", "VictSensor"}) {
@@ -127,7 +132,7 @@ Status RobotSession::Send(const usarsim::Message& message) {
 
 void RobotSession::OnLine(std::string_view line) {
   const double now = Now();
-  std::lock_guard stream(stream_mu_);
+  std::unique_lock stream(stream_mu_);
   if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kReceived, line);
   decoded_.clear();
   auto message = usarsim::Decode(line);
@@ -136,6 +141,9 @@ void RobotSession::OnLine(std::string_view line) {
               : command ? OkStatus()
                         : decoder_.Feed(spawn_.name, *message, &decoded_);
   const ValidationStats* validation = decoder_.validation(spawn_.name);
+  const std::optional<double> reading_s = st && message ? ReadingTime(*message) : std::nullopt;
+  const bool ask_again =
+      reading_s && reask_.Step(decoder_.AwaitingLaserReplies(spawn_.name), *reading_s);
   bool res_ok = false, res_failed = false;
   if (message) {
     if (const auto* res = std::get_if<usarsim::Res>(&*message); res && res->type == "RFIDReleaser") {
@@ -158,12 +166,20 @@ void RobotSession::OnLine(std::string_view line) {
       }
     }
     if (validation != nullptr) NoteValidation(*validation, now);
-    if (const auto t = st && message ? ReadingTime(*message) : std::nullopt)
-      status_.reading_sim_s = *t;
+    if (reading_s) status_.reading_sim_s = *reading_s;
     status_.tags_released += res_ok ? 1 : 0;
     status_.releases_failed += res_failed ? 1 : 0;
+    status_.laser_reasks += ask_again ? 1 : 0;
   }
   for (auto& e : decoded_) Push(std::move(e), now);
+  const int asked = reask_.asked();
+  stream.unlock();  // Send records and decodes under it
+  if (ask_again) {
+    spdlog::warn("{}: the server has not answered GETCONF/GETGEO of the laser while it streams "
+                 "readings (sent before the robot existed?): asking again ({} of {})",
+                 spawn_.name, asked, LaserReaskOptions{}.max_asks);
+    if (Status sent = AskSensorDescriptions(); !sent) spdlog::warn("{}", sent.error().Message());
+  }
 }
 
 void RobotSession::NoteValidation(const ValidationStats& v, double now) {

@@ -8,6 +8,9 @@
 //                      (at the session's end it places the readings still waiting for a scan)
 //   control thread:    Connect, Spawn, Send (recorded and fed to the decoder like received
 //                      lines), StopSession, JoinEnded
+//   The connection thread sends too, through the same Send: the laser's and victim sensors'
+//   GETCONF / GETGEO again while the decoder still waits for the laser's replies (laser_reask.h:
+//   a server that dropped them because they came before the robot existed).
 //
 // Every line is recorded and decoded under one per-robot lock, so the decoder sees this robot's
 // lines in exactly the order of the session log, and a replay rebuilds the same track.
@@ -34,6 +37,7 @@
 #include "graph/graph.h"
 #include "scan/laser_scan.h"
 #include "slam/robot_slam.h"
+#include "station/laser_reask.h"
 #include "station/live_robot.h"
 #include "station/robot_tracks.h"
 #include "station/session_recorder.h"
@@ -91,6 +95,8 @@ class RobotSession final : public LiveRobot {
   // The session clock (the recorder's), 0 without a recorder.
   double Now() const { return recorder_ != nullptr ? recorder_->Now() : 0.0; }
   void SlamLoop();
+  // GETCONF and GETGEO of the laser and the victim sensors (after INIT, and asked again).
+  Status AskSensorDescriptions();
 
   RobotId id_;
   RobotSpawn spawn_;
@@ -103,6 +109,7 @@ class RobotSession final : public LiveRobot {
 
   mutable std::mutex stream_mu_;  // recording + decoding order
   StreamDecoder decoder_;
+  LaserReask reask_;  // under stream_mu_
   std::vector<StreamInput> decoded_;
 
   mutable std::mutex mu_;  // queue and status

@@ -19,6 +19,7 @@
 #include "evaluation/cleared_truth.h"
 #include "evaluation/landmark_score.h"
 #include "evaluation/scoring.h"
+#include "io/session_log.h"
 #include "sim_fixture.h"
 #include "station/replay.h"
 #include "support/files.h"
@@ -154,6 +155,50 @@ TEST(Mission, Ut2004VictSensorPartsBecomeReportedVictimsAndReplayGivesTheSame) {
   for (const char* f : {"report/victims.txt", "report/victims.csv"}) {
     EXPECT_EQ(testing::ReadText(dir / "out" / f), testing::ReadText(dir / "replay" / f)) << f;
   }
+}
+
+// A server that drops the GETCONF / GETGEO sent right after INIT (the robot exists 0.3 s later,
+// as on a real server) is asked again while its readings are held: the replies come, and every
+// scan (the held ones too) has the laser's mount (0.144 m ahead on the P2AT) instead of none.
+TEST(Mission, ALaserWhoseConfAndGeoWereDroppedIsAskedAgain) {
+  const fs::path dir = testing::FreshTestDir("mission");
+  Simulator sim(5.0, "", 0, testing::Testroom(),
+                [](sim::SimOptions& s) { s.server.spawn_delay_s = 0.3; });
+  MissionOptions o = Options(sim.port(), dir / "out", 1, 8.0);
+  auto result = RunMission(o);
+  sim.Stop();
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  ASSERT_EQ(result->robots.size(), 1u);
+  std::ifstream in(dir / "out" / "session.log");
+  ASSERT_TRUE(in.good());
+  StreamDecoder decoder;
+  std::vector<StreamInput> out;
+  int asks = 0, conf_replies = 0;
+  for (std::string text; std::getline(in, text);) {
+    auto record = io::ParseSessionRecord(text);
+    if (!record) continue;
+    if (record->direction == io::Direction::kSent &&
+        record->line.rfind("GETCONF {Type RangeScanner}", 0) == 0) {
+      ++asks;
+    }
+    if (record->direction == io::Direction::kReceived &&
+        record->line.rfind("CONF {Type RangeScanner}", 0) == 0) {
+      ++conf_replies;
+    }
+    static_cast<void>(decoder.Feed(record->robot, record->line, &out));
+  }
+  decoder.Flush(&out);
+  EXPECT_GE(asks, 2);  // the lost one, then at least one more
+  EXPECT_LE(asks, 4);  // at most 3 more
+  EXPECT_GE(conf_replies, 1);
+  int scans = 0;
+  for (const auto& e : out) {
+    if (const auto* s = std::get_if<ScanInput>(&e)) {
+      ++scans;
+      EXPECT_NEAR(s->scan->robot_T_laser.x(), 0.144, 0.01) << "scan at " << s->scan->timestamp_s;
+    }
+  }
+  EXPECT_GT(scans, 20);
 }
 
 TEST(Mission, WaitsForAServerThatStartsLateAndSaysSo) {
