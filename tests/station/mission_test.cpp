@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -191,14 +192,15 @@ TEST(Mission, ALaserWhoseConfAndGeoWereDroppedIsAskedAgain) {
   EXPECT_GE(asks, 2);  // the lost one, then at least one more
   EXPECT_LE(asks, 4);  // at most 3 more
   EXPECT_GE(conf_replies, 1);
-  int scans = 0;
+  int scans = 0, without_mount = 0;  // UDK writes the 0.144 m mount as 0.14
   for (const auto& e : out) {
     if (const auto* s = std::get_if<ScanInput>(&e)) {
       ++scans;
-      EXPECT_NEAR(s->scan->robot_T_laser.x(), 0.144, 0.01) << "scan at " << s->scan->timestamp_s;
+      without_mount += std::abs(s->scan->robot_T_laser.x() - 0.144) > 0.01;
     }
   }
   EXPECT_GT(scans, 20);
+  EXPECT_EQ(without_mount, 0) << "of " << scans << " scans";
 }
 
 TEST(Mission, WaitsForAServerThatStartsLateAndSaysSo) {
