@@ -133,7 +133,7 @@ class StreamDecoder {
   // True while the robot streams readings (held here) but its GETCONF / GETGEO {Type
   // RangeScanner} is unanswered. A real server drops commands that come before the robot
   // exists (the bot spawns a tick after INIT; `manifold sim` with server.spawn_delay_s), so
-  // the caller may send them again now.
+  // the robot session sends them again (laser_reask.h).
   bool AwaitingLaserReplies(const std::string& robot) const;
 
   // Start poses learnt elsewhere (the live station asks on one robot's connection only).

@@ -10,8 +10,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <tuple>
 
+#include "io/mission_report.h"
 #include "io/session_log.h"
 #include "station/replay.h"
 
@@ -448,6 +450,29 @@ TEST(StreamDecoderSessions, EachSessionReplays) {
     EXPECT_TRUE(std::filesystem::exists(out / "trajectories" / "Robot1.tum")) << file;
     std::filesystem::remove_all(out);
   }
+}
+
+// The hand-written UT2004 session's two VictSensor reports (a Head and an Arm each, no GEO)
+// become one victim of the replay's report: at the parts' centroid from the robot's pose then,
+// Start1 (1, 1) plus its 0.4 m of odometry: (1.4 + (2.65 + 3.11) / 2, 1 - (0.33 + 0.44) / 2).
+TEST(StreamDecoderSessions, TheUt2004SessionsVictSensorPartsReplayToAReportedVictim) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("manifold_victsensor_replay_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  ReplayOptions options;
+  options.write_report = true;
+  auto summary = Replay(FixturePath("session-ut2004-handwritten.log"), out.string(), options);
+  ASSERT_TRUE(summary.ok()) << summary.error().Message();
+  std::ifstream in(out / "report" / "victims.txt");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto rows = io::ParseVictimsTxt(text, "victims.txt");
+  ASSERT_TRUE(rows.ok()) << rows.error().Message();
+  ASSERT_EQ(rows->size(), 1u) << text;
+  EXPECT_NE(text.find(", 0, VictSensor\n"), std::string::npos) << text;
+  // 0.1 m: the scan matcher may move the made-up scans' poses a little off the odometry.
+  EXPECT_NEAR((*rows)[0].world_p.x, 4.28, 0.1) << text;
+  EXPECT_NEAR((*rows)[0].world_p.y, 0.615, 0.1) << text;
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace
