@@ -20,7 +20,9 @@ Result<WrittenOutputs> WriteMissionOutputs(const std::string& dir, const OutputJ
   const MapOptions map{slam.map, slam.map_margin_m, "manifold mission",
                        slam.map_max_megapixels * 1e6};
   const grid::OccupancyGrid grid = RenderMap(*output_graph->graph, map, output_graph->tracks);
-  if (auto st = WriteMapAndGraph(dir, grid, *output_graph->graph, output_graph->tracks, map.title);
+  if (auto st = WriteMapAndGraph(
+          dir, grid, *output_graph->graph, output_graph->tracks, map.title,
+          PartsVictimLandmarks(*output_graph->graph, job.tracks, report.victim_parts));
       !st) {
     return st.error();
   }

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "common/text.h"
+#include "mapping/victim_merge.h"
 
 namespace manifold::station {
 namespace {
@@ -141,17 +142,15 @@ mapping::VictimEstimate PartsVictimOf(const slam::PartsVictim& v, std::int64_t i
   return out;
 }
 
-// The victims of the VictSensor parts, numbered after the largest VictRFID id.
-void AddPartsVictims(const graph::GraphData& graph, const std::vector<AnchoredTrajectory>& tracks,
-                     const slam::VictimPartsOptions& options,
-                     std::vector<mapping::VictimEstimate>& victims) {
-  const auto parts = PartSightings(graph, tracks);
-  if (parts.empty()) return;
+// The largest victim id of the graph's observations (0 without any).
+std::int64_t LastVictimId(const graph::GraphData& graph) {
   std::int64_t last = 0;
-  for (const auto& v : victims) last = std::max(last, v.id);
-  for (const slam::PartsVictim& v : slam::ClusterVictimParts(parts, options)) {
-    victims.push_back(PartsVictimOf(v, last + v.number, parts));
-  }
+  graph.observations().ForEach([&](const graph::LandmarkObservation& o) {
+    if (o.landmark.type == LandmarkType::kVictim && graph.FindNode(o.node) != nullptr) {
+      last = std::max(last, o.landmark.id);
+    }
+  });
+  return last;
 }
 
 std::string Num(double v, int decimals) { return FixedDecimals(v, decimals); }
@@ -179,6 +178,30 @@ VictimSensorSweep SweepOf(const graph::GraphData& graph, const AnchoredTrajector
 }
 
 }  // namespace
+
+std::vector<mapping::VictimEstimate> PartsVictims(const graph::GraphData& graph,
+                                                  const std::vector<AnchoredTrajectory>& tracks,
+                                                  const slam::VictimPartsOptions& options) {
+  std::vector<mapping::VictimEstimate> out;
+  const auto parts = PartSightings(graph, tracks);
+  if (parts.empty()) return out;
+  const std::int64_t last = LastVictimId(graph);
+  for (const slam::PartsVictim& v : slam::ClusterVictimParts(parts, options)) {
+    out.push_back(PartsVictimOf(v, last + v.number, parts));
+  }
+  return out;
+}
+
+std::vector<LandmarkEstimate> PartsVictimLandmarks(const graph::GraphData& graph,
+                                                   const std::vector<AnchoredTrajectory>& tracks,
+                                                   const slam::VictimPartsOptions& options) {
+  std::vector<LandmarkEstimate> out;
+  for (const mapping::VictimEstimate& v : PartsVictims(graph, tracks, options)) {
+    out.push_back({{LandmarkType::kVictim, v.id}, v.world_p, v.sightings.size(),
+                   mapping::SightingSpread(v), ""});
+  }
+  return out;
+}
 
 std::pair<std::string, std::string> VictimNameAndStatus(const std::string& info) {
   const std::size_t space = info.find(' ');
@@ -209,7 +232,9 @@ GraphReport MakeGraphReport(const graph::GraphData& graph,
       out.input.tags.push_back({id.id, Mean(s), s.size(), "", std::nullopt, std::nullopt});
     }
   }
-  AddPartsVictims(graph, tracks, victim_parts, out.input.victims);
+  for (auto& v : PartsVictims(graph, tracks, victim_parts)) {
+    out.input.victims.push_back(std::move(v));
+  }
   PairDrops(seen, ReleasesOf(graph, tracks), out.input.tags);
   for (const auto& t : tracks) {
     VictimSensorSweep sweep = SweepOf(graph, t, default_view, out.notes);

@@ -52,6 +52,16 @@ GraphReport MakeGraphReport(const graph::GraphData& graph,
                             const mapping::VictimSensorView& default_view,
                             const slam::VictimPartsOptions& victim_parts = {});
 
+// The victims of every robot's VictSensor parts at the graph's poses (as in the report), and
+// the same as landmarks for landmarks.csv and map.png (outputs.h: WriteMapAndGraph), which list
+// the graph's landmarks and so no victim of parts otherwise.
+std::vector<mapping::VictimEstimate> PartsVictims(const graph::GraphData& graph,
+                                                  const std::vector<AnchoredTrajectory>& tracks,
+                                                  const slam::VictimPartsOptions& options = {});
+std::vector<LandmarkEstimate> PartsVictimLandmarks(const graph::GraphData& graph,
+                                                   const std::vector<AnchoredTrajectory>& tracks,
+                                                   const slam::VictimPartsOptions& options = {});
+
 // "Victim3 alive" -> {"Victim3", "alive"}; a text without a space is a name without status.
 std::pair<std::string, std::string> VictimNameAndStatus(const std::string& info);
 

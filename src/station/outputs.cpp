@@ -127,7 +127,8 @@ Result<double> WriteMapAndGraph(const std::string& dir, const graph::GraphData& 
 Result<double> WriteMapAndGraph(const std::string& dir, const grid::OccupancyGrid& grid,
                                 const graph::GraphData& data,
                                 const std::vector<RobotTrajectory>& tracks,
-                                const std::string& title) {
+                                const std::string& title,
+                                const std::vector<LandmarkEstimate>& more_landmarks) {
   if (Status s = io::WriteMapServer(grid, dir + "/map"); !s) return s.error();
   mapping::Annotations annotations;
   annotations.title = title;
@@ -137,7 +138,8 @@ Result<double> WriteMapAndGraph(const std::string& dir, const grid::OccupancyGri
     for (const auto& p : t.poses) traj.points_world.push_back(p.pose.translation());
     annotations.trajectories.push_back(std::move(traj));
   }
-  const auto landmarks = EstimateLandmarks(data);
+  auto landmarks = EstimateLandmarks(data);
+  landmarks.insert(landmarks.end(), more_landmarks.begin(), more_landmarks.end());
   for (const auto& l : landmarks) {
     const bool victim = l.id.type == LandmarkType::kVictim;
     std::string label = std::to_string(l.id.id);

@@ -92,11 +92,13 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
 Result<double> WriteMapAndGraph(const std::string& dir, const graph::GraphData& data,
                         const std::vector<RobotTrajectory>& tracks, const MapOptions& options);
 // The same with the map already rendered (RenderMap), e.g. shared with the report; returns
-// grid's resolution.
+// grid's resolution. `more_landmarks` (the victims of VictSensor parts, which are no graph
+// landmarks: graph_report.h) are drawn and listed after the graph's.
 Result<double> WriteMapAndGraph(const std::string& dir, const grid::OccupancyGrid& grid,
                                 const graph::GraphData& data,
                                 const std::vector<RobotTrajectory>& tracks,
-                                const std::string& title);
+                                const std::string& title,
+                                const std::vector<LandmarkEstimate>& more_landmarks = {});
 
 // The tracks as DIR/trajectories/<name>.tum, or DIR/trajectory.tum for a single unnamed log.
 Status WriteTrajectories(const std::string& dir, const std::vector<RobotTrajectory>& tracks,

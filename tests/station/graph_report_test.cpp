@@ -167,6 +167,13 @@ TEST(GraphReport, VictSensorPartsOfBothRobotsClusterIntoOneVictimAtTheBodysMiddl
       EXPECT_NEAR(s.world_p.y, 1.0, 1e-9);
     }
   }
+  // The same victim as a landmark for landmarks.csv and map.png.
+  const auto data = f.graph.Snapshot();
+  const auto landmarks = PartsVictimLandmarks(*data, f.tracks);
+  ASSERT_EQ(landmarks.size(), 1u);
+  EXPECT_EQ(landmarks[0].id, (LandmarkId{LandmarkType::kVictim, 4}));
+  EXPECT_NEAR(landmarks[0].world_p.x, v.world_p.x, 1e-12);
+  EXPECT_EQ(landmarks[0].observations, 3u);
 }
 
 TEST(GraphReport, VictimTextSplitsIntoNameAndStatus) {

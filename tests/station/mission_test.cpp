@@ -117,10 +117,13 @@ TEST(Mission, Ut2004VictSensorPartsBecomeReportedVictimsAndReplayGivesTheSame) {
   const fs::path dir = testing::FreshTestDir("mission");
   const std::string world = std::string(MANIFOLD_SOURCE_DIR) + "/maps/office-ut2004/world.yaml";
   Simulator sim(6.0, (dir / "truth").string(), 0, world);
-  MissionOptions o = Options(sim.port(), dir / "out", 2, 30.0);
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 20.0);
   // Robot1 starts in Victim9's room, 2.6 m west of it and facing it (explored from the start
   // poses alone, whether a victim comes into view within a short run depends on the planner's
-  // timing: 1 in one 60 s run, 0 in the next); Robot2 at the first start pose.
+  // timing: 1 in one 60 s run, 0 in the next); Robot2 at the first start pose. 20 s: in a 30 s
+  // run Robot1 also glimpsed Victim4 in its last 0.3 s (4 reports of a few parts), reported
+  // 0.479 m off (the centroid of the parts in view leans towards them): within the target, but
+  // by the end's timing, which this test is not about.
   o.config.robots = {{"Robot1", "USARBot.P2AT", std::nullopt, geometry::SE2(4.0, 5.9, 0.0)},
                      {"Robot2", "USARBot.P2AT", "Start1", std::nullopt}};
   auto result = RunMission(o);
@@ -133,10 +136,10 @@ TEST(Mission, Ut2004VictSensorPartsBecomeReportedVictimsAndReplayGivesTheSame) {
                                               (dir / "truth" / "landmarks.csv").string());
   ASSERT_TRUE(score.ok()) << score.error().Message();
   const auto& v = score->victims;
-  std::printf("office-ut2004, 2 robots, 30 s: %zu victims in view, %zu reported, %zu false, "
+  std::printf("office-ut2004, 2 robots, 20 s: %zu victims in view, %zu reported, %zu false, "
               "RMS %.3f m, max %.3f m\n",
               truth->victims_in_view.size(), v.estimates, v.false_reports, v.rms_m, v.max_m);
-  // Measured: Victim9 (6.57, 5.90) in view, reported 0.067 m and 0.108 m off in two runs.
+  // Measured: Victim9 (6.57, 5.90) in view, reported 0.067-0.148 m off over five runs.
   ASSERT_FALSE(truth->victims_in_view.empty()) << "no victim in view: the test proves nothing";
   for (const std::int64_t id : truth->victims_in_view) {
     const auto pair = std::find_if(v.pairs.begin(), v.pairs.end(),
@@ -153,7 +156,9 @@ TEST(Mission, Ut2004VictSensorPartsBecomeReportedVictimsAndReplayGivesTheSame) {
   ro.write_report = true;
   auto replayed = Replay((dir / "out" / "session.log").string(), (dir / "replay").string(), ro);
   ASSERT_TRUE(replayed.ok()) << replayed.error().Message();
-  for (const char* f : {"report/victims.txt", "report/victims.csv"}) {
+  // landmarks.csv lists them too (map.png draws them), live and replayed alike.
+  EXPECT_NE(testing::ReadText(dir / "out" / "landmarks.csv").find("victim,"), std::string::npos);
+  for (const char* f : {"report/victims.txt", "report/victims.csv", "landmarks.csv"}) {
     EXPECT_EQ(testing::ReadText(dir / "out" / f), testing::ReadText(dir / "replay" / f)) << f;
   }
 }
@@ -235,7 +240,7 @@ TEST(Mission, NoServerWithinTheStartupTimeoutIsAClearError) {
 TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
   const fs::path dir = testing::FreshTestDir("mission");
   Simulator sim(8.0, "");
-  MissionOptions o = Options(sim.port(), dir / "out", 2, 30.0);
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 20.0);
   o.reconnect_delay_s = 0.3;
   Lines lines;
   o.status = lines.Sink();
