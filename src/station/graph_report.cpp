@@ -197,8 +197,12 @@ std::vector<LandmarkEstimate> PartsVictimLandmarks(const graph::GraphData& graph
                                                    const slam::VictimPartsOptions& options) {
   std::vector<LandmarkEstimate> out;
   for (const mapping::VictimEstimate& v : PartsVictims(graph, tracks, options)) {
-    out.push_back({{LandmarkType::kVictim, v.id}, v.world_p, v.sightings.size(),
-                   mapping::SightingSpread(v), ""});
+    LandmarkEstimate l;
+    l.id = {LandmarkType::kVictim, v.id};
+    l.world_p = v.world_p;
+    l.observations = v.sightings.size();
+    l.spread_m = mapping::SightingSpread(v);
+    out.push_back(l);
   }
   return out;
 }
@@ -249,9 +253,8 @@ Result<io::ReportSummary> WriteGraphReport(const std::string& dir, const grid::O
                                            const mapping::MissionInfo& info,
                                            const BundleOptions& options,
                                            std::vector<std::string>* notes) {
-  const GraphReport report =
-      MakeGraphReport(*output.graph, output.tracks, tracks, info, options.default_victim_sensor,
-                      options.victim_parts);
+  const GraphReport report = MakeGraphReport(*output.graph, output.tracks, tracks, info,
+                                             options.default_victim_sensor, options.victim_parts);
   if (notes != nullptr) *notes = report.notes;
   return WriteReportBundle(dir, grid, report.input, report.sweeps, options);
 }

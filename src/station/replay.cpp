@@ -238,9 +238,9 @@ Result<ReplaySummary> WriteReplayOutputs(const std::string& log_path, const std:
   const MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay",
                        options.config.map_max_megapixels * 1e6};
   const grid::OccupancyGrid grid = RenderMap(*out.graph, map, out.tracks);
-  auto written =
-      WriteMapAndGraph(out_dir, grid, *out.graph, out.tracks, map.title,
-                       PartsVictimLandmarks(*out.graph, replayed.tracks, options.report.victim_parts));
+  auto written = WriteMapAndGraph(
+      out_dir, grid, *out.graph, out.tracks, map.title,
+      PartsVictimLandmarks(*out.graph, replayed.tracks, options.report.victim_parts));
   if (!written) return written.error();
   if (*written > map.grid.resolution_m) s.map_coarsened_to_m = *written;
   if (Status st = WriteTrajectories(out_dir, out.tracks, replayed.single_file); !st) {

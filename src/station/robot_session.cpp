@@ -175,9 +175,10 @@ void RobotSession::OnLine(std::string_view line) {
   const int asked = reask_.asked();
   stream.unlock();  // Send records and decodes under it
   if (ask_again) {
-    spdlog::warn("{}: the server has not answered GETCONF/GETGEO of the laser while it streams "
-                 "readings (sent before the robot existed?): asking again ({} of {})",
-                 spawn_.name, asked, LaserReaskOptions{}.max_asks);
+    spdlog::warn(
+        "{}: the server has not answered GETCONF/GETGEO of the laser while it streams "
+        "readings (sent before the robot existed?): asking again ({} of {})",
+        spawn_.name, asked, LaserReaskOptions{}.max_asks);
     if (Status sent = AskSensorDescriptions(); !sent) spdlog::warn("{}", sent.error().Message());
   }
 }

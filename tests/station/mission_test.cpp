@@ -136,14 +136,16 @@ TEST(Mission, Ut2004VictSensorPartsBecomeReportedVictimsAndReplayGivesTheSame) {
                                               (dir / "truth" / "landmarks.csv").string());
   ASSERT_TRUE(score.ok()) << score.error().Message();
   const auto& v = score->victims;
-  std::printf("office-ut2004, 2 robots, 20 s: %zu victims in view, %zu reported, %zu false, "
-              "RMS %.3f m, max %.3f m\n",
-              truth->victims_in_view.size(), v.estimates, v.false_reports, v.rms_m, v.max_m);
+  std::printf(
+      "office-ut2004, 2 robots, 20 s: %zu victims in view, %zu reported, %zu false, "
+      "RMS %.3f m, max %.3f m\n",
+      truth->victims_in_view.size(), v.estimates, v.false_reports, v.rms_m, v.max_m);
   // Measured: Victim9 (6.57, 5.90) in view, reported 0.067-0.148 m off over five runs.
   ASSERT_FALSE(truth->victims_in_view.empty()) << "no victim in view: the test proves nothing";
   for (const std::int64_t id : truth->victims_in_view) {
-    const auto pair = std::find_if(v.pairs.begin(), v.pairs.end(),
-                                   [&](const evaluation::LandmarkPair& p) { return p.truth.id == id; });
+    const auto pair =
+        std::find_if(v.pairs.begin(), v.pairs.end(),
+                     [&](const evaluation::LandmarkPair& p) { return p.truth.id == id; });
     ASSERT_NE(pair, v.pairs.end()) << "victim " << id << " was in view and is not reported";
     EXPECT_LE(pair->error_m, 0.5) << "victim " << id;
   }

@@ -319,9 +319,9 @@ TEST(StreamDecoder, VictSensorPartsComeWithTheReportThroughTheSensorsMount) {
   Feed(d, "A",
        "GEO {Type VictSensor} {Name VictSensor Location 0.0000,0.0000,0.0000 Orientation "
        "0.0000,0.0000,1.5708 Mount HARD}");
-  const auto turned =
-      Feed(d, "A", "SEN {Time 5611} {Type VictSensor} {Name VictSensor} {PartName Head} "
-                   "{Location 1.00,0.00,0.10}");
+  const auto turned = Feed(d, "A",
+                           "SEN {Time 5611} {Type VictSensor} {Name VictSensor} {PartName Head} "
+                           "{Location 1.00,0.00,0.10}");
   ASSERT_EQ(turned.size(), 1u);
   const auto& head = std::get<VictimSensorInput>(turned[0]).parts.at(0);
   EXPECT_NEAR(head.robot_p_part.x, 0.0, 1e-4);
@@ -431,8 +431,9 @@ TEST(StreamDecoderSessions, HandWrittenUt2004Session) {
   EXPECT_NEAR(d.scans.front().world_T_start->y(), 1.0, 1e-9);  // {Location 1.00,-1.00,1.80}
   ASSERT_TRUE(d.scans.back().odom_T_robot.has_value());
   EXPECT_NEAR(d.scans.back().odom_T_robot->x(), 0.4, 1e-9);  // drove 0.4 m
-  EXPECT_EQ(d.sightings, 18);     // RFID (with Mem) and RFIDTag tags
-  EXPECT_EQ(d.victim_parts, 4);   // two VictSensor reports of a Head and an Arm
+  // RFID (with Mem) and RFIDTag tags, and two VictSensor reports of a Head and an Arm.
+  EXPECT_EQ(d.sightings, 18);
+  EXPECT_EQ(d.victim_parts, 4);
 }
 
 // `manifold replay` of each recorded session: one robot, every scan mapped.
