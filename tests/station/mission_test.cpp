@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +17,10 @@
 #include <sstream>
 #include <thread>
 
+#include "evaluation/cleared_truth.h"
+#include "evaluation/landmark_score.h"
 #include "evaluation/scoring.h"
+#include "io/session_log.h"
 #include "sim_fixture.h"
 #include "station/replay.h"
 #include "support/files.h"
@@ -104,6 +109,107 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
   }
 }
 
+// UT2004's VictSensor reports body parts and no victim: the report clusters them into victims.
+// Every victim truly in the sensor's view (the simulator's test on its true poses) is reported
+// within 0.5 m (the target), and nothing else; the replay of the session log gives the
+// same victims.
+TEST(Mission, Ut2004VictSensorPartsBecomeReportedVictimsAndReplayGivesTheSame) {
+  const fs::path dir = testing::FreshTestDir("mission");
+  const std::string world = std::string(MANIFOLD_SOURCE_DIR) + "/maps/office-ut2004/world.yaml";
+  Simulator sim(6.0, (dir / "truth").string(), 0, world);
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 20.0);
+  // Robot1 starts in Victim9's room, 2.6 m west of it and facing it (explored from the start
+  // poses alone, whether a victim comes into view within a short run depends on the planner's
+  // timing: 1 in one 60 s run, 0 in the next); Robot2 at the first start pose. 20 s: in a 30 s
+  // run Robot1 also glimpsed Victim4 in its last 0.3 s (4 reports of a few parts), reported
+  // 0.479 m off (the centroid of the parts in view leans towards them): within the target, but
+  // by the end's timing, which this test is not about.
+  o.config.robots = {{"Robot1", "USARBot.P2AT", std::nullopt, geometry::SE2(4.0, 5.9, 0.0)},
+                     {"Robot2", "USARBot.P2AT", "Start1", std::nullopt}};
+  auto result = RunMission(o);
+  sim.Stop();
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  EXPECT_EQ(result->stop_reason, "duration");
+  auto truth = evaluation::LoadClearedTruth(world, (dir / "truth").string());
+  ASSERT_TRUE(truth.ok()) << truth.error().Message();
+  auto score = evaluation::ScoreLandmarkFiles((dir / "out" / "report").string(),
+                                              (dir / "truth" / "landmarks.csv").string());
+  ASSERT_TRUE(score.ok()) << score.error().Message();
+  const auto& v = score->victims;
+  std::printf(
+      "office-ut2004, 2 robots, 20 s: %zu victims in view, %zu reported, %zu false, "
+      "RMS %.3f m, max %.3f m\n",
+      truth->victims_in_view.size(), v.estimates, v.false_reports, v.rms_m, v.max_m);
+  // Measured: Victim9 (6.57, 5.90) in view, reported 0.067-0.148 m off over five runs.
+  ASSERT_FALSE(truth->victims_in_view.empty()) << "no victim in view: the test proves nothing";
+  for (const std::int64_t id : truth->victims_in_view) {
+    const auto pair =
+        std::find_if(v.pairs.begin(), v.pairs.end(),
+                     [&](const evaluation::LandmarkPair& p) { return p.truth.id == id; });
+    ASSERT_NE(pair, v.pairs.end()) << "victim " << id << " was in view and is not reported";
+    EXPECT_LE(pair->error_m, 0.5) << "victim " << id;
+  }
+  EXPECT_EQ(v.false_reports, 0u);
+  const std::string txt = testing::ReadText(dir / "out" / "report" / "victims.txt");
+  EXPECT_NE(txt.find(", 0, VictSensor\n"), std::string::npos) << txt;
+
+  ReplayOptions ro;
+  ro.config = o.config.slam;
+  ro.write_report = true;
+  auto replayed = Replay((dir / "out" / "session.log").string(), (dir / "replay").string(), ro);
+  ASSERT_TRUE(replayed.ok()) << replayed.error().Message();
+  // landmarks.csv lists them too (map.png draws them), live and replayed alike.
+  EXPECT_NE(testing::ReadText(dir / "out" / "landmarks.csv").find("victim,"), std::string::npos);
+  for (const char* f : {"report/victims.txt", "report/victims.csv", "landmarks.csv"}) {
+    EXPECT_EQ(testing::ReadText(dir / "out" / f), testing::ReadText(dir / "replay" / f)) << f;
+  }
+}
+
+// A server that drops the GETCONF / GETGEO sent right after INIT (the robot exists 0.3 s later,
+// as on a real server) is asked again while its readings are held: the replies come, and every
+// scan (the held ones too) has the laser's mount (0.144 m ahead on the P2AT) instead of none.
+TEST(Mission, ALaserWhoseConfAndGeoWereDroppedIsAskedAgain) {
+  const fs::path dir = testing::FreshTestDir("mission");
+  Simulator sim(5.0, "", 0, testing::Testroom(),
+                [](sim::SimOptions& s) { s.server.spawn_delay_s = 0.3; });
+  MissionOptions o = Options(sim.port(), dir / "out", 1, 8.0);
+  auto result = RunMission(o);
+  sim.Stop();
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  ASSERT_EQ(result->robots.size(), 1u);
+  std::ifstream in(dir / "out" / "session.log");
+  ASSERT_TRUE(in.good());
+  StreamDecoder decoder;
+  std::vector<StreamInput> out;
+  int asks = 0, conf_replies = 0;
+  for (std::string text; std::getline(in, text);) {
+    auto record = io::ParseSessionRecord(text);
+    if (!record) continue;
+    if (record->direction == io::Direction::kSent &&
+        record->line.rfind("GETCONF {Type RangeScanner}", 0) == 0) {
+      ++asks;
+    }
+    if (record->direction == io::Direction::kReceived &&
+        record->line.rfind("CONF {Type RangeScanner}", 0) == 0) {
+      ++conf_replies;
+    }
+    static_cast<void>(decoder.Feed(record->robot, record->line, &out));
+  }
+  decoder.Flush(&out);
+  EXPECT_GE(asks, 2);  // the lost one, then at least one more
+  EXPECT_LE(asks, 4);  // at most 3 more
+  EXPECT_GE(conf_replies, 1);
+  int scans = 0, without_mount = 0;  // UDK writes the 0.144 m mount as 0.14
+  for (const auto& e : out) {
+    if (const auto* s = std::get_if<ScanInput>(&e)) {
+      ++scans;
+      without_mount += std::abs(s->scan->robot_T_laser.x() - 0.144) > 0.01;
+    }
+  }
+  EXPECT_GT(scans, 20);
+  EXPECT_EQ(without_mount, 0) << "of " << scans << " scans";
+}
+
 TEST(Mission, WaitsForAServerThatStartsLateAndSaysSo) {
   const fs::path dir = testing::FreshTestDir("mission");
   const std::uint16_t port = FreePort();
@@ -136,7 +242,7 @@ TEST(Mission, NoServerWithinTheStartupTimeoutIsAClearError) {
 TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
   const fs::path dir = testing::FreshTestDir("mission");
   Simulator sim(8.0, "");
-  MissionOptions o = Options(sim.port(), dir / "out", 2, 30.0);
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 20.0);
   o.reconnect_delay_s = 0.3;
   Lines lines;
   o.status = lines.Sink();
