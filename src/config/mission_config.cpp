@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <map>
 
+#include "config/yaml_fields.h"
 #include "io/atomic_file.h"
 #include "io/session_log.h"
-#include "config/yaml_fields.h"
 
 namespace manifold::config {
 
@@ -134,6 +134,22 @@ Result<MissionRobot> ReadRobot(const YAML::Node& node, const std::string& where)
   return robot;
 }
 
+// Unique after sanitising: the outputs are named by io::SafeFileName ('a/b' and 'a_b').
+Status CheckFileNames(const std::vector<MissionRobot>& robots, const std::string& where) {
+  std::vector<std::string> names;
+  for (const MissionRobot& r : robots) names.push_back(r.name);
+  const std::optional<io::FileNameClash> clash = io::FindFileNameClash(names);
+  if (!clash) return OkStatus();
+  const std::string at = where + "[" + std::to_string(clash->index) + "].name";
+  const std::string& name = names[clash->index];
+  const std::string& other = names[clash->earlier];
+  const std::string earlier = "robots[" + std::to_string(clash->earlier) + "]";
+  if (other == name) return Error{"robot name '" + name + "' is already used by " + earlier, at};
+  return Error{"robot name '" + name + "' and " + earlier + "'s '" + other +
+                   "' make the same file name '" + clash->file + "'",
+               at};
+}
+
 // The whole `robots:` list: unique names, no start tag given twice.
 Result<std::vector<MissionRobot>> ReadRobots(const YAML::Node& node, const std::string& where) {
   if (!node.IsSequence()) return Error{"expected a list of robots", where};
@@ -141,24 +157,11 @@ Result<std::vector<MissionRobot>> ReadRobots(const YAML::Node& node, const std::
     return Error{"more than " + std::to_string(kMaxRobots) + " robots", where};
   }
   std::vector<MissionRobot> robots;
-  std::map<std::string, std::size_t> names, tags;
+  std::map<std::string, std::size_t> tags;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string at = where + "[" + std::to_string(i) + "]";
     auto robot = ReadRobot(node[i], at);
     if (!robot) return robot.error();
-    // Unique after sanitising: the outputs are named by io::SafeFileName ('a/b' and 'a_b').
-    const std::string file = io::SafeFileName(robot->name);
-    if (const auto [it, fresh] = names.emplace(file, i); !fresh) {
-      const std::string& other = robots[it->second].name;
-      const std::string earlier = "robots[" + std::to_string(it->second) + "]";
-      if (other == robot->name) {
-        return Error{"robot name '" + robot->name + "' is already used by " + earlier,
-                     at + ".name"};
-      }
-      return Error{"robot name '" + robot->name + "' and " + earlier + "'s '" + other +
-                       "' make the same file name '" + file + "'",
-                   at + ".name"};
-    }
     if (robot->start_tag) {
       if (const auto [it, fresh] = tags.emplace(*robot->start_tag, i); !fresh) {
         return Error{"start tag '" + *robot->start_tag + "' is already used by robots[" +
@@ -168,6 +171,7 @@ Result<std::vector<MissionRobot>> ReadRobots(const YAML::Node& node, const std::
     }
     robots.push_back(std::move(*robot));
   }
+  if (Status s = CheckFileNames(robots, where); !s) return s.error();
   return robots;
 }
 
@@ -225,7 +229,8 @@ std::string WriteMissionConfig(const MissionConfig& config) {
   std::string slam_config = c.slam_config_path;
   Section section = MissionConfigSection(c, port, slam_config);
   if (slam_config.empty()) {  // the built-in SLAM defaults: no file to name
-    std::erase_if(section.fields, [](const Field& f) { return std::string(f.key) == "slam_config"; });
+    std::erase_if(section.fields,
+                  [](const Field& f) { return std::string(f.key) == "slam_config"; });
   }
   return WriteSection(section);
 }
@@ -288,7 +293,8 @@ Result<MissionConfig> LoadMissionConfig(const std::string& yaml_path) {
 
 Status CheckWebToken(const std::string& token) {
   // It travels in URLs (?token=...): URL-safe characters only.
-  if (token.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-._~") !=
+  if (token.find_first_not_of(
+          "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-._~") !=
       std::string::npos) {
     return Error{"a token of letters, digits and -._~ only", ""};
   }

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace manifold::io {
@@ -22,7 +23,9 @@ AtomicFile::AtomicFile(std::string path, std::string temp_path, std::FILE* file)
     : path_(std::move(path)), temp_path_(std::move(temp_path)), file_(file) {}
 
 AtomicFile::AtomicFile(AtomicFile&& o) noexcept
-    : path_(std::move(o.path_)), temp_path_(std::move(o.temp_path_)), file_(o.file_),
+    : path_(std::move(o.path_)),
+      temp_path_(std::move(o.temp_path_)),
+      file_(o.file_),
       failed_(o.failed_) {
   o.file_ = nullptr;
 }
@@ -133,6 +136,16 @@ std::string SafeFileName(const std::string& name) {
   }
   if (safe == "." || safe == "..") safe = "_";
   return safe;
+}
+
+std::optional<FileNameClash> FindFileNameClash(const std::vector<std::string>& names) {
+  std::map<std::string, std::size_t> files;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    std::string file = SafeFileName(names[i]);
+    const auto [it, fresh] = files.emplace(file, i);
+    if (!fresh) return FileNameClash{i, it->second, std::move(file)};
+  }
+  return std::nullopt;
 }
 
 }  // namespace manifold::io

@@ -5,8 +5,10 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "common/result.h"
 
@@ -57,5 +59,16 @@ Status PrepareOutputFolder(const std::string& dir);
 // "" becomes "robot", "." and ".." become "_". The simulator's truth files and the station's
 // trajectories use it alike, so scoring pairs them by file name.
 std::string SafeFileName(const std::string& name);
+
+// Two names that make the same SafeFileName (equal names included): names[index] and the
+// earlier names[earlier], both made `file`.
+struct FileNameClash {
+  std::size_t index = 0;
+  std::size_t earlier = 0;
+  std::string file;
+};
+// The first name whose SafeFileName an earlier name already makes; nothing when every name makes
+// its own file. The station's mission config and the simulator's truth writer both check with it.
+std::optional<FileNameClash> FindFileNameClash(const std::vector<std::string>& names);
 
 }  // namespace manifold::io

@@ -13,6 +13,10 @@
 
 namespace manifold::sim {
 
+// Writes every file it can. A robot whose name breaks the station's rules (io::ValidateRobotName:
+// at most 64 bytes, no spaces; unique after io::SafeFileName: of 'a/b' and 'a_b', the second in
+// name order) gets no files, and the result is then an Error naming each such robot and why;
+// landmarks.csv and the other robots' files are written all the same.
 Status WriteTruthFiles(const std::string& dir, const Truth& truth);
 
 // landmarks.csv text: header `type,id,x,y`, tags then victims (4 decimals).

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+
 #include "support/files.h"
 
 namespace manifold::io {
@@ -75,6 +76,20 @@ TEST(SafeFileName, KeepsPlainNamesAndNeutralisesPathsAndOddCharacters) {
   EXPECT_EQ(SafeFileName("a\\b c"), "a_b_c");
   EXPECT_EQ(SafeFileName(".."), "_");
   EXPECT_EQ(SafeFileName(""), "robot");
+}
+
+TEST(FindFileNameClash, NamesTheFirstNameWhoseFileAnEarlierNameMakes) {
+  EXPECT_FALSE(FindFileNameClash({}).has_value());
+  EXPECT_FALSE(FindFileNameClash({"Robot1", "Robot2", "robot1"}).has_value());
+  const auto clash = FindFileNameClash({"x", "a/b", "y", "a_b", "a b"});
+  ASSERT_TRUE(clash.has_value());
+  EXPECT_EQ(clash->index, 3u);
+  EXPECT_EQ(clash->earlier, 1u);
+  EXPECT_EQ(clash->file, "a_b");
+  const auto same = FindFileNameClash({"A", "B", "A"});
+  ASSERT_TRUE(same.has_value());
+  EXPECT_EQ(same->index, 2u);
+  EXPECT_EQ(same->earlier, 0u);
 }
 
 }  // namespace

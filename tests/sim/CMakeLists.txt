@@ -6,3 +6,6 @@ manifold_test(sim_test
 manifold_benchmark(sim_benchmark
   SOURCES ${PROJECT_SOURCE_DIR}/tests/benchmarks/sim_benchmark.cpp
   DEPS manifold::sim manifold::sim_config)
+# The truth writer (a leaf over sim and io): names checked as the station checks them.
+manifold_test(sim_truth_files_test SOURCES truth_files_test.cpp
+  DEPS manifold::sim_truth manifold::test_support)
