@@ -41,7 +41,11 @@ void Add(CLI::App& sub, Args& args) {
   sub.add_option("--duration", args.duration_s,
                  "simulation seconds (the server's Time) until the mission ends (default 300)")
       ->check(CLI::PositiveNumber);
-  sub.add_flag("--force", args.force, "replace an existing DIR/session.log");
+  sub.add_flag("--force", args.force,
+               "replace a previous run in DIR: its session.log, and the outputs manifold wrote "
+               "there (map.pgm, map.yaml, map.png, graph.g2o, landmarks.csv, summary.yaml, "
+               "trajectory.tum, trajectories/*.tum, report/'s files) are removed at the start; "
+               "other files in DIR stay");
   sub.add_option("--startup-timeout", args.startup_timeout_s,
                  "give up when the server has not answered after this many wall seconds "
                  "(default 0: keep retrying until Ctrl-C)")

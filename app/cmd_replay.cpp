@@ -11,6 +11,7 @@
 #include "mission_cli.h"
 #include "progress.h"
 #include "station/operator_actions.h"
+#include "station/previous_outputs.h"
 #include "station/replay.h"
 #include "station/scan_source.h"
 
@@ -58,7 +59,10 @@ void Add(CLI::App& sub, Args& args) {
       "map.pgm + map.yaml (map_server), map.png and summary.yaml. Loops are closed before\n"
       "the outputs (loop_closure in the config; enabled: false turns it off), and also\n"
       "while replaying when loop_closure.online_every_nodes > 0. Corrupt log lines are\n"
-      "reported with their line number and skipped.");
+      "reported with their line number and skipped. A previous run's outputs in DIR are\n"
+      "replaced, all of them: map.pgm, map.yaml, map.png, graph.g2o, landmarks.csv,\n"
+      "summary.yaml, trajectory.tum, trajectories/*.tum and report/'s files are removed before\n"
+      "the new ones are written (after the SLAM work); other files, session.log included, stay.");
 }
 
 int Run(const Args& args) {
@@ -105,6 +109,10 @@ int Run(const Args& args) {
   }
   const auto& s = *result;
   if (!s.input.empty()) std::printf("input: %s; motion prior %s\n", s.input.c_str(), s.motion_prior.c_str());
+  if (const std::string line = station::ClearedOutputsLine(args.out, s.previous_outputs_removed);
+      !line.empty()) {
+    spdlog::info("{}", line);
+  }
   for (const auto& n : s.report_notes) spdlog::info("report: {}", n);
   for (const auto& w : s.warnings) spdlog::warn("{}: {}", args.log, w);
   if (s.lines_skipped > s.warnings.size()) {

@@ -13,6 +13,7 @@
 #include "station/exploration_debug.h"
 #include "station/mission_report.h"
 #include "station/mission_web.h"
+#include "station/previous_outputs.h"
 #include "station/reconnection.h"
 #include "station/robot_session.h"
 #include "station/session_recorder.h"
@@ -281,6 +282,15 @@ Result<std::vector<config::MissionRobot>> MissionRun::OpenRecorder() {
                                           options_.overwrite);
   if (!recorder) return recorder.error();
   recorder_ = std::move(*recorder);
+  // --force replaces the previous run: its log (above) and its other outputs, so that none of
+  // its trajectories stays beside this run's (issue 13).
+  if (options_.overwrite) {
+    auto removed = ClearPreviousOutputs(options_.out_dir);
+    if (!removed) return removed.error();
+    if (const std::string line = ClearedOutputsLine(options_.out_dir, *removed); !line.empty()) {
+      EmitStatus(line);
+    }
+  }
   return provisional;
 }
 

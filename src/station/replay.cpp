@@ -15,6 +15,7 @@
 #include "slam/robot_slam.h"
 #include "station/health.h"
 #include "station/outputs.h"
+#include "station/previous_outputs.h"
 #include "station/replay_view.h"
 #include "station/graph_report.h"
 #include "station/health.h"
@@ -238,6 +239,11 @@ Result<ReplaySummary> WriteReplayOutputs(const std::string& log_path, const std:
   const MapOptions map{options.config.map, options.config.map_margin_m, "manifold replay",
                        options.config.map_max_megapixels * 1e6};
   const grid::OccupancyGrid grid = RenderMap(*out.graph, map, out.tracks);
+  // This replay's outputs replace a previous run's, all of them (issue 13): cleared only now,
+  // after the work, so that a replay that failed leaves the previous outputs as they were.
+  auto removed = ClearPreviousOutputs(out_dir);
+  if (!removed) return removed.error();
+  s.previous_outputs_removed = *removed;
   auto written = WriteMapAndGraph(out_dir, grid, *out.graph, out.tracks, map.title);
   if (!written) return written.error();
   if (*written > map.grid.resolution_m) s.map_coarsened_to_m = *written;

@@ -53,6 +53,8 @@ struct ReplaySummary {
   double real_time_factor = 0.0;  // data_duration_s / wall_time_s
   std::vector<std::string> warnings;
   std::vector<std::string> report_notes;  // what the report had to assume (graph_report.h)
+  // Files of a previous run in the output folder removed before writing (previous_outputs.h).
+  std::size_t previous_outputs_removed = 0;
   Health health;  // what the result's own figures say of it (health.h)
   // Set when the map was too large for map.max_megapixels at its resolution: the coarser
   // resolution it was written at.

@@ -71,6 +71,12 @@ Status WriteTexts(Writer& w, const mapping::ReportInput& in) {
 
 }  // namespace
 
+std::vector<std::string> ReportBundleFiles() {
+  return {"map.tif",       "map.tfw",         "jury.tif",     "jury.tfw",    "annotated.png",
+          "annotated.tif", "annotated.tfw",   "victims.txt",  "victims.csv", "tags.csv",
+          "paths.geojson", "victims.geojson", "tags.geojson", "report.yaml"};
+}
+
 mapping::ClearedArea ClearedAreaOf(const grid::OccupancyGrid& grid,
                                    std::span<const VictimSensorSweep> sweeps,
                                    const mapping::ClearedOptions& options) {

@@ -46,6 +46,9 @@ mapping::ClearedArea ClearedAreaOf(const grid::OccupancyGrid& grid,
                                    std::span<const VictimSensorSweep> sweeps,
                                    const mapping::ClearedOptions& options = {});
 
+// The names of the bundle's files, as WriteReportBundle writes them (for clearing a previous one).
+std::vector<std::string> ReportBundleFiles();
+
 // Writes the bundle into dir (created when missing) and returns what report.yaml says.
 Result<io::ReportSummary> WriteReportBundle(const std::string& dir, const grid::OccupancyGrid& grid,
                                             const mapping::ReportInput& input,

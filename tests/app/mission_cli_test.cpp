@@ -165,12 +165,41 @@ TEST_F(MissionCli, WebOffServesNoPage) {
   EXPECT_NE(text.find("no start poses"), std::string::npos) << text;
 }
 
+// --force replaces a previous run: its session.log and every output manifold wrote (a previous
+// run's trajectories of other robots stayed beside the new ones), nothing else in the folder.
+// Without --force the previous run is left alone. No server: the mission fails after its start,
+// the folder is replaced all the same (its session.log was already).
+TEST_F(MissionCli, ForceReplacesThePreviousOutputsAndNothingElse) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out / "trajectories");
+  for (const char* f : {"session.log", "map.png", "summary.yaml", "trajectories/Old.tum"}) {
+    manifold::testing::WriteText(out / f, "previous run\n");
+  }
+  manifold::testing::WriteText(out / "notes.txt", "the operator's\n");
+  const std::vector<std::string> args{"mission", "--server", "127.0.0.1:1", "--startup-timeout",
+                                      "0.5", "--web", "off", "--out", out.string()};
+  EXPECT_EQ(Wait(Spawn(args, dir_, "keep"), 10s), 1);  // session.log exists: refused
+  EXPECT_TRUE(fs::exists(out / "trajectories" / "Old.tum"));
+  EXPECT_EQ(manifold::testing::ReadText(out / "session.log"), "previous run\n");
+  std::vector<std::string> forced = args;
+  forced.push_back("--force");
+  EXPECT_EQ(Wait(Spawn(forced, dir_, "force"), 10s), 1);  // no server to map
+  const std::string said = manifold::testing::ReadText(dir_ / "force.out") +
+                           manifold::testing::ReadText(dir_ / "force.err");
+  EXPECT_NE(said.find("3 files removed"), std::string::npos) << said;
+  EXPECT_FALSE(fs::exists(out / "trajectories" / "Old.tum"));
+  EXPECT_FALSE(fs::exists(out / "map.png"));
+  EXPECT_FALSE(fs::exists(out / "summary.yaml"));
+  EXPECT_EQ(manifold::testing::ReadText(out / "session.log").rfind("# manifold-session 1", 0), 0u);
+  EXPECT_EQ(manifold::testing::ReadText(out / "notes.txt"), "the operator's\n");
+}
+
 TEST_F(MissionCli, HelpNamesEveryOption) {
   const pid_t help = Spawn({"mission", "--help"}, dir_, "help");
   EXPECT_EQ(Wait(help, 10s), 0);
   const std::string text = manifold::testing::ReadText(dir_ / "help.out");
   for (const char* o : {"--config", "--server", "--robots", "--out", "--duration", "--web",
-                        "--web-token", "SIGTERM"}) {
+                        "--web-token", "--force", "trajectories/*.tum", "SIGTERM"}) {
     EXPECT_NE(text.find(o), std::string::npos) << o;
   }
 }

@@ -34,4 +34,5 @@ manifold_benchmark(slam_log_benchmark
   DEPS manifold::station manifold::config manifold::evaluation manifold::io manifold::slam)
 # The judges' report bundle (GeoTIFFs, jury layer, reports), written by the station.
 manifold_test(station_report_test SOURCES report_export_test.cpp graph_report_test.cpp
+              previous_outputs_test.cpp
               DEPS manifold::station manifold::test_support)

@@ -216,8 +216,28 @@ TEST(Replay, SessionLogReplaysEveryRobotFromItsStartPose) {
   }
   ASSERT_TRUE(writer->Append(12.0, "A", io::Direction::kReceived, "SEN {Type RangeScanner} {Range 1,x}"));
   ASSERT_TRUE(writer->Close());
-  auto r = Replay(log, (dir / "out").string(), {});
+  // A previous run's outputs in the folder, of other robots, and files manifold did not write.
+  const fs::path out = dir / "out";
+  for (const char* f : {"trajectories/Old.tum", "trajectory.tum", "report/victims.txt", "map.png"}) {
+    fs::create_directories((out / f).parent_path());
+    testing::WriteText(out / f, "previous run\n");
+  }
+  testing::WriteText(out / "notes.txt", "the operator's\n");
+  testing::WriteText(out / "trajectories" / "notes.txt", "the operator's\n");
+  // A replay that fails leaves them as they were.
+  testing::WriteText(dir / "text.log", "hello\n");
+  ASSERT_FALSE(Replay((dir / "text.log").string(), out.string(), {}).ok());
+  EXPECT_TRUE(fs::exists(out / "trajectories" / "Old.tum"));
+  auto r = Replay(log, out.string(), {});
   ASSERT_TRUE(r.ok()) << r.error().Message();
+  // One that succeeds replaces all of them: no trajectory of the previous run stays beside the
+  // new ones, and nothing else is touched.
+  EXPECT_FALSE(fs::exists(out / "trajectories" / "Old.tum"));
+  EXPECT_FALSE(fs::exists(out / "trajectory.tum"));
+  EXPECT_FALSE(fs::exists(out / "report"));
+  EXPECT_EQ(r->previous_outputs_removed, 4u);  // map.png written again, counted as removed
+  EXPECT_EQ(testing::ReadText(out / "notes.txt"), "the operator's\n");
+  EXPECT_EQ(testing::ReadText(out / "trajectories" / "notes.txt"), "the operator's\n");
   EXPECT_EQ(r->robots, 2u);
   EXPECT_EQ(r->scans, 120u);
   EXPECT_EQ(r->lines_skipped, 1u);

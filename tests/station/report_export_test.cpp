@@ -66,6 +66,8 @@ TEST(ReportBundle, WritesEveryFileItLists) {
       "annotated.tif", "annotated.tfw",   "victims.txt",  "victims.csv", "tags.csv",
       "paths.geojson", "victims.geojson", "tags.geojson", "report.yaml"};
   EXPECT_EQ(std::set<std::string>(summary->files.begin(), summary->files.end()), expected);
+  const std::vector<std::string> listed = ReportBundleFiles();  // what --force clears
+  EXPECT_EQ(std::set<std::string>(listed.begin(), listed.end()), expected);
   std::set<std::string> on_disk;
   for (const auto& e : fs::directory_iterator(dir)) on_disk.insert(e.path().filename().string());
   EXPECT_EQ(on_disk, expected);           // and no temporary file left behind
