@@ -209,6 +209,7 @@ int Run(const Args& args) {
   options.overwrite = true;
   options.startup_timeout_s = 30.0;
   options.stop = app::InstallStopSignals();
+  app::AbortOnSecondStopSignal(&options);
   options.metadata.push_back({"world", args.world});
   options.mission_name = world_name + ", " + std::to_string(args.robots) + " robots, seed " +
                          std::to_string(args.seed);

@@ -62,10 +62,12 @@ void Add(CLI::App& sub, Args& args) {
       "map.pgm + map.yaml, trajectories/<robot>.tum, graph.g2o, landmarks.csv, summary.yaml\n"
       "(autosaved during the mission and at its end) and session.log (every line sent and\n"
       "received; `manifold replay DIR/session.log` reproduces the mission). SIGINT/SIGTERM stop\n"
-      "the robots, write the outputs and exit 0. The page shows the map, the robots, victims,\n"
-      "tags, frontiers and loop closures live; with the token the operator can pause, resume\n"
-      "or send a robot to a point, drop a tag, export the outputs and end the mission (every\n"
-      "action is recorded in session.log).");
+      "the robots, write the outputs and exit 0; a second one exits at once (code 130) with\n"
+      "session.log closed, every record whole, and the final outputs not written (replay the\n"
+      "log for them). The page shows the map, the robots, victims, tags, frontiers and loop\n"
+      "closures live; with the token the operator can pause, resume or send a robot to a point,\n"
+      "drop a tag, export the outputs and end the mission (every action is recorded in\n"
+      "session.log).");
 }
 
 int Run(const Args& args) {
@@ -100,6 +102,7 @@ int Run(const Args& args) {
   options.overwrite = args.force;
   options.startup_timeout_s = args.startup_timeout_s;
   options.stop = app::InstallStopSignals();
+  app::AbortOnSecondStopSignal(&options);
   if (!args.config.empty()) options.metadata.push_back({"mission", args.config});
   std::printf("manifold mission: %zu robot(s) on %s:%u for %.0f s simulated; outputs in %s\n",
               options.config.robots.empty() ? static_cast<std::size_t>(options.config.robot_count)

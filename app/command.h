@@ -44,5 +44,7 @@ std::vector<Command>& Commands();
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
+// A second stop signal gave the mission up at once (128 + SIGINT, as a shell reports it).
+inline constexpr int kExitAborted = 130;
 
 }  // namespace manifold::app

@@ -2,7 +2,9 @@
 
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 
+#include "command.h"
 #include "common/text.h"
 #include "web/auth.h"
 #include "web/endpoint.h"
@@ -12,9 +14,13 @@ namespace manifold::app {
 namespace {
 
 std::atomic<bool> g_stop{false};
+std::atomic<bool> g_abort{false};
 static_assert(std::atomic<bool>::is_always_lock_free);
 
-extern "C" void OnStopSignal(int) { g_stop.store(true); }
+// The first signal asks for a clean stop; any later one for an exit at once.
+extern "C" void OnStopSignal(int) {
+  if (g_stop.exchange(true)) g_abort.store(true);
+}
 
 }  // namespace
 
@@ -22,6 +28,22 @@ const std::atomic<bool>* InstallStopSignals() {
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);
   return &g_stop;
+}
+
+const std::atomic<bool>* SecondStopSignal() { return &g_abort; }
+
+void ExitAfterSecondStopSignal() {
+  std::fprintf(stderr,
+               "second stop signal: exiting at once; the session log is closed with every record "
+               "whole (`manifold replay` of it writes the outputs)\n");
+  std::fflush(stderr);
+  // Not std::exit: other threads still run, and static destructors must not run under them.
+  std::_Exit(kExitAborted);
+}
+
+void AbortOnSecondStopSignal(station::MissionOptions* options) {
+  options->abort = SecondStopSignal();
+  options->on_abort = ExitAfterSecondStopSignal;
 }
 
 void PrintMissionSummary(const station::MissionSummary& s, const std::string& out_dir) {

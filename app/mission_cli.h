@@ -16,6 +16,14 @@ namespace manifold::app {
 // Installs SIGINT/SIGTERM handlers that set the returned flag (the mission then stops the
 // robots, writes its outputs and returns).
 const std::atomic<bool>* InstallStopSignals();
+// Set by a second SIGINT/SIGTERM after InstallStopSignals (e.g. Ctrl-C pressed again while the
+// mission writes its outputs).
+const std::atomic<bool>* SecondStopSignal();
+// Says so on stderr and ends the process at once with kExitAborted (std::_Exit).
+[[noreturn]] void ExitAfterSecondStopSignal();
+// options->abort and on_abort: a second stop signal closes session.log (whole records, on disk)
+// and exits at once (station/mission.h).
+void AbortOnSecondStopSignal(station::MissionOptions* options);
 
 // The summary printed at the end of a mission.
 void PrintMissionSummary(const station::MissionSummary& summary, const std::string& out_dir);

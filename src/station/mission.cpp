@@ -8,6 +8,7 @@
 
 #include "common/text.h"
 #include "graph/graph.h"
+#include "station/abort_watch.h"
 #include "station/autosaver.h"
 #include "station/exploration_control.h"
 #include "station/exploration_debug.h"
@@ -98,6 +99,8 @@ class MissionRun {
   // MANIFOLD_DEBUG_EXPLORE set: every status also dumps the planner's view (exploration_debug.h).
   bool debug_explore_ = std::getenv("MANIFOLD_DEBUG_EXPLORE") != nullptr;
   int debug_index_ = 0;
+  // Last, so that it stops first: it uses recorder_.
+  std::unique_ptr<AbortWatch> abort_watch_;
 };
 
 void MissionRun::RefreshStatuses() {
@@ -291,6 +294,13 @@ Result<std::vector<config::MissionRobot>> MissionRun::OpenRecorder() {
       EmitStatus(line);
     }
   }
+  if (options_.abort != nullptr && options_.on_abort) {
+    abort_watch_ = std::make_unique<AbortWatch>(options_.abort, [this] {
+      recorder_->RecordComment("aborted: the mission was given up at once");
+      static_cast<void>(recorder_->Close());  // waits for a record being written, then seals
+      options_.on_abort();
+    });
+  }
   return provisional;
 }
 
@@ -393,7 +403,9 @@ Result<MissionSummary> MissionRun::Run() {
 
   // Stop the robots, let the DRIVE reach the server, then end every session (each SLAM thread
   // drains its queue) and write the final outputs.
-  EmitStatus("stopping (" + stop_reason + ")");
+  EmitStatus("stopping (" + stop_reason + ")" +
+             (abort_watch_ ? "; a second stop exits at once, session.log kept, outputs not written"
+                           : ""));
   for (auto& r : robots_) static_cast<void>(r->Send(usarsim::Drive{}));
   clock_.SleepS(0.2);
   for (auto& r : robots_) r->StopSession();

@@ -35,6 +35,12 @@ struct MissionOptions {
   std::string out_dir;
   bool overwrite = false;                   // an existing DIR/session.log is replaced
   const std::atomic<bool>* stop = nullptr;  // e.g. set by a signal handler
+  // Set (e.g. by a second signal) to give the mission up at once, whatever it is doing: a thread
+  // of the mission (abort_watch.h) then closes session.log, its records whole and on disk, and
+  // calls on_abort, which should not return (app/ exits the process; src/ never does). Both or
+  // neither; the outputs not yet written are not (a replay of the log writes them).
+  const std::atomic<bool>* abort = nullptr;
+  std::function<void()> on_abort;
   MissionClock* clock = nullptr;            // wall time; null = the steady clock
   double startup_timeout_s = 0.0;           // wall s without start poses -> error; 0 = none
   double control_period_s = 0.02;           // wall

@@ -121,6 +121,62 @@ TEST_F(MissionCli, SigtermStopsTheRobotsWritesTheOutputsAndExitsZero) {
   }
 }
 
+// A second SIGINT while the mission stops exits at once (code 130), and the session.log it
+// leaves is whole (every record ends in a line break, the last one says it was given up) and
+// replays.
+TEST_F(MissionCli, ASecondSigintExitsAtOnceWithAWholeSessionLogThatReplays) {
+  const std::string world = std::string(MANIFOLD_SOURCE_DIR) + "/maps/testroom/world.yaml";
+  const pid_t sim = Spawn({"sim", "--world", world, "--port", "0", "--port-file",
+                           (dir_ / "port").string(), "--time-scale", "4"},
+                          dir_, "sim");
+  for (int i = 0; i < 500 && manifold::testing::ReadText(dir_ / "port").empty(); ++i) {
+    std::this_thread::sleep_for(10ms);
+  }
+  const std::string port = manifold::testing::ReadText(dir_ / "port");
+  ASSERT_FALSE(port.empty()) << manifold::testing::ReadText(dir_ / "sim.err");
+  const fs::path out = dir_ / "out";
+  const pid_t mission =
+      Spawn({"mission", "--server", "127.0.0.1:" + port.substr(0, port.find('\n')), "--robots",
+             "2", "--duration", "1000", "--out", out.string(), "--web", "off"},
+            dir_, "mission");
+  for (int i = 0; i < 1000; ++i) {
+    std::ifstream log(out / "session.log");
+    std::size_t lines = 0;
+    for (std::string l; std::getline(log, l);) ++lines;
+    if (lines > 300) break;
+    std::this_thread::sleep_for(10ms);
+  }
+  ::kill(mission, SIGINT);
+  // The second while the first is being handled (stopping takes at least its 0.2 s for the last
+  // DRIVE to reach the server, then the SLAM drain, loop closing and the outputs).
+  std::this_thread::sleep_for(30ms);
+  ::kill(mission, SIGINT);
+  const auto t0 = std::chrono::steady_clock::now();
+  const int code = Wait(mission, 20s);
+  const double exit_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ::kill(sim, SIGINT);
+  EXPECT_EQ(Wait(sim, 10s), 0);
+  EXPECT_EQ(code, 130) << manifold::testing::ReadText(dir_ / "mission.err");
+  EXPECT_LT(exit_s, 2.0);  // a poll of 10 ms, then one fsync
+  EXPECT_NE(manifold::testing::ReadText(dir_ / "mission.err").find("second stop signal"),
+            std::string::npos);
+  const std::string log = manifold::testing::ReadText(out / "session.log");
+  ASSERT_FALSE(log.empty());
+  EXPECT_EQ(log.back(), '\n');
+  const std::size_t last = log.rfind('\n', log.size() - 2);
+  EXPECT_EQ(log.substr(last + 1).rfind("# aborted", 0), 0u) << log.substr(last + 1);
+  const fs::path again = dir_ / "replay";
+  const pid_t replay =
+      Spawn({"replay", (out / "session.log").string(), "--out", again.string()}, dir_, "replay");
+  ASSERT_EQ(Wait(replay, 60s), 0) << manifold::testing::ReadText(dir_ / "replay.err");
+  const std::string replayed = manifold::testing::ReadText(dir_ / "replay.out");
+  EXPECT_NE(replayed.find("; 0 lines skipped"), std::string::npos) << replayed;  // no half record
+  for (const char* f : {"trajectories/Robot1.tum", "trajectories/Robot2.tum", "map.pgm"}) {
+    EXPECT_TRUE(fs::exists(again / f)) << f;
+  }
+}
+
 TEST_F(MissionCli, BadServerAndMissionFileAreExitTwoWithAMessage) {
   const pid_t bad_server = Spawn({"mission", "--server", "localhost", "--out", (dir_ / "a").string()},
                                  dir_, "bad_server");
