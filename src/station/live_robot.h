@@ -44,6 +44,8 @@ struct LiveRobotStatus {
   ValidationStats validation;       // readings refused by the edge check (reading_validator.h)
   std::size_t scans_received = 0, scans_processed = 0, scans_dropped = 0;
   std::size_t queue_depth = 0, max_queue_depth = 0;
+  std::size_t queue_bytes = 0, max_queue_bytes = 0;  // input_queue.h's InputBytes
+  std::size_t scans_dropped_for_bytes = 0;           // of scans_dropped: over the byte bound
   std::size_t tags_released = 0, releases_failed = 0;
   MappingStats mapping;
   double last_lag_s = 0.0, max_lag_s = 0.0;  // receipt -> processed, wall seconds

@@ -309,6 +309,7 @@ void MissionRun::MakeRobots(const std::vector<config::MissionRobot>& robots) {
   ro.connection.host = config_.host;
   ro.connection.port = config_.port;
   ro.max_queued_events = options_.max_queued_events;
+  ro.max_queued_bytes = options_.max_queued_bytes;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const config::MissionRobot& r = robots[i];
     robots_.push_back(std::make_unique<RobotSession>(

@@ -47,6 +47,7 @@ struct MissionOptions {
   double plan_period_sim_s = 0.1;           // drive commands at most this often (sim time)
   double reconnect_delay_s = 1.0;           // wall, before a lost robot reconnects
   std::size_t max_queued_events = 256;      // per robot, between connection and SLAM
+  std::size_t max_queued_bytes = std::size_t{4} << 20;  // the same queue's bytes (input_queue.h)
   // The exploration's map: as fine as the exported one (doorways and gaps beside rubble are
   // tight for a 0.6 m robot), but beams used up to 8 m only, so
   // the known free space is dense (no speckled ray fans whose frontiers cannot be reached).

@@ -9,17 +9,23 @@ namespace manifold::station {
 namespace {
 
 std::string Num(double v, int decimals = 2) { return FixedDecimals(v, decimals); }
+std::string KiB(std::size_t bytes) { return std::to_string((bytes + 1023) / 1024) + " KiB"; }
 
 std::string RobotLine(const RobotReport& r, double now_s) {
   const LiveRobotStatus& s = r.status;
   std::string line = "  " + r.name + ": " + ToString(s.connection) + ", " + r.state;
   line += "; nodes " + std::to_string(s.mapping.slam.nodes) + ", " + Num(s.mapping.distance_m, 1) +
-          " m, queue " + std::to_string(s.queue_depth) + ", lag " + Num(s.last_lag_s, 2) +
+          " m, queue " + std::to_string(s.queue_depth) + " (" + KiB(s.queue_bytes) + "), lag " + Num(s.last_lag_s, 2) +
           " s (max " + Num(s.max_lag_s, 2) + ")";
   line += ", last scan " + (s.last_scan_receive_s < 0 ? std::string("never")
                                                       : Num(now_s - s.last_scan_receive_s, 1) +
                                                             " s ago");
-  if (s.scans_dropped > 0) line += ", " + std::to_string(s.scans_dropped) + " scans dropped";
+  if (s.scans_dropped > 0) {
+    line += ", " + std::to_string(s.scans_dropped) + " scans dropped";
+    if (s.scans_dropped_for_bytes > 0) {
+      line += " (" + std::to_string(s.scans_dropped_for_bytes) + " over the queue's byte bound)";
+    }
+  }
   if (s.late_scans > 0) line += ", FALLING BEHIND (" + std::to_string(s.late_scans) + " late)";
   if (s.malformed_lines > 0) line += ", " + std::to_string(s.malformed_lines) + " malformed";
   if (s.validation.rejected > 0) {
@@ -34,6 +40,8 @@ std::string RobotYaml(const RobotReport& r) {
   return "  " + r.name + ": {distance_m: " + Num(s.mapping.distance_m, 2) +
          ", scans: " + std::to_string(s.scans_processed) +
          ", scans_dropped: " + std::to_string(s.scans_dropped) +
+         ", scans_dropped_for_bytes: " + std::to_string(s.scans_dropped_for_bytes) +
+         ", max_queue_bytes: " + std::to_string(s.max_queue_bytes) +
          ", nodes: " + std::to_string(s.mapping.slam.nodes) +
          ", tracks: " + std::to_string(s.mapping.tracks) +
          ", sessions: " + std::to_string(s.sessions) +

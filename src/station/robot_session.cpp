@@ -39,7 +39,8 @@ RobotSession::RobotSession(RobotId id, RobotSpawn spawn, RobotSessionOptions opt
       spawn_(std::move(spawn)),
       options_(std::move(options)),
       recorder_(recorder),
-      mapper_(id, spawn_.name, graph, slam) {
+      mapper_(id, spawn_.name, graph, slam),
+      queue_(InputQueueOptions{options_.max_queued_events, options_.max_queued_bytes}) {
   options_.connection.label = spawn_.name;
 }
 
@@ -185,20 +186,20 @@ void RobotSession::Push(StreamInput event, double receive_s) {
       // The latest, not the largest: a restarted server's clock starts again (sim_clock.h).
       status_.sim_time_s = scan->scan->timestamp_s;
     }
-    if (queue_.size() >= options_.max_queued_events) {
-      // Drop the oldest scan (sightings are tiny and rare: they stay).
-      auto it = std::find_if(queue_.begin(), queue_.end(), [](const Queued& q) {
-        return std::holds_alternative<ScanInput>(q.event);
-      });
-      if (it == queue_.end()) it = queue_.begin();
-      if (std::holds_alternative<ScanInput>(it->event)) ++status_.scans_dropped;
-      queue_.erase(it);
-    }
-    queue_.push_back(Queued{std::move(event), receive_s});
-    status_.queue_depth = queue_.size();
-    status_.max_queue_depth = std::max(status_.max_queue_depth, queue_.size());
+    queue_.Push(QueuedInput{std::move(event), receive_s});
+    NoteQueue();
   }
   cv_.notify_one();
+}
+
+void RobotSession::NoteQueue() {
+  const InputQueueStats& q = queue_.stats();
+  status_.queue_depth = q.depth;
+  status_.max_queue_depth = q.max_depth;
+  status_.queue_bytes = q.bytes;
+  status_.max_queue_bytes = q.max_bytes;
+  status_.scans_dropped = q.scans_dropped;
+  status_.scans_dropped_for_bytes = q.scans_dropped_for_bytes;
 }
 
 void RobotSession::FlushDecoder() {
@@ -233,10 +234,10 @@ void RobotSession::SlamLoop() {
   std::unique_lock lock(mu_);
   while (true) {
     cv_.wait(lock, [this] { return !queue_.empty() || session_ended_; });
-    if (queue_.empty()) break;
-    Queued q = std::move(queue_.front());
-    queue_.pop_front();
-    status_.queue_depth = queue_.size();
+    std::optional<QueuedInput> popped = queue_.Pop();
+    if (!popped) break;
+    QueuedInput q = std::move(*popped);
+    NoteQueue();
     lock.unlock();
 
     const bool is_scan = std::holds_alternative<ScanInput>(q.event);

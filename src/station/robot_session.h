@@ -2,8 +2,9 @@
 // its SLAM thread on the shared graph, and the bounded queue between them (live_robot.h says
 // which methods are for which thread).
 //
-//   connection thread: line -> session log -> StreamDecoder -> queue (bounded; when full the
-//                      oldest scan is dropped and counted, so memory never grows without bound)
+//   connection thread: line -> session log -> StreamDecoder -> queue (bounded in events and in
+//                      bytes, input_queue.h; over either the oldest scan is dropped and counted,
+//                      so memory never grows without bound)
 //   SLAM thread:       queue -> RobotTracks (slam::RobotSlam + landmark sightings) -> graph
 //                      (at the session's end it places the readings still waiting for a scan)
 //   control thread:    Connect, Spawn, Send (recorded and fed to the decoder like received
@@ -34,6 +35,7 @@
 #include "graph/graph.h"
 #include "scan/laser_scan.h"
 #include "slam/robot_slam.h"
+#include "station/input_queue.h"
 #include "station/live_robot.h"
 #include "station/robot_tracks.h"
 #include "station/session_recorder.h"
@@ -45,6 +47,7 @@ namespace manifold::station {
 struct RobotSessionOptions {
   usarsim::client::ConnectionOptions connection;
   std::size_t max_queued_events = 256;  // ~50 s of scans at 5 Hz
+  std::size_t max_queued_bytes = InputQueueOptions{}.max_bytes;  // input_queue.h
   double late_lag_s = 1.0;              // a scan processed later than this after receipt is late
 };
 
@@ -76,13 +79,11 @@ class RobotSession final : public LiveRobot {
   void set_spawn(RobotSpawn spawn) override { spawn_ = std::move(spawn); }
 
  private:
-  struct Queued {
-    StreamInput event;
-    double receive_s = 0.0;
-  };
   void OnLine(std::string_view line);
   void OnState(usarsim::client::ConnectionState state);
   void Push(StreamInput event, double receive_s);
+  // The queue's depth, bytes and drops into the status; under mu_.
+  void NoteQueue();
   // Takes the decoder's validation counts into the status and logs refusals (rate-limited);
   // under mu_.
   void NoteValidation(const ValidationStats& validation, double now);
@@ -107,7 +108,7 @@ class RobotSession final : public LiveRobot {
 
   mutable std::mutex mu_;  // queue and status
   std::condition_variable cv_;
-  std::deque<Queued> queue_;
+  InputQueue queue_;
   bool session_ended_ = true;  // no more input for the SLAM thread
   bool connection_ended_ = true;
   LiveRobotStatus status_;

@@ -46,6 +46,19 @@ TEST(MissionReport, StatusLinesSayTheMissionAndEveryRobot) {
             std::string::npos) << lines[2];
 }
 
+TEST(MissionReport, TheStatusShowsTheQueuesBytesAndDropsOverItsByteBound) {
+  RobotReport r = Robot("Robot1", 1.0, 2);
+  r.status.queue_depth = 12;
+  r.status.queue_bytes = 400 * 1024;
+  r.status.scans_dropped = 9;
+  r.status.scans_dropped_for_bytes = 7;
+  const auto lines = StatusLines(Progress(), 2, {r});
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NE(lines[1].find("queue 12 (400 KiB)"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[1].find("9 scans dropped (7 over the queue's byte bound)"), std::string::npos)
+      << lines[1];
+}
+
 TEST(MissionReport, SummaryYamlHoldsTheGraphAndEveryRobot) {
   graph::Graph g;
   ASSERT_TRUE(g.AddNode({RobotId{0}, 1.0, {}, nullptr, std::nullopt}).ok());
