@@ -41,7 +41,11 @@ void Add(CLI::App& sub, Args& args) {
   sub.add_option("--duration", args.duration_s,
                  "simulation seconds (the server's Time) until the mission ends (default 300)")
       ->check(CLI::PositiveNumber);
-  sub.add_flag("--force", args.force, "replace an existing DIR/session.log");
+  sub.add_flag("--force", args.force,
+               "replace a previous run in DIR: its session.log, and the outputs manifold wrote "
+               "there (map.pgm, map.yaml, map.png, graph.g2o, landmarks.csv, summary.yaml, "
+               "trajectory.tum, trajectories/*.tum, report/'s files) are removed at the start; "
+               "other files in DIR stay");
   sub.add_option("--startup-timeout", args.startup_timeout_s,
                  "give up when the server has not answered after this many wall seconds "
                  "(default 0: keep retrying until Ctrl-C)")
@@ -58,10 +62,12 @@ void Add(CLI::App& sub, Args& args) {
       "map.pgm + map.yaml, trajectories/<robot>.tum, graph.g2o, landmarks.csv, summary.yaml\n"
       "(autosaved during the mission and at its end) and session.log (every line sent and\n"
       "received; `manifold replay DIR/session.log` reproduces the mission). SIGINT/SIGTERM stop\n"
-      "the robots, write the outputs and exit 0. The page shows the map, the robots, victims,\n"
-      "tags, frontiers and loop closures live; with the token the operator can pause, resume\n"
-      "or send a robot to a point, drop a tag, export the outputs and end the mission (every\n"
-      "action is recorded in session.log).");
+      "the robots, write the outputs and exit 0; a second one exits at once (code 130) with\n"
+      "session.log closed, every record whole, and the final outputs not written (replay the\n"
+      "log for them). The page shows the map, the robots, victims, tags, frontiers and loop\n"
+      "closures live; with the token the operator can pause, resume or send a robot to a point,\n"
+      "drop a tag, export the outputs and end the mission (every action is recorded in\n"
+      "session.log).");
 }
 
 int Run(const Args& args) {
@@ -96,6 +102,7 @@ int Run(const Args& args) {
   options.overwrite = args.force;
   options.startup_timeout_s = args.startup_timeout_s;
   options.stop = app::InstallStopSignals();
+  app::AbortOnSecondStopSignal(&options);
   if (!args.config.empty()) options.metadata.push_back({"mission", args.config});
   std::printf("manifold mission: %zu robot(s) on %s:%u for %.0f s simulated; outputs in %s\n",
               options.config.robots.empty() ? static_cast<std::size_t>(options.config.robot_count)

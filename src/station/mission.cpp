@@ -8,11 +8,13 @@
 
 #include "common/text.h"
 #include "graph/graph.h"
+#include "station/abort_watch.h"
 #include "station/autosaver.h"
 #include "station/exploration_control.h"
 #include "station/exploration_debug.h"
 #include "station/mission_report.h"
 #include "station/mission_web.h"
+#include "station/previous_outputs.h"
 #include "station/reconnection.h"
 #include "station/robot_session.h"
 #include "station/session_recorder.h"
@@ -97,6 +99,8 @@ class MissionRun {
   // MANIFOLD_DEBUG_EXPLORE set: every status also dumps the planner's view (exploration_debug.h).
   bool debug_explore_ = std::getenv("MANIFOLD_DEBUG_EXPLORE") != nullptr;
   int debug_index_ = 0;
+  // Last, so that it stops first: it uses recorder_.
+  std::unique_ptr<AbortWatch> abort_watch_;
 };
 
 void MissionRun::RefreshStatuses() {
@@ -281,6 +285,22 @@ Result<std::vector<config::MissionRobot>> MissionRun::OpenRecorder() {
                                           options_.overwrite);
   if (!recorder) return recorder.error();
   recorder_ = std::move(*recorder);
+  // --force replaces the previous run: its log (above) and its other outputs, so that none of
+  // its trajectories stays beside this run's (issue 13).
+  if (options_.overwrite) {
+    auto removed = ClearPreviousOutputs(options_.out_dir);
+    if (!removed) return removed.error();
+    if (const std::string line = ClearedOutputsLine(options_.out_dir, *removed); !line.empty()) {
+      EmitStatus(line);
+    }
+  }
+  if (options_.abort != nullptr && options_.on_abort) {
+    abort_watch_ = std::make_unique<AbortWatch>(options_.abort, [this] {
+      recorder_->RecordComment("aborted: the mission was given up at once");
+      static_cast<void>(recorder_->Close());  // waits for a record being written, then seals
+      options_.on_abort();
+    });
+  }
   return provisional;
 }
 
@@ -289,6 +309,7 @@ void MissionRun::MakeRobots(const std::vector<config::MissionRobot>& robots) {
   ro.connection.host = config_.host;
   ro.connection.port = config_.port;
   ro.max_queued_events = options_.max_queued_events;
+  ro.max_queued_bytes = options_.max_queued_bytes;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const config::MissionRobot& r = robots[i];
     robots_.push_back(std::make_unique<RobotSession>(
@@ -383,7 +404,9 @@ Result<MissionSummary> MissionRun::Run() {
 
   // Stop the robots, let the DRIVE reach the server, then end every session (each SLAM thread
   // drains its queue) and write the final outputs.
-  EmitStatus("stopping (" + stop_reason + ")");
+  EmitStatus("stopping (" + stop_reason + ")" +
+             (abort_watch_ ? "; a second stop exits at once, session.log kept, outputs not written"
+                           : ""));
   for (auto& r : robots_) static_cast<void>(r->Send(usarsim::Drive{}));
   clock_.SleepS(0.2);
   for (auto& r : robots_) r->StopSession();

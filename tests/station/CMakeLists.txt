@@ -2,13 +2,13 @@ manifold_test(station_replay_test SOURCES replay_test.cpp
               DEPS manifold::station manifold::test_support web_test_support)
 manifold_test(station_stream_test SOURCES stream_decoder_test.cpp reading_validator_test.cpp
               live_map_test.cpp team_mask_test.cpp recent_poses_test.cpp robot_tracks_test.cpp
-              laser_reask_test.cpp
+              laser_reask_test.cpp input_queue_test.cpp
               DEPS manifold::station manifold::test_support)
 # The mission's units, each on its own with fakes and a manual clock.
 manifold_test(station_mission_units_test
   SOURCES startup_test.cpp reconnection_test.cpp tag_drop_test.cpp mission_report_test.cpp
           exploration_control_test.cpp autosaver_test.cpp watchdog_test.cpp health_test.cpp
-          action_queue_test.cpp operator_actions_test.cpp view_builder_test.cpp
+          action_queue_test.cpp operator_actions_test.cpp view_builder_test.cpp abort_watch_test.cpp
   DEPS manifold::station manifold::test_support)
 # Live missions over loopback TCP against the in-process simulator (threads: also run under
 # ThreadSanitizer by scripts/tsan.sh).
@@ -35,4 +35,5 @@ manifold_benchmark(slam_log_benchmark
   DEPS manifold::station manifold::config manifold::evaluation manifold::io manifold::slam)
 # The judges' report bundle (GeoTIFFs, jury layer, reports), written by the station.
 manifold_test(station_report_test SOURCES report_export_test.cpp graph_report_test.cpp
+              previous_outputs_test.cpp
               DEPS manifold::station manifold::test_support)
