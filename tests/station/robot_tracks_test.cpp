@@ -71,13 +71,13 @@ TEST(RobotTracks, VictimSensorReportsAndTagReleasesKeepTheirPosesAndTheSensorsVi
   RobotTracks tracks(RobotId{0}, "R", &graph, Options());
   VictimSensorSettings view;
   view.range_m = 5.0;
-  tracks.OnInput(VictimSensorInput{"R", 0.0, view});  // before any scan: nowhere to put it
+  tracks.OnInput(VictimSensorInput{"R", 0.0, view, {}});  // before any scan: nowhere to put it
   tracks.OnInput(ScanAt(0.0));
   tracks.OnInput(ScanAt(0.2));
-  tracks.OnInput(VictimSensorInput{"R", 0.3, {}});  // waits for the scan of 0.4
+  tracks.OnInput(VictimSensorInput{"R", 0.3, {}, {}});  // waits for the scan of 0.4
   view.fov_rad = 0.5;
   tracks.OnInput(TagReleaseInput{"R", 0.1});  // between the two scans: placed now
-  tracks.OnInput(VictimSensorInput{"R", 0.5, view});
+  tracks.OnInput(VictimSensorInput{"R", 0.5, view, {}});
   EXPECT_EQ(tracks.report_poses().victim_sensor.size(), 0u);
   EXPECT_EQ(tracks.report_poses().tag_releases.size(), 0u);  // behind the waiting report
   tracks.OnInput(ScanAt(0.4));
