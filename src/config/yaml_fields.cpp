@@ -156,9 +156,9 @@ Status ReadSection(const YAML::Node& node, const std::string& where, const Secti
       continue;
     }
     const auto child = std::find_if(section.children.begin(), section.children.end(),
-                                    [&](const auto& c) { return key == c.first; });
+                                    [&](const auto& c) { return key == c.key; });
     if (child == section.children.end()) return Error{"unknown key '" + key + "'", at};
-    if (Status s = ReadSection(kv.second, at, child->second); !s) return s;
+    if (Status s = ReadSection(kv.second, at, child->section); !s) return s;
   }
   return OkStatus();
 }

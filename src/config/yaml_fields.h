@@ -32,10 +32,17 @@ struct Field {
 
 // A mapping whose keys are fields or nested sections. Keys in `read_by_caller` are skipped by
 // ReadSection (the caller reads them, e.g. a list of robots) and not written by WriteSection.
+struct NamedSection;
 struct Section {
   std::vector<Field> fields;
-  std::vector<std::pair<const char*, Section>> children;
+  // Not std::pair<const char*, Section>: pair's constructors ask whether Section is default
+  // constructible while it is still incomplete, which clang with libstdc++ 12 refuses.
+  std::vector<NamedSection> children;
   std::vector<std::string> read_by_caller = {};
+};
+struct NamedSection {
+  const char* key;
+  Section section;
 };
 
 // Parses a YAML file of at most io::kMaxYamlFileBytes: "cannot open file", "is a directory",
