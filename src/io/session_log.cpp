@@ -65,6 +65,7 @@ Status ValidateRobotName(std::string_view name) {
 Result<std::string> FormatSessionRecord(double time_s, std::string_view robot, Direction direction,
                                         std::string_view raw_line) {
   if (!std::isfinite(time_s)) return Error{"time is not finite", ""};
+  if (std::abs(time_s) > kMaxSessionTimeS) return Error{"time is out of range", ""};
   if (auto ok = ValidateRobotName(robot); !ok.ok()) return ok.error();
   if (!raw_line.empty() && raw_line.back() == '\n') raw_line.remove_suffix(1);
   if (!raw_line.empty() && raw_line.back() == '\r') raw_line.remove_suffix(1);
@@ -91,6 +92,7 @@ Result<SessionRecord> ParseSessionRecord(std::string_view line) {
     return Error{
         "time '" + std::string(line.substr(0, std::min<std::size_t>(s1, 32))) + "' is not a number",
         ""};
+  if (std::abs(*time) > kMaxSessionTimeS) return Error{"time is out of range", ""};
   SessionRecord rec;
   rec.time_s = *time;
   rec.robot = std::string(line.substr(s1 + 1, s2 - s1 - 1));
@@ -101,6 +103,8 @@ Result<SessionRecord> ParseSessionRecord(std::string_view line) {
   }
   rec.direction = rest[0] == '<' ? Direction::kReceived : Direction::kSent;
   if (rest.size() > 2) rec.line = std::string(rest.substr(2));
+  // The line reader split at LF and dropped one CR before it; any CR left is corruption.
+  if (rec.line.find('\r') != std::string::npos) return Error{"protocol line holds a CR", ""};
   return rec;
 }
 

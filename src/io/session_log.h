@@ -43,6 +43,9 @@ inline constexpr int kSessionLogVersion = 1;
 inline constexpr std::size_t kMaxRecordBytes = (std::size_t{64} << 10) + 1024;
 // Robot names are at most this long (a file name, a protocol segment).
 inline constexpr std::size_t kMaxRobotNameBytes = 64;
+// Record times are within +-this (about 31 years of mission clock): "%.6f" of a larger one
+// would not fit the writer's field, and no mission runs that long.
+inline constexpr double kMaxSessionTimeS = 1e9;
 
 enum class Direction { kReceived, kSent };  // '<' from the server, '>' to the server
 
@@ -59,10 +62,12 @@ using SessionMetadata = std::vector<std::pair<std::string, std::string>>;
 Status ValidateRobotName(std::string_view name);
 
 // One record as a session-log line (without '\n'); an Error for an invalid robot name, a
-// raw line holding CR or LF (one trailing CR LF is stripped first) or a non-finite time.
+// raw line holding CR or LF (one trailing CR LF is stripped first) or a time that is not
+// finite or beyond kMaxSessionTimeS.
 Result<std::string> FormatSessionRecord(double time_s, std::string_view robot, Direction direction,
                                         std::string_view raw_line);
-// Parses one record line; an Error (what, no where) when it is corrupt.
+// Parses one record line; an Error (what, no where) when it is corrupt: what the writer
+// would refuse (a time beyond kMaxSessionTimeS, a raw line holding a CR) included.
 Result<SessionRecord> ParseSessionRecord(std::string_view line);
 
 class SessionLogWriter {

@@ -173,6 +173,35 @@ TEST(SessionLog, CorruptLinesAreSkippedWithLineNumbers) {
   EXPECT_EQ(lines, (std::vector<std::size_t>{4, 5, 6, 9}));
 }
 
+// What the writer refuses, the reader does not take either (found by tests/fuzz's
+// session_log_fuzz: a record with CRs inside its raw line was read back as a protocol line).
+TEST(SessionLog, TheReaderRefusesCarriageReturnsAndTimesTheWriterCannotWrite) {
+  const std::string huge = "1" + std::string(300, '0');  // 1e300 s
+  const std::string text =
+      "# manifold-session 1\n"
+      "0.1 r1 < SEN {T\r\rime 4.2}\n"  // 2: CR inside
+      "0.2 r1 < END\r\r\n"             // 3: the reader drops one CR, one is left
+      "0.3 r1 < GOOD\r\n"              // 4: CR LF ending: fine
+      + huge +
+      " r1 < X\n"                 // 5: 1e300 s
+      "-1000000001 r1 < X\n"      // 6: beyond -kMaxSessionTimeS
+      "999999999.5 r1 < LATE\n";  // 7: within
+  auto r = SessionLogReader::Open(WriteText("cr.log", text));
+  ASSERT_TRUE(r.ok());
+  std::vector<std::string> got;
+  while (auto rec = r->Next()) got.push_back(rec->line);
+  EXPECT_EQ(got, (std::vector<std::string>{"GOOD", "LATE"}));
+  std::vector<std::size_t> lines;
+  for (const auto& w : r->warnings()) lines.push_back(w.line_no);
+  EXPECT_EQ(lines, (std::vector<std::size_t>{2, 3, 5, 6}));
+  // The writer's side: "%.6f" of 1e300 s would not fit its field (it was cut to 63 digits).
+  EXPECT_FALSE(FormatSessionRecord(1e300, "r1", Direction::kSent, "X").ok());
+  EXPECT_FALSE(FormatSessionRecord(-2e9, "r1", Direction::kSent, "X").ok());
+  auto late = FormatSessionRecord(999999999.5, "r1", Direction::kSent, "X");
+  ASSERT_TRUE(late.ok());
+  EXPECT_EQ(*late, "999999999.500000 r1 > X");
+}
+
 // A record longer than a protocol line can be stops the reader with "line N too long"; a robot
 // name longer than kMaxRobotNameBytes is refused by the writer.
 TEST(SessionLog, ARecordLongerThanAProtocolLineIsTooLongAndLongNamesAreRefused) {
