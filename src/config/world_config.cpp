@@ -97,8 +97,13 @@ Result<MapKeys> ReadMapKeys(const YAML::Node& root, const std::string& file) {
 Result<sim::OccupancyMap> ReadImage(const MapKeys& k, const std::string& file) {
   std::filesystem::path image_path(k.image);
   if (image_path.is_relative()) image_path = std::filesystem::path(file).parent_path() / image_path;
-  if (!std::filesystem::exists(image_path)) {
-    return Error{"image file not found: " + image_path.string(), file + ": image"};
+  // The error_code overload: a name the system refuses (longer than NAME_MAX) threw
+  // filesystem_error out of the loader (found by tests/fuzz's config_fuzz).
+  std::error_code ec;
+  if (!std::filesystem::exists(image_path, ec)) {
+    return Error{
+        "image file not found: " + image_path.string() + (ec ? " (" + ec.message() + ")" : ""),
+        file + ": image"};
   }
   // Through io: the header is checked before OpenCV allocates (a PGM claiming 100000 x 100000).
   cv::Mat img;

@@ -115,6 +115,12 @@ TEST(WorldFileTest, MissingFilesAreErrorsNamingThem) {
   auto no_image = LoadWorld(path);
   ASSERT_FALSE(no_image.ok());
   EXPECT_EQ(no_image.error().where, path + ": image");
+  // A name longer than a file name may be: an error, not an exception.
+  const std::string long_name =
+      Write("longimage.yaml", Replace(kGoodYaml, "tiny.pgm", std::string(300, 'x') + ".pgm"));
+  auto too_long = LoadWorld(long_name);
+  ASSERT_FALSE(too_long.ok());
+  EXPECT_EQ(too_long.error().where, long_name + ": image");
 }
 
 // Issue 13: a directory, /dev/zero or an oversized file as the world is a clear error, read
