@@ -69,7 +69,9 @@ seed_usarsim() {
     echo "no samples at $samples; the codec starts from the session logs only" >&2
   fi
   for f in "$root"/tests/usarsim/data/*.log; do
-    grep -v '^#' "$f" | cut -d' ' -f4- | grep -v '^$' | awk '!seen[$1 $2 $3]++' | head -60 | {
+    # The first 60 kinds of line; awk reads to the end (a reader that stops early, as `head`,
+    # kills the writers with SIGPIPE: a failure under pipefail).
+    grep -v '^#' "$f" | cut -d' ' -f4- | grep -v '^$' | awk '!seen[$1 $2 $3]++ && k++ < 60' | {
       n=0
       while IFS= read -r line; do
         n=$((n + 1))
@@ -119,7 +121,7 @@ seed_session_log() {
   for f in "$root"/tests/usarsim/data/*.log; do
     base="$(basename "$f" .log)"
     head -40 "$f" >"$corpus/$base-head"
-    { grep '^#' "$f" | head -5; grep -v '^#' "$f" | sed -n '100,130p'; } >"$corpus/$base-mid"
+    { awk '/^#/ && k++ < 5' "$f"; grep -v '^#' "$f" | sed -n '100,130p'; } >"$corpus/$base-mid"
   done
 }
 
