@@ -67,6 +67,7 @@ class MissionRun {
   std::vector<RobotReport> Reports() const;
   OutputJob MakeJob(const std::string& stop_reason);
   void WatchRobots();
+  void RetrySpawn(std::size_t i);  // robot i did not spawn: ask again, a bounded number of times
   // The mission's sim time since the first reading (sim_clock.h: jumps left out).
   double SimElapsed() const { return sim_clock_.elapsed_s(); }
   // The operator's view: actions applied (true: the operator ended the mission), a view
@@ -146,9 +147,7 @@ void MissionRun::WatchRobots() {
         watchdogs_[i].Step({config_.stall_after_s}, statuses_[i], clock_.NowS());
     const std::string& name = robots_[i]->spawn().name;
     if (e == WatchdogEvent::kStalled && !watchdogs_[i].spawned()) {
-      life_[i].state = "not spawned";
-      EmitStatus(name + ": " + watchdogs_[i].reason() + "; its start: " +
-                 DescribeStart(robots_[i]->spawn()));
+      RetrySpawn(i);
     } else if (e == WatchdogEvent::kStalled) {
       static_cast<void>(robots_[i]->Send(usarsim::Drive{}));
       life_[i].state = "stalled";
@@ -158,6 +157,29 @@ void MissionRun::WatchRobots() {
       EmitStatus(name + ": good scans again, driving on");
     }
   }
+}
+
+// A server refuses an INIT without a word, for instance when another robot stands on the start
+// (a respawn after a lost connection, its teammate driving by): ask again, at most
+// kMaxSpawnAsks times a session, each after another stall_after_s of silence.
+void MissionRun::RetrySpawn(std::size_t i) {
+  constexpr int kMaxSpawnAsks = 3;
+  RobotLife& life = life_[i];
+  if (life.session != statuses_[i].sessions) {
+    life.session = statuses_[i].sessions;
+    life.spawn_asks = 0;
+  }
+  life.state = "not spawned";
+  std::string line = robots_[i]->spawn().name + ": " + watchdogs_[i].reason() +
+                     "; its start: " + DescribeStart(robots_[i]->spawn());
+  if (life.spawn_asks < kMaxSpawnAsks) {
+    ++life.spawn_asks;
+    line += "; asking again (" + std::to_string(life.spawn_asks) + " of " +
+            std::to_string(kMaxSpawnAsks) + ")";
+    if (Status st = robots_[i]->Spawn(start_poses_); !st) line += ": " + st.error().Message();
+    watchdogs_[i].Rearm(clock_.NowS());
+  }
+  EmitStatus(line);
 }
 
 MissionProgress MissionRun::Progress() const {
@@ -279,10 +301,12 @@ Result<std::vector<config::MissionRobot>> MissionRun::OpenRecorder() {
   }
   std::string names;
   for (const auto& r : *provisional) names += (names.empty() ? "" : ",") + r.name;
-  io::SessionMetadata metadata = {{"start_utc", FormatWallClockNow("%Y-%m-%dT%H:%M:%SZ", true)}, {"server", Server()}, {"robots", names}};
+  io::SessionMetadata metadata = {{"start_utc", FormatWallClockNow("%Y-%m-%dT%H:%M:%SZ", true)},
+                                  {"server", Server()},
+                                  {"robots", names}};
   for (const auto& m : options_.metadata) metadata.push_back(m);
-  auto recorder = SessionRecorder::Create(options_.out_dir + "/session.log", metadata,
-                                          options_.overwrite);
+  auto recorder =
+      SessionRecorder::Create(options_.out_dir + "/session.log", metadata, options_.overwrite);
   if (!recorder) return recorder.error();
   recorder_ = std::move(*recorder);
   // --force replaces the previous run: its log (above) and its other outputs, so that none of
@@ -342,11 +366,12 @@ Status MissionRun::SpawnTeam() {
     if (i > 0) {
       if (Status st = robots_[i]->Connect(); !st) return st;
     }
-    if (Status st = robots_[i]->Spawn(start_poses_); !st) EmitStatus(r.name + ": " + st.error().Message());
+    if (Status st = robots_[i]->Spawn(start_poses_); !st)
+      EmitStatus(r.name + ": " + st.error().Message());
     life_[i].spawned = true;
   }
-  control_ = std::make_unique<ExplorationControl>(robots_.size(), config_.exploration,
-                                                  options_.live_map);
+  control_ =
+      std::make_unique<ExplorationControl>(robots_.size(), config_.exploration, options_.live_map);
   return OkStatus();
 }
 
@@ -404,9 +429,9 @@ Result<MissionSummary> MissionRun::Run() {
 
   // Stop the robots, let the DRIVE reach the server, then end every session (each SLAM thread
   // drains its queue) and write the final outputs.
-  EmitStatus("stopping (" + stop_reason + ")" +
-             (abort_watch_ ? "; a second stop exits at once, session.log kept, outputs not written"
-                           : ""));
+  EmitStatus(
+      "stopping (" + stop_reason + ")" +
+      (abort_watch_ ? "; a second stop exits at once, session.log kept, outputs not written" : ""));
   for (auto& r : robots_) static_cast<void>(r->Send(usarsim::Drive{}));
   clock_.SleepS(0.2);
   for (auto& r : robots_) r->StopSession();

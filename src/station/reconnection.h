@@ -17,9 +17,11 @@ namespace manifold::station {
 struct RobotLife {
   std::string state = "starting";  // the planner's state, or "lost"
   bool spawned = false;
-  bool gone = false;               // failed for good (no reconnect)
+  bool gone = false;  // failed for good (no reconnect)
   bool reconnect_pending = false;
-  double reconnect_at_s = 0.0;     // mission clock, when reconnect_pending
+  double reconnect_at_s = 0.0;  // mission clock, when reconnect_pending
+  int spawn_asks = 0;           // INITs sent again in this session (a refused spawn)
+  int session = -1;             // the session spawn_asks counts for
 };
 
 struct ReconnectPolicy {

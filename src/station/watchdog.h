@@ -27,6 +27,14 @@ class RobotWatchdog {
   // its connection is up, from the moment it came up (a new session starts afresh).
   WatchdogEvent Step(const WatchdogOptions& options, const LiveRobotStatus& status, double now_s);
 
+  // Watches again from now_s as if the session had just come up, keeping what it knows of the
+  // session (spawned() and the counters): after the mission asked a silent server again to spawn
+  // the robot, a second silence is reported again.
+  void Rearm(double now_s) {
+    stalled_ = false;
+    since_s_ = now_s;
+  }
+
   bool stalled() const { return stalled_; }
   // Whether the robot has sent any reading in this session. A server refuses an INIT silently
   // (UDK and UT2004 alike): a robot stalled without one did not spawn, and reason() says so.

@@ -76,7 +76,8 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
             std::string::npos);
 
   // Against the simulator's truth: the office targets, on the small world.
-  auto score = evaluation::ScoreMission((dir / "out").string(), Testroom(), (dir / "truth").string());
+  auto score =
+      evaluation::ScoreMission((dir / "out").string(), Testroom(), (dir / "truth").string());
   ASSERT_TRUE(score.ok()) << score.error().Message();
   std::printf("testroom, 2 robots, 45 s: coverage %.3f, precision %.3f, RMSE %.3f / %.3f m\n",
               score->map.coverage, score->map.precision,
@@ -267,6 +268,30 @@ TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
   EXPECT_GE(result->components, 3u);
   EXPECT_NE(lines.text.find("Robot2: lost"), std::string::npos) << lines.text;
   EXPECT_NE(lines.text.find("Robot2: reconnecting"), std::string::npos) << lines.text;
+}
+
+TEST(Mission, ARobotWhoseStartIsTakenIsSpawnedOnceItIsFree) {
+  // Both robots start on Start1: the simulator refuses Robot2's INIT without a word (it would
+  // overlap Robot1), as it does for a robot respawning where its teammate drives by. The station
+  // asks again after each stall_after_s of silence; Robot1 has driven off by then.
+  const fs::path dir = testing::FreshTestDir("mission");
+  Simulator sim(4.0, "");
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 30.0);
+  o.config.robots = {{"Robot1", "USARBot.P2AT", "Start1", std::nullopt},
+                     {"Robot2", "USARBot.P2AT", "Start1", std::nullopt}};
+  o.config.stall_after_s = 2.0;  // wall: asks at 2, 4 and 6 s (8, 16, 24 sim s in Release)
+  Lines lines;
+  o.status = lines.Sink();
+  auto result = RunMission(o);
+  sim.Stop();
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  const std::string text = lines.Get();
+  EXPECT_NE(text.find("Robot2: did not spawn"), std::string::npos) << text;
+  EXPECT_NE(text.find("asking again (1 of 3)"), std::string::npos) << text;
+  const RobotSummary& r2 = result->robots.at(1);
+  EXPECT_EQ(r2.sessions, 1u);  // the same connection: asked again, not reconnected
+  EXPECT_GT(r2.scans_processed, 20u) << text;
+  EXPECT_GT(result->robots.at(0).scans_processed, 60u);
 }
 
 TEST(Mission, AStopRequestEndsTheMissionAndWritesTheOutputs) {

@@ -7,8 +7,8 @@
 
 #include "fake_robot.h"
 #include "station/mission_clock.h"
-#include "station/startup.h"
 #include "station/sim_clock.h"
+#include "station/startup.h"
 
 namespace manifold::station {
 namespace {
@@ -79,7 +79,8 @@ TEST(RobotWatchdog, AServerSilentAfterInitStallsTheRobotAndANewSessionStartsAfre
   EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kStalled);
   EXPECT_FALSE(dog.spawned());
   EXPECT_NE(dog.reason().find("did not spawn: no reading 2.5 s after the session began"),
-            std::string::npos) << dog.reason();
+            std::string::npos)
+      << dog.reason();
   // Reconnected: a new session, watched from when it came up.
   s = Connected(2);
   EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
@@ -93,6 +94,30 @@ TEST(RobotWatchdog, AServerSilentAfterInitStallsTheRobotAndANewSessionStartsAfre
   clock.SleepS(2.5);
   EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kStalled);
   EXPECT_NE(dog.reason().find("no accepted scan for 3.5 s"), std::string::npos) << dog.reason();
+}
+
+TEST(RobotWatchdog, RearmedAfterASilentSpawnItReportsTheNextSilenceAgain) {
+  // The mission asks the server again to spawn a robot that stayed silent (its start was taken):
+  // the watchdog, rearmed, reports a second silence after another stall_after_s, not at once.
+  ManualClock clock;
+  const WatchdogOptions o{2.0};
+  RobotWatchdog dog;
+  LiveRobotStatus s = Connected();
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+  clock.SleepS(2.5);
+  ASSERT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kStalled);
+  dog.Rearm(clock.NowS());
+  EXPECT_FALSE(dog.stalled());
+  clock.SleepS(1.5);
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+  clock.SleepS(1.0);
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kStalled);
+  EXPECT_FALSE(dog.spawned());
+  // The second INIT was accepted: readings come, the robot is spawned and watched as usual.
+  dog.Rearm(clock.NowS());
+  s.reading_sim_s = 3.0;
+  EXPECT_EQ(dog.Step(o, s, clock.NowS()), WatchdogEvent::kNone);
+  EXPECT_TRUE(dog.spawned());
 }
 
 TEST(DescribeStart, NamesTheTagTheLocationOrTheDefault) {
