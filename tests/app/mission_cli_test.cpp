@@ -21,6 +21,16 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
+// Waits (at most 10 s) until the file has more than `lines` lines: a mission under way.
+void WaitForLines(const fs::path& file, std::size_t lines) {
+  for (int i = 0; i < 1000; ++i) {
+    std::ifstream in(file);
+    std::size_t n = 0;
+    for (std::string l; std::getline(in, l);) ++n;
+    if (n > lines) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
 
 // Starts MANIFOLD_BINARY with args, stdout/stderr to files in dir.
 pid_t Spawn(const std::vector<std::string>& args, const fs::path& dir, const std::string& tag) {
@@ -78,13 +88,7 @@ TEST_F(MissionCli, SigtermStopsTheRobotsWritesTheOutputsAndExitsZero) {
              "cli-token"},
             dir_, "mission");
   // Let it run until the recording has a few hundred lines, then stop it like an operator.
-  for (int i = 0; i < 1000; ++i) {
-    std::ifstream log(out / "session.log");
-    std::size_t lines = 0;
-    for (std::string l; std::getline(log, l);) ++lines;
-    if (lines > 300) break;
-    std::this_thread::sleep_for(10ms);
-  }
+  WaitForLines(out / "session.log", 300);
   // The operator's page, where the mission said it is.
   const std::string said = manifold::testing::ReadText(dir_ / "mission.out");
   const std::string prefix = "operator view: http://127.0.0.1:";
@@ -139,13 +143,7 @@ TEST_F(MissionCli, ASecondSigintExitsAtOnceWithAWholeSessionLogThatReplays) {
       Spawn({"mission", "--server", "127.0.0.1:" + port.substr(0, port.find('\n')), "--robots",
              "2", "--duration", "1000", "--out", out.string(), "--web", "off"},
             dir_, "mission");
-  for (int i = 0; i < 1000; ++i) {
-    std::ifstream log(out / "session.log");
-    std::size_t lines = 0;
-    for (std::string l; std::getline(log, l);) ++lines;
-    if (lines > 300) break;
-    std::this_thread::sleep_for(10ms);
-  }
+  WaitForLines(out / "session.log", 300);
   ::kill(mission, SIGINT);
   // The second while the first is being handled (stopping takes at least its 0.2 s for the last
   // DRIVE to reach the server, then the SLAM drain, loop closing and the outputs).
