@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 
+#include "fuzz_checks.h"
 #include "fuzz_files.h"
 #include "io/carmen_log.h"
 #include "io/carmen_profile.h"
@@ -25,13 +26,8 @@ namespace {
 
 using namespace manifold;
 
-void Check(bool ok) {
-  if (!ok) std::abort();
-}
-
-bool Finite(const geometry::SE2& p) {
-  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.theta());
-}
+using fuzz::Check;
+using fuzz::Finite;
 
 void CheckLaser(const io::LaserRecord& r, const io::CarmenOptions& options) {
   Check(static_cast<long long>(r.scan.ranges_m.size()) <= options.max_beams);

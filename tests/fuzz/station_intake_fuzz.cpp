@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fuzz_checks.h"
 #include "config/slam_config.h"
 #include "graph/graph.h"
 #include "graph/graph_data.h"
@@ -35,13 +36,8 @@ namespace {
 
 using namespace manifold;
 
-void Check(bool ok) {
-  if (!ok) std::abort();
-}
-
-bool Finite(const geometry::SE2& p) {
-  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.theta());
-}
+using fuzz::Check;
+using fuzz::Finite;
 
 void CheckScan(const station::ScanInput& in) {
   Check(in.scan != nullptr);
