@@ -12,20 +12,6 @@ namespace {
 using geometry::SE2;
 namespace synth = manifold::testing;
 
-// A loop of offices: an 8 x 6 m room with boxes inside a ring, seen by a 361-beam laser.
-synth::World Loop() {
-  synth::World w;
-  w.AddBox(-6, -5, 14, 11);   // outer wall
-  w.AddBox(0, 0, 8, 6);       // the block the robot drives around
-  w.AddBox(-4, 8, -3, 9);     // clutter that makes every stretch constrained
-  w.AddBox(10, -3, 11, -2.5);
-  w.AddBox(11, 8, 12.5, 9);
-  w.AddBox(-4.5, -3.5, -3.5, -3);
-  w.AddBox(4, -3.8, 4.6, -3.2);
-  w.AddBox(4, 8.8, 4.5, 9.4);
-  return w;
-}
-
 // Poses every 0.1 m / 3 degrees around the block, counter-clockwise, `laps` times.
 std::vector<SE2> LoopPath(int laps) {
   return synth::PolygonLaps({{-2, -2}, {10, -2}, {10, 8}, {-2, 8}}, laps);
@@ -46,7 +32,7 @@ double MaxError(const std::vector<std::pair<double, SE2>>& est, const std::vecto
 }
 
 TEST(RobotSlam, TracksALapFromTheStartPoseWithFewNodes) {
-  const auto world = Loop();
+  const auto world = synth::OfficeLoop();
   const auto path = LoopPath(1);
   graph::Graph graph;
   RobotSlam slam(RobotId{0}, &graph, SlamOptions{}, path.front());
@@ -67,7 +53,7 @@ TEST(RobotSlam, TracksALapFromTheStartPoseWithFewNodes) {
 // A node the graph refuses (here: a non-finite start pose, as a corrupt spawn would give) is an
 // outcome the caller sees and counts, not an assertion: no node, no empty component, and why.
 TEST(RobotSlam, ANodeTheGraphRefusesIsAnOutcomeNotACrash) {
-  const auto world = Loop();
+  const auto world = synth::OfficeLoop();
   const auto path = LoopPath(1);
   graph::Graph graph;
   RobotSlam slam(RobotId{0}, &graph, SlamOptions{}, SE2(std::nan(""), 0.0, 0.0));
@@ -84,7 +70,7 @@ TEST(RobotSlam, ANodeTheGraphRefusesIsAnOutcomeNotACrash) {
 }
 
 TEST(RobotSlam, RelocalizesOnItsOwnNodesInsteadOfPilingUpNew) {
-  const auto world = Loop();
+  const auto world = synth::OfficeLoop();
   const auto one = LoopPath(1);
   const auto three = LoopPath(3);
   graph::Graph g1, g3;
@@ -102,7 +88,7 @@ TEST(RobotSlam, RelocalizesOnItsOwnNodesInsteadOfPilingUpNew) {
 }
 
 TEST(RobotSlam, RidesOutABlindLaserAndStartsANewComponentWhenLost) {
-  const auto world = Loop();
+  const auto world = synth::OfficeLoop();
   const auto path = LoopPath(1);
   graph::Graph graph;
   SlamOptions options;
@@ -128,7 +114,7 @@ TEST(RobotSlam, RidesOutABlindLaserAndStartsANewComponentWhenLost) {
 }
 
 TEST(RobotSlam, OdometryPriorSeedsTheMatch) {
-  const auto world = Loop();
+  const auto world = synth::OfficeLoop();
   const auto path = LoopPath(1);
   graph::Graph graph;
   SlamOptions options;
@@ -179,7 +165,7 @@ TEST(RobotSlam, APredictionKeptAlongACorridorDoesNotMakeANodePerScan) {
 // scans after it track against that node: one component, never lost. Without bridging the
 // same input loses the track.
 TEST(RobotSlam, OdometryBridgesAScanThatDoesNotMatch) {
-  const auto world = Loop();
+  const auto world = synth::OfficeLoop();
   const auto path = LoopPath(1);
   auto run = [&](bool bridge, graph::Graph* graph, std::vector<ScanEvent>* events) {
     SlamOptions options;
@@ -239,7 +225,7 @@ SlamOptions GatedOdometryOptions(double gate_m) {
 // WSM still finds the true pose, 0.45 m from the odometry's prediction; with a 0.3 m gate that
 // match is refused (the scan counts as failed), without the gate it is taken.
 TEST(RobotSlam, OdometryGateRefusesAMatchFarFromTheOdometry) {
-  const auto world = Loop();
+  const auto world = synth::OfficeLoop();
   const auto path = LoopPath(1);
   auto run = [&](double gate_m) {
     graph::Graph graph;
@@ -264,7 +250,7 @@ TEST(RobotSlam, OdometryGateRefusesAMatchFarFromTheOdometry) {
 // allowed, no match settles (the outlier gate has not shrunk yet): refused with the option,
 // taken without it.
 TEST(RobotSlam, OdometryGateRefusesAMatchThatNeverSettled) {
-  const auto world = Loop();
+  const auto world = synth::OfficeLoop();
   const auto path = LoopPath(1);
   auto run = [&](bool unsettled) {
     graph::Graph graph;

@@ -55,6 +55,19 @@ World RoomWithBoxes() {
   return w;
 }
 
+World OfficeLoop() {
+  World w;
+  w.AddBox(-6, -5, 14, 11);  // outer wall
+  w.AddBox(0, 0, 8, 6);      // the block the robot drives around
+  w.AddBox(-4, 8, -3, 9);    // clutter
+  w.AddBox(10, -3, 11, -2.5);
+  w.AddBox(11, 8, 12.5, 9);
+  w.AddBox(-4.5, -3.5, -3.5, -3);
+  w.AddBox(4, -3.8, 4.6, -3.2);
+  w.AddBox(4, 8.8, 4.5, 9.4);
+  return w;
+}
+
 World Corridor() {
   World w;
   w.segments.push_back({{-100.0, -1.0}, {100.0, -1.0}});

@@ -34,6 +34,9 @@ struct World {
 World RoomWithBoxes();
 // Two parallel walls 2 m apart, 200 m long, nothing else (one free direction: x).
 World Corridor();
+// A loop of offices: a ring corridor 2-5 m wide inside [-6, 14] x [-5, 11] around an 8 x 6 m
+// block ([0, 8] x [0, 6]), with clutter that makes every stretch constrained.
+World OfficeLoop();
 // A different room: a 3 x 3 m square far away from the origin (no overlap with the others).
 World OtherRoom();
 
