@@ -4,3 +4,7 @@ manifold_test(slam_loop_closure_test SOURCES loop_closure_test.cpp
               DEPS manifold::slam manifold::test_support)
 manifold_test(slam_victim_parts_test SOURCES victim_parts_test.cpp
               DEPS manifold::slam manifold::sim manifold::sim_config)
+# Issue 12's failure modes of the front end and the input, on synthetic worlds (the replay ones
+# end to end through station::Replay).
+manifold_test(slam_failure_modes_test SOURCES failure_modes_test.cpp
+              DEPS manifold::slam manifold::station manifold::test_support)
