@@ -85,17 +85,26 @@ loop_closure:               # before the outputs, on a copy of the graph (slam/l
   proximity_min_node_gap: 30
   proximity_radius_m: 1.0   # within this distance and heading of the node
   proximity_max_heading_rad: 0.8
-  proximity_window_m: 0.3   # a narrow search around the current estimates
-  proximity_window_rad: 0.08
-  proximity_max_match_from_guess_m: 0.25
-  proximity_recent_max_match_from_guess_m: 0.1  # own-track pairs under min_node_gap apart
+  proximity_window_m: 0.3   # the search window: proximity_drift_sigmas of the uncertainty of
+  proximity_window_rad: 0.08  # the two nodes' relative pose (composed along the links between
+  proximity_max_window_m: 3.0  # them), no less than proximity_window_*, no more than
+  proximity_max_window_rad: 0.5  # proximity_max_window_*
+  proximity_drift_sigmas: 3.0
+  proximity_min_score: 0.45  # the search's mean likelihood of the node's points
+  gate_chi2: 16.3           # a match must land within this of the prediction (Mahalanobis^2)
+  proximity_consensus: true  # a match moving its node beyond proximity_window_* is refused when
+  proximity_consensus_nodes: 10  # more closures from nodes this close on its track disagree
+  proximity_consensus_m: 0.2  # with its correction (beyond these) than agree
+  proximity_consensus_rad: 0.05
   proximity_passes: 1
   covariance_floor_m: 0.01  # added to every link's sigma before the refit: WSM's own
   covariance_floor_rad: 0.003  # covariance is over-confident along its strong directions
-  loss_scale: 0.0           # Cauchy scale (whitened units); 0 = no robust loss
-  online_every_nodes: 0     # offline logs: also close loops and refit the graph the SLAM goes
-                            # on from every this many new nodes (0 = only before the outputs;
-                            # a session log replayed so no longer reproduces its live mission)
+  loss_scale: 3.0           # Cauchy scale (whitened units) on the closures; 0 = no robust loss
+  audit_max_sigma: 5.0      # after the refit a closure this many sigmas off is dropped (0 = keep)
+  online_every_nodes: -1    # also close loops and refit the graph the SLAM goes on from every
+                            # this many new nodes; 0 = only before the outputs; -1 = every 25
+                            # for a measured log (CARMEN), 0 for a session log (its replay
+                            # reproduces its live mission)
 map:
   resolution_m: 0.05
   max_range_m: 30.0

@@ -34,6 +34,9 @@
 
 namespace manifold::config {
 
+// The online closing period of a measured log's replay when the config leaves it to the replay.
+inline constexpr int kAutoOnlineEveryNodes = 25;
+
 struct SlamConfig {
   slam::SlamOptions slam;
   // A replay of a CARMEN log measures it and picks slam.motion_prior: odometry when the log
@@ -47,8 +50,10 @@ struct SlamConfig {
   // (slam/loop_closure.h); its matcher is slam.matcher.
   bool close_loops = true;
   // Offline replays only: also close loops (and refit the graph the SLAM goes on from) every
-  // this many new nodes, while the drift is still small; 0 = only before the outputs.
-  int online_every_nodes = 0;
+  // this many new nodes, while the drift is still small; 0 = only before the outputs; -1 (the
+  // default) = kAutoOnlineEveryNodes for a measured log (CARMEN), 0 for a session log, whose
+  // replay reproduces its live mission.
+  int online_every_nodes = -1;
   slam::LoopClosureOptions loop_closure;
 };
 

@@ -23,9 +23,14 @@ inline int Round(double v) { return static_cast<int>(v + 1e6 + 0.5) - 1000000; }
 }  // namespace
 
 BranchBoundMatcher::BranchBoundMatcher(const std::vector<Point2>& reference, Point2 region_min,
-                                       Point2 region_max, const BranchBoundOptions& options)
+                                       Point2 region_max, const BranchBoundOptions& options,
+                                       double max_linear_m)
     : options_(options) {
   const double res = options_.resolution_m;
+  // Levels beyond the one whose cell spans the whole window are never used.
+  const double cells = 2.0 * std::ceil(std::min(max_linear_m, 1e6) / res) + 1.0;
+  options_.levels = std::clamp(static_cast<int>(std::ceil(std::log2(cells))) + 1, 1,
+                               std::max(1, options_.levels));
   const double reach_m = 3.0 * options_.blur_sigma_m;
   origin_ = region_min;
   width_ = std::max(1, static_cast<int>(std::ceil((region_max.x - region_min.x) / res)) + 1);
@@ -35,6 +40,13 @@ BranchBoundMatcher::BranchBoundMatcher(const std::vector<Point2>& reference, Poi
   std::vector<float> fine(static_cast<std::size_t>(stride) * (height_ + pad_), 0.0f);
   const int reach = static_cast<int>(std::ceil(reach_m / res));
   const double inv_two_var = 1.0 / (2.0 * options_.blur_sigma_m * options_.blur_sigma_m);
+  // exp(-d^2 / 2 sigma^2) tabulated over d^2 up to the reach (the stamping's hot loop).
+  constexpr int kTable = 1024;
+  const double max_d2 = 2.0 * (reach + 1) * (reach + 1) * res * res;
+  std::vector<float> table(kTable + 1);
+  for (int k = 0; k <= kTable; ++k) {
+    table[k] = static_cast<float>(std::exp(-(max_d2 * k / kTable) * inv_two_var));
+  }
   for (const Point2& p : reference) {
     if (p.x < region_min.x - reach_m || p.y < region_min.y - reach_m ||
         p.x > region_max.x + reach_m || p.y > region_max.y + reach_m) {
@@ -44,7 +56,8 @@ BranchBoundMatcher::BranchBoundMatcher(const std::vector<Point2>& reference, Poi
     for (int y = std::max(0, cy - reach); y <= std::min(height_ - 1, cy + reach); ++y) {
       for (int x = std::max(0, cx - reach); x <= std::min(width_ - 1, cx + reach); ++x) {
         const double dx = origin_.x + x * res - p.x, dy = origin_.y + y * res - p.y;
-        const float v = static_cast<float>(std::exp(-(dx * dx + dy * dy) * inv_two_var));
+        const int k = std::min(kTable, static_cast<int>((dx * dx + dy * dy) / max_d2 * kTable));
+        const float v = table[k];
         float& cell = fine[static_cast<std::size_t>(y + pad_) * stride + x + pad_];
         cell = std::max(cell, v);
       }

@@ -48,8 +48,10 @@ class BranchBoundMatcher {
   // Precomputes the grids of `reference` (points in the reference frame), over the region the
   // search may reach: `region_min` .. `region_max` (reference frame; the caller bounds it to
   // where the current points can land, so far-away reference points cost nothing).
+  // Only the grids a window of +- max_linear_m needs are built (a small window, few levels).
   BranchBoundMatcher(const std::vector<geometry::Point2>& reference, geometry::Point2 region_min,
-                     geometry::Point2 region_max, const BranchBoundOptions& options = {});
+                     geometry::Point2 region_max, const BranchBoundOptions& options = {},
+                     double max_linear_m = 1e9);
 
   // The best reference_T_current within `window` around `guess` for `current` (points in the
   // current robot frame) scoring above min_score.

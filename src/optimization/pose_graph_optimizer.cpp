@@ -99,6 +99,9 @@ Status Validate(const PoseGraph& graph, const OptimizerOptions& o) {
   if (!(o.loss_scale > 0.0)) return Error{"loss_scale must be > 0", "OptimizePoseGraph"};
   if (o.max_iterations < 0) return Error{"max_iterations must be >= 0", "OptimizePoseGraph"};
   if (o.num_threads < 1) return Error{"num_threads must be >= 1", "OptimizePoseGraph"};
+  if (!o.robust_edges.empty() && o.robust_edges.size() != graph.edges.size()) {
+    return Error{"robust_edges must name every edge", "OptimizePoseGraph"};
+  }
   for (std::size_t e = 0; e < graph.edges.size(); ++e) {
     const Eigen::Matrix3d& info = graph.edges[e].information;
     if (!info.allFinite() || Eigen::LLT<Eigen::Matrix3d>(info).info() != Eigen::Success) {
@@ -163,7 +166,8 @@ ceres::Solver::Summary Refine(const PoseGraph& graph, const std::vector<graph::E
   for (std::size_t l = 0; l < p.size(); ++l) p[l] = {(*landmarks)[l].x, (*landmarks)[l].y};
   ceres::Problem problem;
   for (std::size_t e = 0; e < ends.size(); ++e) {
-    problem.AddResidualBlock(BetweenFactor::Create(graph.edges[e]), MakeLoss(o),
+    const bool robust = o.robust_edges.empty() || o.robust_edges[e];
+    problem.AddResidualBlock(BetweenFactor::Create(graph.edges[e]), robust ? MakeLoss(o) : nullptr,
                              x[ends[e].from].data(), x[ends[e].to].data());
   }
   for (std::size_t s = 0; s < seen.size(); ++s) {

@@ -41,6 +41,10 @@ struct OptimizerOptions {
   RobustLoss loss = RobustLoss::kNone;
   // Whitened residual norm sqrt(r^T Omega r) where the robust loss starts to down-weight.
   double loss_scale = 1.0;
+  // The edges the loss applies to (by index in PoseGraph::edges); empty = every edge. A loss on
+  // loop closures only (as Cartographer's) bounds a wrong closure's pull while the sequential
+  // links keep their full weight.
+  std::vector<bool> robust_edges;
   int max_iterations = 200;
   double function_tolerance = 1e-6;  // Ceres: stop when |d cost| / cost falls below
   // The vertex held fixed (gauge); none = the first vertex.

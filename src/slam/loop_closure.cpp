@@ -7,13 +7,16 @@
 #include <unordered_map>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <cmath>
 
 #include "graph/graph.h"
 #include "graph/pose_graph.h"
 #include "matching/correlative_matcher.h"
 #include "matching/prepared_scan.h"
 #include "optimization/pose_graph_optimizer.h"
+#include "slam/closure_search.h"
 
 namespace manifold::slam {
 
@@ -57,56 +60,55 @@ std::map<LandmarkId, std::vector<Sighting>> EligibleSightings(const graph::Graph
   return out;
 }
 
+bool IsClosure(graph::LinkKind kind) {
+  return kind == graph::LinkKind::kLoopClosure || kind == graph::LinkKind::kLandmarkMerge ||
+         kind == graph::LinkKind::kReloc;
+}
+
 using NodePair = std::pair<NodeId, NodeId>;  // ordered: first < second
 
 NodePair Ordered(NodeId a, NodeId b) { return a < b ? NodePair{a, b} : NodePair{b, a}; }
 
-// For every proximity_stride-th node b of each track: per robot, the nearest node a that is
-// not b's neighbour on its own track (min_node_gap), lies within the radius and heading limit
-// and is not yet linked to b. Ordered by b, then a's robot: deterministic.
-std::vector<NodePair> ProximityPairs(const graph::GraphData& data, const LoopClosureOptions& o,
-                                     const std::set<NodePair>& linked) {
-  std::map<RobotId, std::vector<const graph::Node*>> by_robot;
-  data.ForEachNode([&](const graph::Node& n) {
-    if (n.scan) by_robot[n.id.robot].push_back(&n);
-  });
-  std::vector<NodePair> pairs;
-  std::set<NodePair> seen = linked;
-  const int stride = std::max(1, o.proximity_stride);
-  for (const auto& [robot_b, nodes_b] : by_robot) {
-    for (std::size_t k = 0; k < nodes_b.size(); k += static_cast<std::size_t>(stride)) {
-      const graph::Node& b = *nodes_b[k];
-      for (const auto& [robot_a, nodes_a] : by_robot) {
-        const graph::Node* best = nullptr;
-        double best_d = o.proximity_radius_m;
-        for (const graph::Node* a : nodes_a) {
-          if (robot_a == robot_b &&
-              a->id.index + static_cast<std::uint32_t>(o.proximity_min_node_gap) > b.id.index) {
-            continue;  // own track: only nodes well before b
-          }
-          if (!o.shares_world_frame && a->component != b.component) continue;
-          const double d = (a->world_T_node.translation() - b.world_T_node.translation()).Norm();
-          if (d > best_d) continue;
-          const double dtheta =
-              geometry::NormalizeAngle(a->world_T_node.theta() - b.world_T_node.theta());
-          if (std::abs(dtheta) > o.proximity_max_heading_rad) continue;
-          if (seen.count(Ordered(a->id, b.id)) > 0) continue;
-          best = a;
-          best_d = d;
-        }
-        if (best == nullptr) continue;
-        seen.insert(Ordered(best->id, b.id));
-        pairs.emplace_back(best->id, b.id);
-      }
+// Which edges of the component's pose graph get the robust loss: closures (some closure link
+// between the two vertices) other than the `trusted` pairs (closures through a unique landmark).
+std::vector<bool> ClosureEdges(const graph::GraphData& data, graph::ComponentId component,
+                               const graph::ComponentPoseGraph& pg,
+                               const std::set<NodePair>& trusted) {
+  std::unordered_map<NodeId, std::int64_t> vertex;
+  for (std::size_t k = 0; k < pg.node_ids.size(); ++k) {
+    vertex[pg.node_ids[k]] = static_cast<std::int64_t>(k);
+  }
+  std::set<std::pair<std::int64_t, std::int64_t>> closures;
+  for (const graph::Link* l : data.LinksOf(component)) {
+    if (IsClosure(l->kind) && trusted.count(Ordered(l->from, l->to)) == 0) {
+      closures.insert({vertex.at(l->from), vertex.at(l->to)});
     }
   }
-  return pairs;
+  std::vector<bool> out;
+  out.reserve(pg.graph.edges.size());
+  for (const auto& e : pg.graph.edges) out.push_back(closures.count({e.from, e.to}) > 0);
+  return out;
+}
+
+// Whitened residual norm of a link at the poses of `data` (its covariance floored as in the
+// refit).
+double WhitenedResidual(const graph::GraphData& data, const graph::Link& l,
+                        const LoopClosureOptions& o) {
+  const graph::Node* i = data.FindNode(l.from);
+  const graph::Node* j = data.FindNode(l.to);
+  if (i == nullptr || j == nullptr) return 0.0;
+  const Eigen::Vector3d r = graph::EdgeResidual(i->world_T_node, j->world_T_node, l.from_T_to);
+  const Eigen::Vector3d floor(o.covariance_floor_m * o.covariance_floor_m,
+                              o.covariance_floor_m * o.covariance_floor_m,
+                              o.covariance_floor_rad * o.covariance_floor_rad);
+  const Eigen::Matrix3d cov = l.covariance + Eigen::Matrix3d(floor.asDiagonal());
+  return std::sqrt(std::max(0.0, r.dot(cov.ldlt().solve(r))));
 }
 
 // Refits every component of `work` that has a loop link, from its current poses, and writes
 // the poses back. report.chi2_before is taken on the first pass, chi2_after on every pass.
 Status Refit(graph::Graph& work, const LoopClosureOptions& options, LoopClosureReport& report,
-             bool first_pass) {
+             bool first_pass, const std::set<NodePair>& trusted) {
   const auto linked = work.Snapshot();
   std::unordered_map<NodeId, SE2> poses;
   double chi2_before = 0.0, chi2_after = 0.0;
@@ -121,6 +123,7 @@ Status Refit(graph::Graph& work, const LoopClosureOptions& options, LoopClosureR
     if (!has_loop) continue;
     auto pg = graph::ToPoseGraph(*linked, c.id);
     if (!pg) return pg.error();
+    const std::vector<bool> robust = ClosureEdges(*linked, c.id, *pg, trusted);
     if (floor.sum() > 0.0) {
       for (auto& e : pg->graph.edges) {
         const Eigen::Matrix3d cov = e.information.inverse();
@@ -128,10 +131,6 @@ Status Refit(graph::Graph& work, const LoopClosureOptions& options, LoopClosureR
       }
     }
     optimization::OptimizerOptions oo;
-    if (options.loss_scale > 0.0) {
-      oo.loss = optimization::RobustLoss::kCauchy;
-      oo.loss_scale = options.loss_scale;
-    }
     // Every robot's first node is where the server spawned it, known exactly: all are held,
     // and the refit starts from the current poses (drift is small, no initialisation needed).
     oo.initialization = optimization::Initialization::kNone;
@@ -144,9 +143,28 @@ Status Refit(graph::Graph& work, const LoopClosureOptions& options, LoopClosureR
         }
       }
     }
+    // First without a robust loss: a true closure after real drift is many sigmas of its own
+    // tight covariance away from the drifted estimate, and a robust loss applied from there
+    // would ignore it. Then, from that solution, with the Cauchy loss on the closures: where
+    // the closures agree they now sit within a few sigmas and keep their full weight; one that
+    // disagrees with the rest stays far and loses its pull.
     auto solved = optimization::OptimizePoseGraph(pg->graph, oo);
     if (!solved) return solved.error();
-    chi2_before += solved->summary.chi2_initial;
+    const double chi2_initial = solved->summary.chi2_initial;
+    if (options.loss_scale > 0.0 && solved->summary.usable) {
+      for (std::size_t k = 0; k < pg->graph.vertices.size(); ++k) {
+        pg->graph.vertices[k].pose = solved->poses[k];
+      }
+      for (std::size_t k = 0; k < pg->graph.landmarks.size(); ++k) {
+        pg->graph.landmarks[k].position = solved->landmarks[k];
+      }
+      oo.loss = optimization::RobustLoss::kCauchy;
+      oo.loss_scale = options.loss_scale;
+      oo.robust_edges = robust;
+      solved = optimization::OptimizePoseGraph(pg->graph, oo);
+      if (!solved) return solved.error();
+    }
+    chi2_before += chi2_initial;
     chi2_after += solved->summary.chi2_final;
     if (!solved->summary.usable) continue;
     for (const auto& [id, pose] : graph::ToNodePoses(*pg, solved->poses)) poses[id] = pose;
@@ -159,19 +177,86 @@ Status Refit(graph::Graph& work, const LoopClosureOptions& options, LoopClosureR
 
 }  // namespace
 
+namespace {
+
+ClosureSearchOptions SearchOptionsOf(const LoopClosureOptions& o) {
+  ClosureSearchOptions s;
+  s.stride = o.proximity_stride;
+  s.min_node_gap = o.proximity_min_node_gap;
+  s.radius_m = o.proximity_radius_m;
+  s.max_heading_rad = o.proximity_max_heading_rad;
+  s.shares_world_frame = o.shares_world_frame;
+  s.sigmas = o.proximity_drift_sigmas;
+  s.min_window_m = o.proximity_window_m;
+  s.max_window_m = std::max(o.proximity_window_m, o.proximity_max_window_m);
+  s.min_window_rad = o.proximity_window_rad;
+  s.max_window_rad = std::max(o.proximity_window_rad, o.proximity_max_window_rad);
+  s.match.min_score = o.proximity_min_score;
+  s.min_overlap_ratio = o.min_overlap_ratio;
+  s.gate_chi2 = o.gate_chi2;
+  s.consensus = o.proximity_consensus;
+  s.consensus_nodes = o.proximity_consensus_nodes;
+  s.consensus_m = o.proximity_consensus_m;
+  s.consensus_rad = o.proximity_consensus_rad;
+  s.drift.floor_m = o.covariance_floor_m;
+  s.drift.floor_rad = o.covariance_floor_rad;
+  return s;
+}
+
+// `data` with the closures added and refitted; a closure that disagrees with the rest after the
+// refit (audit_max_sigma) is dropped from *closures and the refit done again without it. The
+// `trusted` closures (through a unique landmark, whose correction was bounded by
+// max_correction_m) are neither robust nor audited: a lone true closure after real drift sits
+// many sigmas of its own covariance from an over-confident chain, and only another closure, not
+// the chain, could say it is wrong.
+Result<std::shared_ptr<const graph::GraphData>> RefitAudited(const graph::GraphData& data,
+                                                            std::vector<graph::Link>* closures,
+                                                            const LoopClosureOptions& options,
+                                                            LoopClosureReport& report,
+                                                            bool first_pass,
+                                                            const std::set<NodePair>& trusted) {
+  for (int round = 0;; ++round) {
+    graph::Graph work(data);
+    std::vector<graph::Link> added;
+    for (const graph::Link& l : *closures) {
+      if (work.AddLink(l).ok()) added.push_back(l);
+    }
+    *closures = std::move(added);
+    if (Status st = Refit(work, options, report, first_pass && round == 0, trusted); !st) {
+      return st.error();
+    }
+    auto refitted = work.Snapshot();
+    if (options.audit_max_sigma <= 0.0 || round > 0) return refitted;
+    const std::size_t before = closures->size();
+    std::erase_if(*closures, [&](const graph::Link& l) {
+      return trusted.count(Ordered(l.from, l.to)) == 0 &&
+             WhitenedResidual(*refitted, l, options) > options.audit_max_sigma;
+    });
+    if (closures->size() == before) return refitted;
+    report.closures_dropped += before - closures->size();
+  }
+}
+
+}  // namespace
+
 Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
-                                     const LoopClosureOptions& options) {
+                                     const LoopClosureOptions& options,
+                                     const std::map<RobotId, std::uint32_t>& first_b) {
   const auto t0 = std::chrono::steady_clock::now();
   LoopClosureResult result;
   LoopClosureReport& report = result.report;
   report.components_before = data.components().size();
-  graph::Graph work(data);
 
   matching::CorrelativeMatcherOptions search;
   search.refine = options.matcher;
   search.linear_window_m = options.search_window_m;
   search.angular_window_rad = options.search_window_rad;
   const matching::CorrelativeMatcher matcher(search);
+  // Closures after drift match against a local map of sparse scans too: point-to-point pairs
+  // where no normal fits, as the front end's scan-to-map search.
+  matching::WeightedScanMatcherOptions closure_options = options.matcher;
+  closure_options.point_to_point_without_normal = true;
+  const matching::WeightedScanMatcher closure_matcher(closure_options);
   std::unordered_map<NodeId, matching::PreparedScan> prepared;
   auto prepare = [&](const graph::Node& n) -> const matching::PreparedScan& {
     auto it = prepared.find(n.id);
@@ -180,20 +265,21 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
     }
     return it->second;
   };
-  // Matches b's scan against a's from the guess; a match that holds (not degenerate, enough
-  // overlap, near the guess: a search near its window's edge is more likely an alias) becomes a
-  // loop-closure link. True when the link was added.
-  auto close = [&](const matching::CorrelativeMatcher& m, const graph::Node& a,
-                   const graph::Node& b, const SE2& guess, double max_from_guess_m) {
-    const matching::MatchResult r = m.Match(prepare(a), prepare(b), guess);
+  std::vector<graph::Link> closures;
+  std::set<NodePair> closed;  // ordered pairs with a closure through a landmark
+  // Matches b's scan against a's from the landmark's guess; a match that holds (not degenerate,
+  // enough overlap, near the guess: a search near its window's edge is more likely an alias)
+  // becomes a loop-closure link.
+  auto close = [&](const graph::Node& a, const graph::Node& b, const SE2& guess) {
+    const matching::MatchResult r = matcher.Match(prepare(a), prepare(b), guess);
     if (!r.ok() || r.degenerate() || r.quality.overlap_ratio < options.min_overlap_ratio ||
-        (r.reference_T_current.translation() - guess.translation()).Norm() > max_from_guess_m) {
+        (r.reference_T_current.translation() - guess.translation()).Norm() >
+            options.max_match_from_guess_m) {
       return false;
     }
-    const graph::Link link{a.id, b.id, r.reference_T_current, r.covariance,
-                           graph::LinkKind::kLoopClosure};
-    if (!work.AddLink(link).ok()) return false;
-    result.added_links.push_back(link);
+    if (!closed.insert(Ordered(a.id, b.id)).second) return false;
+    closures.push_back({a.id, b.id, r.reference_T_current, r.covariance,
+                        graph::LinkKind::kLoopClosure});
     return true;
   };
 
@@ -229,39 +315,45 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
       ++pairs;
       ++report.candidates;
       const SE2 guess = a->world_T_node.Inverse() * world_T_b;
-      if (close(matcher, *a, *b, guess, options.max_match_from_guess_m)) ++report.links;
+      if (close(*a, *b, guess)) ++report.links;
     }
   }
 
-  // Proximity closures from the current estimates, then the refit; later passes start from
-  // the refitted poses, where closures the drift had hidden come within reach.
-  matching::CorrelativeMatcherOptions near = search;
-  near.linear_window_m = options.proximity_window_m;
-  near.angular_window_rad = options.proximity_window_rad;
-  const matching::CorrelativeMatcher near_matcher(near);
+  // The landmarks' closures are refitted first, so that the proximity search starts from the
+  // poses they corrected (and the uncertainty they tightened). Then proximity closures, then
+  // the refit; later passes search from the refitted poses, where closures the drift had
+  // hidden come within reach.
+  std::shared_ptr<const graph::GraphData> current;
+  if (closures.empty()) {
+    current = graph::Graph(data).Snapshot();
+  } else {
+    auto refitted = RefitAudited(data, &closures, options, report, true, closed);
+    if (!refitted) return refitted.error();
+    current = *refitted;
+  }
+  const ClosureSearchOptions search_options = SearchOptionsOf(options);
   const int passes = options.proximity ? std::max(1, options.proximity_passes) : 1;
   for (int pass = 0; pass < passes; ++pass) {
-    const auto current = work.Snapshot();
     if (options.proximity) {
-      std::set<NodePair> linked;
-      current->links().ForEach(
-          [&](const graph::Link& l) { linked.insert(Ordered(l.from, l.to)); });
-      for (const auto& [ida, idb] : ProximityPairs(*current, options, linked)) {
-        const graph::Node* a = current->FindNode(ida);
-        const graph::Node* b = current->FindNode(idb);
-        ++report.proximity_candidates;
-        const SE2 guess = a->world_T_node.Inverse() * b->world_T_node;
-        if (close(near_matcher, *a, *b, guess,
-                  NearOnOneTrack(a->id, b->id, options.min_node_gap)
-                      ? options.proximity_recent_max_match_from_guess_m
-                      : options.proximity_max_match_from_guess_m)) {
-          ++report.proximity_links;
-        }
+      std::vector<std::pair<NodeId, NodeId>> linked;
+      current->links().ForEach([&](const graph::Link& l) { linked.emplace_back(l.from, l.to); });
+      ClosureCandidateStats stats;
+      for (const FoundClosure& f : SearchClosures(*current, search_options, closure_matcher,
+                                                  first_b, linked, &prepared, &stats)) {
+        closures.push_back({f.a, f.b, f.a_T_b, f.covariance, graph::LinkKind::kLoopClosure});
       }
+      report.proximity_candidates += stats.pairs;
+      report.proximity_links += stats.accepted;
+      report.proximity_refused += stats.refused_by_gate;
+      report.proximity_unconfirmed += stats.refused_without_consensus;
     }
-    if (Status st = Refit(work, options, report, pass == 0); !st) return st.error();
+    auto refitted = RefitAudited(data, &closures, options, report, pass == 0 && closed.empty(),
+                                 closed);
+    if (!refitted) return refitted.error();
+    current = *refitted;
   }
-  result.graph = work.Snapshot();
+  result.graph = current;
+  result.added_links = closures;
   report.components_after = result.graph->components().size();
   report.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

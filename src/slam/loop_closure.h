@@ -5,16 +5,19 @@
 // the landmark says how far the second node drifted from the first; from that guess a
 // correlative search refined by WSM matches the two nodes' raw scans, and a match that holds
 // becomes a kLoopClosure link. Without a landmark, nodes that lie close together (another
-// robot's, or the same robot's much earlier) are matched the same way from their current
-// estimates, in a narrower window: the robots map in the world frame from their known starts,
-// so drift is small and the estimates are the guess. Each component is then refitted by
-// pose-graph optimisation (every robot's known first node held fixed).
+// robot's, or the same robot's much earlier) are matched from their current estimates, in a
+// window that holds the uncertainty of their relative pose (slam/closure_search.h). Each
+// component is then refitted by pose-graph optimisation (every robot's known first node held
+// fixed, a robust loss on the closures); closures that disagree with the rest are dropped and
+// the refit is done again.
 //
 // Pure and deterministic: works on a copy of a snapshot and returns the refitted copy, so the
 // live graph and its SLAM threads are never touched and a replay refits exactly alike.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <map>
 #include <memory>
 
 #include "common/result.h"
@@ -34,9 +37,12 @@ struct LoopClosureOptions {
   // of its window is more likely an alias (a parallel wall, the next doorway) than the truth.
   double max_match_from_guess_m = 0.35;
   int max_pairs_per_landmark = 6;
-  // Proximity closures (no landmark): every proximity_stride-th node of each track is matched
-  // with the nearest node of each other robot (and its own, min_node_gap away) lying within
-  // proximity_radius_m and proximity_max_heading_rad, not already linked to it.
+  // Proximity closures (no landmark, slam/closure_search.h): every proximity_stride-th node b
+  // of each track is matched with the nearest node a of each other robot (and of its own,
+  // proximity_min_node_gap back) that the uncertainty of their relative pose brings within
+  // proximity_radius_m and proximity_max_heading_rad, not already linked to it; the search window
+  // holds proximity_drift_sigmas of that uncertainty (no less than proximity_window_*, no more
+  // than proximity_max_window_*), and the match must pass the sanity test against it (gate_chi2).
   bool proximity = true;
   int proximity_stride = 3;
   int proximity_min_node_gap = 30;  // own track: nodes at least this far apart in index
@@ -44,12 +50,18 @@ struct LoopClosureOptions {
   double proximity_max_heading_rad = 0.8;
   double proximity_window_m = 0.3;
   double proximity_window_rad = 0.08;
-  double proximity_max_match_from_guess_m = 0.25;
-  // Own-track pairs fewer than min_node_gap nodes apart (a proximity_min_node_gap below it links
-  // a node to the ones a few metres back, tying the chain across more than one link): their
-  // relative estimate rests on a handful of links and is good to a few centimetres, so a match
-  // must land this close to it.
-  double proximity_recent_max_match_from_guess_m = 0.1;
+  double proximity_max_window_m = 3.0;
+  double proximity_max_window_rad = 0.5;
+  double proximity_drift_sigmas = 3.0;
+  double proximity_min_score = 0.45;  // the search's mean likelihood of b's points
+  double gate_chi2 = 16.3;
+  // Consistency: a proximity closure that moves its node beyond proximity_window_* is refused
+  // when more closures from nodes within proximity_consensus_nodes of it disagree with its
+  // correction than agree (slam/closure_search.h).
+  bool proximity_consensus = true;
+  int proximity_consensus_nodes = 10;
+  double proximity_consensus_m = 0.2;
+  double proximity_consensus_rad = 0.05;
   // Rounds of proximity matching and refit; each later round starts from the refitted poses.
   int proximity_passes = 1;
   // Nodes of different components share one frame (a mission: every track starts at a known
@@ -57,11 +69,13 @@ struct LoopClosureOptions {
   // in a frame of their own.
   bool shares_world_frame = true;
   matching::WeightedScanMatcherOptions matcher;
-  // Cauchy loss scale in whitened residual units; 0 = no robust loss. Off by default: WSM's
-  // link covariances are tight, so a true closure after drift looks like a many-sigma outlier
-  // and a robust loss would ignore exactly the links that matter; closures are verified by
-  // scan matching instead.
-  double loss_scale = 0.0;
+  // Cauchy loss on the closures (loop closures, landmark merges, relocalisations; not on the
+  // sequential links), scale in whitened residual units; 0 = no robust loss. Closures are found
+  // within the drift's uncertainty, so a true one is a few sigmas at most.
+  double loss_scale = 3.0;
+  // After the refit, a closure whose whitened residual exceeds this disagrees with the others
+  // and the tracks: it is dropped and the refit done again without it (0 = keep all).
+  double audit_max_sigma = 5.0;
   // Added to every link's covariance before the refit (standard deviations). WSM's own
   // covariance says a link is good to a millimetre along its strong directions while its real
   // error is several; without a floor the refit trusts those directions absolutely and pushes
@@ -76,6 +90,9 @@ struct LoopClosureReport {
   std::size_t links = 0;          // loop-closure links added (landmark-paired)
   std::size_t proximity_candidates = 0;  // node pairs matched (nearby, no landmark)
   std::size_t proximity_links = 0;
+  std::size_t proximity_refused = 0;  // matches that failed the sanity test against the drift
+  std::size_t proximity_unconfirmed = 0;  // far matches that no neighbouring closure confirmed
+  std::size_t closures_dropped = 0;   // closures the audit after the refit dropped
   std::size_t components_before = 0, components_after = 0;
   double chi2_before = 0.0, chi2_after = 0.0;  // summed over the refitted components
   double time_s = 0.0;
@@ -87,7 +104,11 @@ struct LoopClosureResult {
   LoopClosureReport report;
 };
 
+// Closes loops on `data`. Proximity closures are looked for from the nodes b of each robot whose
+// index is at least first_b[robot] (all for robots not named: an online closing passes the
+// first index it has not looked from yet).
 Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
-                                     const LoopClosureOptions& options = {});
+                                     const LoopClosureOptions& options = {},
+                                     const std::map<RobotId, std::uint32_t>& first_b = {});
 
 }  // namespace manifold::slam

@@ -1,5 +1,7 @@
 #include "slam/path_uncertainty.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <functional>
 #include <limits>
@@ -19,12 +21,30 @@ struct Step {
   bool forward = true;  // traversed from -> to
 };
 
-// The link as seen walking it: its delta and floored covariance in the frame of where it starts.
-void Walk(const graph::Link& link, bool forward, const PathUncertaintyOptions& o, SE2* delta,
-          Eigen::Matrix3d* cov) {
+// The link's covariance, its translation no more uncertain than the ceiling (eigenvalues of the
+// x-y block clamped; its correlation with the rotation dropped where clamped), then floored.
+Eigen::Matrix3d Bounded(const graph::Link& link, const PathUncertaintyOptions& o) {
+  Eigen::Matrix3d c = link.covariance;
+  if (o.ceiling_m > 0.0) {
+    const double cap = o.ceiling_m + o.ceiling_per_m * link.from_T_to.translation().Norm();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(c.topLeftCorner<2, 2>());
+    Eigen::Vector2d values = eig.eigenvalues();
+    if (values.maxCoeff() > cap * cap) {
+      values = values.cwiseMin(cap * cap);
+      c.topLeftCorner<2, 2>() = eig.eigenvectors() * values.asDiagonal() * eig.eigenvectors().transpose();
+      c.topRightCorner<2, 1>().setZero();
+      c.bottomLeftCorner<1, 2>().setZero();
+    }
+  }
   const Eigen::Vector3d floor(o.floor_m * o.floor_m, o.floor_m * o.floor_m,
                               o.floor_rad * o.floor_rad);
-  const Eigen::Matrix3d c = link.covariance + Eigen::Matrix3d(floor.asDiagonal());
+  return c + Eigen::Matrix3d(floor.asDiagonal());
+}
+
+// The link as seen walking it: its delta and bounded covariance in the frame of where it starts.
+void Walk(const graph::Link& link, bool forward, const PathUncertaintyOptions& o, SE2* delta,
+          Eigen::Matrix3d* cov) {
+  const Eigen::Matrix3d c = Bounded(link, o);
   if (forward) {
     *delta = link.from_T_to;
     *cov = c;
@@ -47,8 +67,8 @@ std::unordered_map<NodeId, Eigen::Matrix3d> PathUncertainty(const graph::GraphDa
     adjacent[links[k].to].push_back({k, false});
   }
   auto cost_of = [&](const graph::Link& l) {
-    return l.covariance(0, 0) + l.covariance(1, 1) + o.lever_m * o.lever_m * l.covariance(2, 2) +
-           2.0 * o.floor_m * o.floor_m + o.lever_m * o.lever_m * o.floor_rad * o.floor_rad;
+    const Eigen::Matrix3d c = Bounded(l, o);
+    return c(0, 0) + c(1, 1) + o.lever_m * o.lever_m * c(2, 2);
   };
   std::unordered_set<NodeId> wanted(targets.begin(), targets.end());
   wanted.erase(from);

@@ -22,6 +22,13 @@ struct PathUncertaintyOptions {
   double floor_m = 0.01;    // added to every link's sigma (translation)...
   double floor_rad = 0.003;  // ...and rotation
   double lever_m = 2.0;      // a radian of rotation costs like this many metres (the path cost)
+  // No link is taken as more uncertain in translation than ceiling_m + ceiling_per_m times its
+  // length (standard deviation; 0 = no ceiling). A degenerate match (a corridor) reports its
+  // cap, a metre, along the direction it cannot see, while a robot that moved half a metre
+  // did not lose a metre of its position: uncapped, three such links open every window and
+  // gate that spans them (relocalisation, loop closing) by metres, onto the next office.
+  double ceiling_m = 0.1;
+  double ceiling_per_m = 0.2;
 };
 
 // Covariance of from_T_target in `from`'s frame for each target reachable from `from` through

@@ -66,13 +66,6 @@ StepNoise OdometryNoise(const SlamOptions& o) {
           o.odometry_sigma_rad_per_rad, o.odometry_sigma_rad_per_m, o.odometry_sigma_m_per_rad};
 }
 
-// A covariance of a pose written in its parent's frame, expressed in the pose's own frame.
-Eigen::Matrix3d InPoseFrame(const SE2& pose, const Eigen::Matrix3d& cov) {
-  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-  r.topLeftCorner<2, 2>() << pose.cos(), pose.sin(), -pose.sin(), pose.cos();
-  return r * cov * r.transpose();
-}
-
 }  // namespace
 
 RobotSlam::RobotSlam(RobotId robot, graph::Graph* graph, const SlamOptions& options,

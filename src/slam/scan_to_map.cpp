@@ -38,7 +38,7 @@ matching::MatchResult MatchToLocalMap(const std::vector<MapNode>& nodes,
   const matching::SearchWindow window = WindowOf(prior.search_covariance, o.window);
   geometry::Point2 lo, hi;
   matching::SearchRegion(points, prior.node_T_robot, window, &lo, &hi);
-  const matching::BranchBoundMatcher search(reference, lo, hi, o.search);
+  const matching::BranchBoundMatcher search(reference, lo, hi, o.search, window.linear_m);
   ++stats->searches;
   const matching::BranchBoundResult found =
       search.Match(points, prior.node_T_robot, window, o.min_score);

@@ -39,6 +39,9 @@ struct StepPrior {
   bool from_odometry = false;  // the odometry measured this step (else a motion model)
 };
 
+// A covariance of `pose` written in its parent's frame, expressed in the pose's own frame.
+Eigen::Matrix3d InPoseFrame(const geometry::SE2& pose, const Eigen::Matrix3d& covariance);
+
 // Diagonal covariance of a step `step` under `noise`.
 Eigen::Matrix3d StepCovariance(const geometry::SE2& step, const StepNoise& noise);
 

@@ -60,6 +60,10 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"proximity_closure_candidates",
                              std::to_string(s.proximity_candidates)},
                             {"proximity_closure_links", std::to_string(s.proximity_links)},
+                            {"proximity_closures_refused", std::to_string(s.proximity_refused)},
+                            {"proximity_closures_contradicted",
+                             std::to_string(s.proximity_unconfirmed)},
+                            {"closures_dropped_after_refit", std::to_string(s.closures_dropped)},
                             {"online_closings", std::to_string(s.online_closings)},
                             {"online_closure_links", std::to_string(s.online_closure_links)},
                             {"landmark_sightings", std::to_string(s.landmark_sightings)},
@@ -74,10 +78,18 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
 
 // Closes loops on the graph so far and applies the result to it: the closures become links, the
 // refitted poses the nodes' poses. Returns the number of links added.
+// Proximity closures are looked for from the nodes added since the last pass (*first_b).
 Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const config::SlamConfig& config,
-                                     bool shares_world_frame) {
-  auto closed = slam::CloseLoops(*graph.Snapshot(), LoopClosureOptionsOf(config, shares_world_frame));
+                                     bool shares_world_frame,
+                                     std::map<RobotId, std::uint32_t>* first_b) {
+  const auto snapshot = graph.Snapshot();
+  auto closed =
+      slam::CloseLoops(*snapshot, LoopClosureOptionsOf(config, shares_world_frame), *first_b);
   if (!closed) return closed.error();
+  snapshot->ForEachNode([&](const graph::Node& n) {
+    std::uint32_t& next = (*first_b)[n.id.robot];
+    next = std::max(next, n.id.index + 1);
+  });
   for (const auto& link : closed->added_links) {
     if (Status st = graph.AddLink(link); !st) return st.error();
   }
@@ -130,8 +142,12 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
   const auto t_slam = Clock::now();
   std::size_t events = 0;
   bool any_scan = false;
-  // Online loop closing (offline logs): every online_every_nodes new nodes.
-  const int every = config.close_loops ? config.online_every_nodes : 0;
+  // Online loop closing (offline logs): every close_loops_every_nodes new nodes.
+  const int period = config.online_every_nodes >= 0
+                         ? config.online_every_nodes
+                         : (facts.measured ? config::kAutoOnlineEveryNodes : 0);
+  const int every = config.close_loops ? period : 0;
+  std::map<RobotId, std::uint32_t> first_b;
   int new_nodes = 0;
   std::size_t online_links = 0, online_passes = 0;
   const bool watched = options.web != nullptr || options.speed > 0.0;
@@ -142,7 +158,7 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
       any_scan = true;
       if (every > 0 && MadeANode(*event) && ++new_nodes >= every) {
         new_nodes = 0;
-        auto added = CloseLoopsOnline(graph, config, (*source)->SharesWorldFrame());
+        auto added = CloseLoopsOnline(graph, config, (*source)->SharesWorldFrame(), &first_b);
         if (!added) return added.error();
         online_links += *added;
         ++online_passes;
@@ -185,6 +201,9 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
   s.loop_landmarks = r.output.loops.landmarks;
   s.proximity_candidates = r.output.loops.proximity_candidates;
   s.proximity_links = r.output.loops.proximity_links;
+  s.proximity_refused = r.output.loops.proximity_refused;
+  s.proximity_unconfirmed = r.output.loops.proximity_unconfirmed;
+  s.closures_dropped = r.output.loops.closures_dropped;
   const SourceStats& in = (*source)->stats();
   s.robots = r.output.tracks.size();
   s.landmarks = EstimateLandmarks(*snapshot).size();

@@ -15,7 +15,7 @@ std::string Write(const std::string& name, const std::string& text) {
 }
 
 TEST(SlamConfig, OnlineLoopClosingIsOptIn) {  // every other default: round_trip_test.cpp
-  EXPECT_EQ(DefaultSlamConfig().online_every_nodes, 0);
+  EXPECT_EQ(DefaultSlamConfig().online_every_nodes, -1);
 }
 
 // A replayed log is measured and gets its prior chosen unless a file names one.

@@ -8,3 +8,7 @@ manifold_test(slam_victim_parts_test SOURCES victim_parts_test.cpp
 # end to end through station::Replay).
 manifold_test(slam_failure_modes_test SOURCES failure_modes_test.cpp
               DEPS manifold::slam manifold::station manifold::test_support)
+manifold_test(slam_closure_search_test SOURCES closure_search_test.cpp
+              DEPS manifold::slam)
+manifold_test(slam_path_uncertainty_test SOURCES path_uncertainty_test.cpp
+              DEPS manifold::slam)

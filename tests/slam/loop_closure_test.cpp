@@ -164,49 +164,62 @@ TEST(LoopClosure, NearbyNodesOfTwoRobotsAreLinkedWithoutALandmark) {
   EXPECT_EQ(closed->report.proximity_candidates, 0u);
 }
 
-// One robot's straight track, nodes 0.5 m apart, whose link 3 -> 4 claims 0.15 m too much. With
+// One robot's straight track, nodes 0.5 m apart, whose link 3 -> 4 claims 0.35 m too much. With
 // proximity_min_node_gap 3 each node is matched with the node 3 back (1.5 m): 0 -> 3 agrees with
-// the estimates; 1 -> 4 and 2 -> 5 land 0.15 m from them, which the narrow gate for recent pairs
-// refuses and the wide one takes, and then the refit mends the bad link.
-TEST(LoopClosure, ProximityTiesTheOwnRecentTrackUnderANarrowGate) {
+// the estimates; 1 -> 4 and 2 -> 5 land 0.35 m from them. Whether that is drift or an alias is
+// decided by the uncertainty of the path between the two nodes: links that claim to be good to
+// a millimetre cannot have drifted 0.35 m over three steps (the window holds no such match or
+// the sanity test refuses it), links good to 10 cm can (the closures are taken and the refit mends the bad link).
+TEST(LoopClosure, ProximityOnTheOwnRecentTrackIsGatedByThePathUncertainty) {
   const synth::World world = synth::RoomWithBoxes();
-  graph::Graph g;
-  const Eigen::Matrix3d cov = Eigen::Vector3d(1e-4, 1e-4, 1e-5).asDiagonal();
-  NodeId prev = *g.AddNode({RobotId{0}, 0.0, SE2(-1.5, 0, 0), ScanAt(world, SE2(-1.5, 0, 0), 1),
-                            std::nullopt});
-  double estimate_x = -1.5;
-  for (int i = 1; i <= 5; ++i) {
-    const SE2 truth(-1.5 + 0.5 * i, 0, 0);
-    const double step = i == 4 ? 0.65 : 0.5;
-    estimate_x += step;
-    prev = *g.AddLinkedNode({RobotId{0}, 1.0 * i, SE2(estimate_x, 0, 0), ScanAt(world, truth, 1 + i), {}},
-                            prev, SE2(step, 0, 0), cov);
-  }
-  const auto before = g.Snapshot();
-  const NodeId last = prev;
-  ASSERT_NEAR(before->FindNode(last)->world_T_node.x() - 1.0, 0.15, 1e-9);
-
+  auto make = [&](double link_sigma_m) {
+    graph::Graph g;
+    const double v = link_sigma_m * link_sigma_m;
+    const Eigen::Matrix3d cov = Eigen::Vector3d(v, v, 1e-5).asDiagonal();
+    NodeId prev = *g.AddNode({RobotId{0}, 0.0, SE2(-1.5, 0, 0), ScanAt(world, SE2(-1.5, 0, 0), 1),
+                              std::nullopt});
+    double estimate_x = -1.5;
+    for (int i = 1; i <= 5; ++i) {
+      const SE2 truth(-1.5 + 0.5 * i, 0, 0);
+      const double step = i == 4 ? 0.85 : 0.5;
+      estimate_x += step;
+      prev = *g.AddLinkedNode(
+          {RobotId{0}, 1.0 * i, SE2(estimate_x, 0, 0), ScanAt(world, truth, 1 + i), {}}, prev,
+          SE2(step, 0, 0), cov);
+    }
+    return g.Snapshot();
+  };
+  const NodeId last{RobotId{0}, 5};
   LoopClosureOptions options;
   options.proximity_stride = 1;
   options.proximity_min_node_gap = 3;
   options.proximity_radius_m = 2.0;
-  ASSERT_GT(options.min_node_gap, 5);  // every pair here is recent
-  ASSERT_NEAR(options.proximity_recent_max_match_from_guess_m, 0.1, 1e-12);
-  auto narrow = CloseLoops(*before, options);
-  ASSERT_TRUE(narrow.ok()) << narrow.error().Message();
-  EXPECT_EQ(narrow->report.proximity_candidates, 3u);  // 0-3, 1-4, 2-5
-  EXPECT_EQ(narrow->report.proximity_links, 1u);       // 0-3 only
-  ASSERT_EQ(narrow->added_links.size(), 1u);
-  EXPECT_EQ(narrow->added_links[0].from.index, 0u);
-  EXPECT_EQ(narrow->added_links[0].to.index, 3u);
+  options.covariance_floor_m = 0.0;  // the links' own covariances decide
+  options.covariance_floor_rad = 0.0;
 
-  options.proximity_recent_max_match_from_guess_m = 0.3;
-  auto wide = CloseLoops(*before, options);
-  ASSERT_TRUE(wide.ok()) << wide.error().Message();
-  EXPECT_EQ(wide->report.proximity_links, 3u);
-  // Two matched closures (good to millimetres) against one bad link: the last node comes most
-  // of the way back to x = 1.0.
-  EXPECT_LT(std::abs(wide->graph->FindNode(last)->world_T_node.x() - 1.0), 0.05);
+  const auto tight = make(0.001);
+  ASSERT_NEAR(tight->FindNode(last)->world_T_node.x() - 1.0, 0.35, 1e-9);
+  auto refused = CloseLoops(*tight, options);
+  ASSERT_TRUE(refused.ok()) << refused.error().Message();
+  EXPECT_EQ(refused->report.proximity_candidates, 3u);  // 0-3, 1-4, 2-5
+  EXPECT_EQ(refused->report.proximity_links, 1u);       // 0-3 only
+  ASSERT_EQ(refused->added_links.size(), 1u);
+  EXPECT_EQ(refused->added_links[0].from.index, 0u);
+  EXPECT_EQ(refused->added_links[0].to.index, 3u);
+
+  const auto loose = make(0.1);
+  // 1 -> 4 and 2 -> 5 move their nodes 0.35 m, beyond the narrow window, and agree with each
+  // other: the consistency check weighs them against 0 -> 3 (no correction, at node 3, within
+  // 10 nodes): 1 agrees, 1 disagrees, kept. Without the agreeing one, 0 -> 3 would outvote it.
+  auto taken = CloseLoops(*loose, options);
+  ASSERT_TRUE(taken.ok()) << taken.error().Message();
+  EXPECT_EQ(taken->report.proximity_links, 3u);
+  EXPECT_EQ(taken->report.closures_dropped, 0u);
+  // Three matched closures (good to millimetres) against links good to 10 cm: the last node
+  // comes most of the way back to x = 1.0 (0.35 m off before). With the closures held, least
+  // squares spreads the bad link's 0.35 m over the links they tie (1 -> 2, 2 -> 3, 3 -> 4, 4 ->
+  // 5 and 0 -> 1): node 5 ends 0.0875 m off (u = x1 + 1 = 0.35 / (4 + 4/3), node 5 off by 2u/3).
+  EXPECT_NEAR(taken->graph->FindNode(last)->world_T_node.x() - 1.0, 0.0875, 0.01);
 }
 
 }  // namespace
