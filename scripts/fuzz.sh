@@ -17,7 +17,9 @@
 # regression test in the normal suite. Exit status 1 when any target found one.
 # Environment: MANIFOLD_FUZZ_BUILD_DIR, MANIFOLD_USARSIM_SAMPLES_DIR, MANIFOLD_DATASETS_DIR,
 # CXX (default clang++-14), MANIFOLD_JOBS (build parallelism, default 2), MANIFOLD_FUZZ_MAX_LEN
-# (bytes per input, default 8192), MANIFOLD_FUZZ_NICE (niceness of the runs, default 15).
+# (bytes per input, default 8192), MANIFOLD_FUZZ_NICE (niceness of the runs, default 15),
+# MANIFOLD_FUZZ_TIMEOUT (seconds one input may take before libFuzzer calls it a hang, default
+# 20; at nice 19 beside a build an input that takes 50 ms has been starved past 25 s).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
@@ -189,7 +191,7 @@ for t in "${targets[@]}"; do
   rc=0
   started=$(date +%s)
   nice -n "${MANIFOLD_FUZZ_NICE:-15}" "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" \
-    -max_len="${MANIFOLD_FUZZ_MAX_LEN:-8192}" -rss_limit_mb=2048 -timeout=20 -print_final_stats=1 \
+    -max_len="${MANIFOLD_FUZZ_MAX_LEN:-8192}" -rss_limit_mb=2048 -timeout="${MANIFOLD_FUZZ_TIMEOUT:-20}" -print_final_stats=1 \
     -dict="$build/$t.dict" -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1 || rc=$?
   ran=$(($(date +%s) - started))  # wall seconds, with loading the corpus; less on a crash
   execs="$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || true)"
