@@ -15,6 +15,11 @@ manifold_test(station_mission_units_test
 manifold_test(station_mission_test SOURCES mission_test.cpp
               DEPS manifold::station manifold::sim_server manifold::sim_truth manifold::sim_config
                    manifold::evaluation manifold::test_support)
+# The fault suite of issue 13: missions against the tests' scripted hostile server, one case per
+# hostile row of the issue (also run by the sanitizer stage; scripts/hostile_rss.sh measures the
+# station's peak RSS on each case).
+manifold_test(station_hostile_server_test SOURCES hostile_server_test.cpp hostile_server.cpp
+              DEPS manifold::station manifold::test_support)
 # The operator's live view of a real mission: the tests' own WebSocket client as the operator.
 # Labelled slow (the sanitizer stage leaves it out, as the browser tests): under ASan beside the
 # other missions the planner sometimes gives its goto goal up (1 of 2 runs here), an open
