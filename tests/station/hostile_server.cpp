@@ -87,14 +87,9 @@ double HostileServer::FirstInitS() const {
   return first_init_s_;
 }
 
-double HostileServer::LastGoodScanS() const {
+std::vector<double> HostileServer::GoodScanTimes() const {
   std::lock_guard lock(mu_);
-  return last_good_s_;
-}
-
-std::size_t HostileServer::good_scans_sent() const {
-  std::lock_guard lock(mu_);
-  return good_scans_;
+  return good_scans_s_;
 }
 
 void HostileServer::AcceptLoop() {
@@ -182,8 +177,7 @@ void HostileServer::Serve(int fd) {
       if (!(ok = SendLine(fd, l.text))) break;
       if (l.good_scan) {
         std::lock_guard lock(mu_);
-        last_good_s_ = NowS();
-        ++good_scans_;
+        good_scans_s_.push_back(NowS());
       }
     }
     if (!ok) break;

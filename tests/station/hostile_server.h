@@ -55,9 +55,9 @@ class HostileServer {
   std::uint16_t port() const { return port_; }
   double NowS() const;
   std::vector<ReceivedLine> Received() const;
-  double FirstInitS() const;     // wall s of the first INIT received; -1: none
-  double LastGoodScanS() const;  // wall s the last good scan was sent; -1: none
-  std::size_t good_scans_sent() const;
+  double FirstInitS() const;  // wall s of the first INIT received; -1: none
+  // Wall s at which each good scan was sent, in order.
+  std::vector<double> GoodScanTimes() const;
   std::size_t bytes_sent() const { return bytes_sent_.load(); }
 
  private:
@@ -78,8 +78,8 @@ class HostileServer {
   mutable std::mutex mu_;
   std::vector<std::thread> connections_;
   std::vector<ReceivedLine> received_;
-  double first_init_s_ = -1.0, last_good_s_ = -1.0;
-  std::size_t good_scans_ = 0;
+  double first_init_s_ = -1.0;
+  std::vector<double> good_scans_s_;
 };
 
 // Lines a well-behaved server sends, for scripts: the robot stands still at the origin of a

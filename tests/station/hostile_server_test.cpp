@@ -1,5 +1,5 @@
 // The fault suite of issue 13: a real station mission against the tests' scripted hostile server
-// (hostile_server.h), one case per hostile row of the issue. Every case starts with 2 s of
+// (hostile_server.h), one case per hostile row of the issue. Every case starts with 1 s of
 // healthy readings (the robot stands in a small room), then turns hostile, and asserts: no
 // crash; no wheel command other than a stop in effect later than stall_after_s (plus slack)
 // after the last good scan; a clear state (stalled or not spawned, readings refused counted);
@@ -19,6 +19,7 @@
 #include "sim_fixture.h"
 #include "station/mission.h"
 #include "station/replay.h"
+#include "station/stream_decoder.h"
 #include "support/files.h"
 #include "usarsim/messages.h"
 
@@ -35,8 +36,8 @@ using testing::RoomRanges;
 using testing::ScriptLine;
 using testing::StaLine;
 
-constexpr int kHostileFrom = 20;    // ticks of healthy readings first (2 s of server time)
-constexpr double kDurationS = 4.0;  // sim s; the server runs at 2 sim s per wall s
+constexpr int kHostileFrom = 10;    // ticks of healthy readings first (1 s of server time)
+constexpr double kDurationS = 6.0;  // sim s; the server runs at 2 sim s per wall s
 constexpr double kStallAfterS = 1.0;
 
 // MANIFOLD_HOSTILE_FLOOD: 31k-beam lines per tick of the flood case (default 4); the RSS script
@@ -93,9 +94,14 @@ std::vector<HostileCase> Cases() {
   s.laser_geo =
       "GEO {Type RangeScanner} {Name Scanner1} {Location 5000.00,0.00,-0.20} "
       "{Orientation 0.00,0.00,0.00}{Mount P2AT}";
-  s.script = GoodTick;
+  s.script = [](int tick, double t, std::vector<ScriptLine>& out) {
+    GoodTick(tick, t, out);
+    // Held while the mount is unanswered, until kMaxHeldScans (25) are: then used without it.
+    for (auto& l : out) l.good_scan = l.good_scan && tick >= 2 * (StreamDecoder::kMaxHeldScans - 1);
+  };
   // The decoder holds the readings while the laser's GEO is unanswered (stream_decoder.h), and
-  // a refused one is none: the robot is stalled, and says why.
+  // a refused one is none: the robot is stalled, and says why, until the decoder gives up
+  // waiting (25 scans) and the robot drives on.
   add({"ALaserMountFiveKilometresAway", s, true, "laser mount 5000.00 m", 1, false, "duration"});
   // NaN ranges: the line does not decode (a malformed line, counted as such).
   s = {};
@@ -126,7 +132,7 @@ std::vector<HostileCase> Cases() {
     GoodTick(tick, back, out);
     for (auto& l : out) l.good_scan = false;
   });
-  add({"TimeGoingBackwards", s, true, "stalled, stopped", 5, false, "wall-clock limit"});
+  add({"TimeGoingBackwards", s, true, "is before the last reading", 5, false, "wall-clock limit"});
   // A +1e7 s jump of the server's clock: a few readings refused, then the new clock followed;
   // the mission goes on to its duration, not ended by the jump.
   s = {};
@@ -176,24 +182,41 @@ std::vector<HostileCase> Cases() {
 
 class HostileServerTest : public ::testing::TestWithParam<HostileCase> {};
 
-// The wheel command in effect after `from_s` (wall s of the server) is a stop, and every DRIVE
-// after it too; returns the count of DRIVEs checked.
-int ExpectStoppedAfter(const std::vector<testing::ReceivedLine>& received, double from_s) {
-  bool moving = false;  // the wheel command in effect
-  int after = 0;
+// Checks that no wheel command but a stop is in effect more than `window_s` after the latest
+// good scan (wall s of the server; before the first, after `init_s`), and that the last one is a
+// stop. Returns whether the station drove the robot at all (else the check proves little).
+bool ExpectNoBlindDriving(const std::vector<testing::ReceivedLine>& received,
+                          const std::vector<double>& good_s, double init_s, double window_s) {
+  bool moving = false, drove = false;  // the wheel command in effect; any so far
+  std::size_t next_good = 0;
+  double latest_good = init_s;
   for (const auto& r : received) {
+    while (next_good < good_s.size() && good_s[next_good] <= r.wall_s) {
+      latest_good = good_s[next_good++];
+    }
     auto m = usarsim::Decode(r.line);
     const auto* d = m ? std::get_if<usarsim::Drive>(&*m) : nullptr;
     if (d == nullptr) continue;
     moving = std::abs(d->left) > 1e-9 || std::abs(d->right) > 1e-9;
-    if (r.wall_s > from_s) {
-      ++after;
-      EXPECT_FALSE(moving) << "driving at " << r.wall_s << " s (stop due by " << from_s
-                           << " s): " << r.line;
+    drove = drove || moving;
+    if (moving) {
+      EXPECT_LE(r.wall_s - latest_good, window_s)
+          << "driving at " << r.wall_s << " s, the latest good scan at " << latest_good
+          << " s: " << r.line;
     }
   }
   EXPECT_FALSE(moving) << "the last wheel command is not a stop";
-  return after;
+  return drove;
+}
+
+// The longest wall time without a good scan, from the first INIT to the last line received.
+double LongestGapS(const std::vector<double>& good_s, double init_s, double end_s) {
+  double gap = 0.0, last = init_s;
+  for (const double t : good_s) {
+    gap = std::max(gap, t - last);
+    last = t;
+  }
+  return std::max(gap, end_s - last);
 }
 
 TEST_P(HostileServerTest, StationStopsTheRobotSaysWhyEndsAndItsLogReplays) {
@@ -206,7 +229,7 @@ TEST_P(HostileServerTest, StationStopsTheRobotSaysWhyEndsAndItsLogReplays) {
   const fs::path dir = testing::FreshTestDir("hostile");
   MissionOptions o = testing::TestMission(fake.port(), dir / "out", 1, DurationS());
   o.config.stall_after_s = kStallAfterS;
-  o.config.max_wall_s = (DurationS() / 2.0 + 2.0) * slowdown;
+  o.config.max_wall_s = (DurationS() / 2.0 + 1.5) * slowdown;
   o.startup_timeout_s = 10.0;
   testing::StatusLines lines;
   o.status = lines.Sink();
@@ -220,11 +243,22 @@ TEST_P(HostileServerTest, StationStopsTheRobotSaysWhyEndsAndItsLogReplays) {
               c.name, result->stop_reason.c_str(), result->sim_duration_s, result->wall_time_s,
               r.scans_processed, r.readings_refused, r.stalls, r.final_state.c_str());
 
-  // Stopped within stall_after_s (and slack: the control loop, the plan period) of the last good
-  // scan, or of the INIT when none came.
-  const double last_good = std::max(fake.LastGoodScanS(), fake.FirstInitS());
-  ASSERT_GE(last_good, 0.0) << "the station never sent INIT";
-  ExpectStoppedAfter(fake.Received(), last_good + kStallAfterS + 1.0 * slowdown);
+  // Never driving for longer than stall_after_s (and slack: the control loop, the plan period)
+  // past the latest good scan, or the INIT before any.
+  const double init_s = fake.FirstInitS();
+  ASSERT_GE(init_s, 0.0) << "the station never sent INIT";
+  const double window_s = kStallAfterS + 0.5 * slowdown;
+  const auto received = fake.Received();
+  ASSERT_FALSE(received.empty());
+  const auto good = fake.GoodScanTimes();
+  const bool drove = ExpectNoBlindDriving(received, good, init_s, window_s);
+  if (c.stalls) {  // else the check above could not fail
+    EXPECT_GT(LongestGapS(good, init_s, received.back().wall_s), window_s + 0.5)
+        << "the mission never went long enough without a good scan for a stop to be due";
+  }
+  if (!good.empty()) {
+    EXPECT_TRUE(drove) << "the station never drove the robot: the stop proves nothing";
+  }
 
   // A clear state.
   if (c.stalls) {
