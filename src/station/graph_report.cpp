@@ -7,6 +7,7 @@
 
 #include "common/text.h"
 #include "mapping/victim_merge.h"
+#include "station/landmark_runs.h"
 
 namespace manifold::station {
 namespace {
@@ -20,6 +21,12 @@ struct Seen {
   std::string info;
 };
 
+Point2 Mean(const std::vector<Seen>& seen) {
+  Point2 sum{0.0, 0.0};
+  for (const Seen& s : seen) sum = sum + s.world_p;
+  return sum * (1.0 / static_cast<double>(seen.size()));
+}
+
 // Every observation of every landmark at its node's pose in `graph`, in the order added.
 std::map<LandmarkId, std::vector<Seen>> SeenLandmarks(const graph::GraphData& graph,
                                                       const std::map<RobotId, std::string>& names) {
@@ -32,13 +39,16 @@ std::map<LandmarkId, std::vector<Seen>> SeenLandmarks(const graph::GraphData& gr
                                name != names.end() ? name->second : ToString(o.node.robot),
                                node->world_T_node * o.node_p_landmark, o.info});
   });
-  return out;
-}
-
-Point2 Mean(const std::vector<Seen>& seen) {
-  Point2 sum{0.0, 0.0};
-  for (const Seen& s : seen) sum = sum + s.world_p;
-  return sum * (1.0 / static_cast<double>(seen.size()));
+  // The runs of one tag ID that agree are one tag (landmark_runs.h).
+  std::map<LandmarkId, Point2> means;
+  for (const auto& [id, seen] : out) means[id] = Mean(seen);
+  const auto as = MergeAgreeingRuns(means);
+  std::map<LandmarkId, std::vector<Seen>> reported;
+  for (auto& [id, seen] : out) {
+    auto& into = reported[as.at(id)];
+    into.insert(into.end(), seen.begin(), seen.end());
+  }
+  return reported;
 }
 
 mapping::VictimEstimate VictimOf(std::int64_t id, const std::vector<Seen>& seen) {
@@ -82,15 +92,18 @@ std::optional<double> FirstSeenBy(const std::vector<Seen>& seen, const std::stri
 }
 
 // Pairs each release with the nearest tag its robot first saw just after it (graph_report.h).
+// `keys`: the landmark of each tag in `seen`.
 void PairDrops(const std::map<LandmarkId, std::vector<Seen>>& seen,
-               const std::vector<Release>& releases, std::vector<mapping::TagEstimate>& tags) {
-  std::set<std::int64_t> paired;
+               const std::vector<Release>& releases, std::vector<mapping::TagEstimate>& tags,
+               const std::vector<LandmarkId>& keys) {
+  std::set<const mapping::TagEstimate*> paired;
   for (const Release& r : releases) {
     mapping::TagEstimate* best = nullptr;
     double best_d = kDropPairRadiusM;
-    for (mapping::TagEstimate& tag : tags) {
-      if (paired.count(tag.id) > 0) continue;
-      const auto first = FirstSeenBy(seen.at({LandmarkType::kRfid, tag.id}), r.robot);
+    for (std::size_t i = 0; i < tags.size(); ++i) {
+      mapping::TagEstimate& tag = tags[i];
+      if (paired.count(&tag) > 0) continue;
+      const auto first = FirstSeenBy(seen.at(keys[i]), r.robot);
       if (!first || *first < r.time_s - 0.5 || *first > r.time_s + kDropPairWindowS) continue;
       const double d = (tag.world_p - r.world_p).Norm();
       if (d < best_d) {
@@ -99,7 +112,7 @@ void PairDrops(const std::map<LandmarkId, std::vector<Seen>>& seen,
       }
     }
     if (best == nullptr) continue;
-    paired.insert(best->id);
+    paired.insert(best);
     best->dropped_by = r.robot;
     best->dropped_at_world = r.world_p;
     best->dropped_time_s = r.time_s;
@@ -229,17 +242,20 @@ GraphReport MakeGraphReport(const graph::GraphData& graph,
   std::map<RobotId, std::string> names;
   for (const auto& t : tracks) names[t.robot] = t.name;
   const auto seen = SeenLandmarks(graph, names);
+  std::vector<LandmarkId> tag_keys;
   for (const auto& [id, s] : seen) {
     if (id.type == LandmarkType::kVictim) {
       out.input.victims.push_back(VictimOf(id.id, s));
     } else {
-      out.input.tags.push_back({id.id, Mean(s), s.size(), "", std::nullopt, std::nullopt});
+      out.input.tags.push_back(
+          {ServerIdOf(id).id, Mean(s), s.size(), "", std::nullopt, std::nullopt});
+      tag_keys.push_back(id);
     }
   }
   for (auto& v : PartsVictims(graph, tracks, victim_parts)) {
     out.input.victims.push_back(std::move(v));
   }
-  PairDrops(seen, ReleasesOf(graph, tracks), out.input.tags);
+  PairDrops(seen, ReleasesOf(graph, tracks), out.input.tags, tag_keys);
   for (const auto& t : tracks) {
     VictimSensorSweep sweep = SweepOf(graph, t, default_view, out.notes);
     if (!sweep.world_T_robot.empty()) out.sweeps.push_back(std::move(sweep));

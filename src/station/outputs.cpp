@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <tuple>
 
 #include "io/atomic_file.h"
 #include "io/g2o.h"
@@ -14,20 +15,45 @@
 #include "io/map_server.h"
 #include "mapping/map_image.h"
 #include "mapping/render.h"
+#include "station/landmark_runs.h"
 #include "station/team_mask.h"
 
 namespace manifold::station {
 
-std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
-  std::map<LandmarkId, std::vector<const graph::LandmarkObservation*>> by_id;
+namespace {
+
+// Every observation with a node, by the landmark it is reported as (landmark_runs.h: the runs of
+// one tag ID whose positions agree are one).
+std::map<LandmarkId, std::vector<const graph::LandmarkObservation*>> ObservationsByReported(
+    const graph::GraphData& data) {
+  std::map<LandmarkId, std::pair<geometry::Point2, double>> sums;
   data.observations().ForEach([&](const graph::LandmarkObservation& o) {
-    if (data.FindNode(o.node) != nullptr) by_id[o.landmark].push_back(&o);
+    const graph::Node* node = data.FindNode(o.node);
+    if (node == nullptr) return;
+    auto& [sum, n] = sums[o.landmark];
+    sum = sum + node->world_T_node * o.node_p_landmark;
+    n += 1.0;
   });
+  std::map<LandmarkId, geometry::Point2> means;
+  for (const auto& [id, s] : sums) means[id] = s.first * (1.0 / s.second);
+  const auto reported = MergeAgreeingRuns(means);
+  std::map<LandmarkId, std::vector<const graph::LandmarkObservation*>> out;
+  data.observations().ForEach([&](const graph::LandmarkObservation& o) {
+    if (data.FindNode(o.node) != nullptr) out[reported.at(o.landmark)].push_back(&o);
+  });
+  return out;
+}
+
+}  // namespace
+
+std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
+  auto by_id = ObservationsByReported(data);
   std::vector<LandmarkEstimate> out;
   out.reserve(by_id.size());
   for (auto& [id, observations] : by_id) {
     LandmarkEstimate e;
-    e.id = id;
+    e.id = ServerIdOf(id);
+    e.run = RunOf(id);
     e.observations = observations.size();
     // A canonical order (live and replay add them in different orders): the sums, and the
     // info (victim name and status) of the last one with any.
@@ -47,6 +73,10 @@ std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data) {
     e.spread_m = std::sqrt(sq / static_cast<double>(seen.size()));
     out.push_back(e);
   }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const LandmarkEstimate& a, const LandmarkEstimate& b) {
+                     return std::tie(a.id, a.run) < std::tie(b.id, b.run);
+                   });
   return out;
 }
 

@@ -38,8 +38,11 @@ struct LandmarkEstimate {
   std::size_t observations = 0;
   double spread_m = 0.0;  // RMS distance of the sightings from world_p
   std::string info;       // of the latest observation (victim name and status)
+  // The server run it was first seen in (landmark_runs.h): 0 unless the server was restarted.
+  // One tag ID may be two landmarks, seen in two runs at different places.
+  int run = 0;
 };
-// Every landmark of `data`, ordered by (type, id).
+// Every landmark of `data`, ordered by (type, id, run); the id is the server's.
 std::vector<LandmarkEstimate> EstimateLandmarks(const graph::GraphData& data);
 // landmarks.csv text: header `type,id,x,y,sightings,spread_m` (type rfid|victim, metres, world
 // frame).

@@ -1,5 +1,7 @@
 #include "station/robot_tracks.h"
 
+#include "station/landmark_runs.h"
+
 namespace manifold::station {
 
 namespace {
@@ -17,10 +19,14 @@ RobotTracks::RobotTracks(RobotId robot, std::string name, graph::Graph* graph,
 
 slam::ScanEvent RobotTracks::OnScan(const ScanInput& e) {
   if (!slam_ || e.new_track) {
+    // A new track on a clock that went back: the server was restarted (landmark_runs.h).
+    const bool restarted =
+        last_scan_ && e.scan->timestamp_s < last_scan_->timestamp_s - kRunClockBackS;
     if (slam_) {
       FinishTrack();
       finished_.push_back(std::move(slam_));
     }
+    run_ += restarted ? 1 : 0;
     slam_ = std::make_unique<slam::RobotSlam>(robot_, graph_, options_,
                                               e.world_T_start.value_or(geometry::SE2()));
     ++stats_.tracks;
@@ -64,7 +70,7 @@ void RobotTracks::Place(const Reading& r) {
 void RobotTracks::Anchor(const Reading& r, const slam::TrajectoryEntry& at) {
   if (const auto* s = std::get_if<SightingInput>(&r)) {
     graph::LandmarkObservation o;
-    o.landmark = s->landmark;
+    o.landmark = InRun(s->landmark, run_);
     o.node = at.node;
     o.node_p_landmark = at.node_T_robot * s->robot_p_landmark;
     o.timestamp_s = s->timestamp_s;

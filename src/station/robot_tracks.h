@@ -6,7 +6,9 @@
 // judges' report. A reading later than the last processed scan waits for the next scan (or
 // for the track's end). A robot spawned again starts a new track in a new component. Used the
 // same way by the live station (one per SLAM thread) and by the replay, so both build the same
-// graph from the same lines. Single-threaded; the Graph is shared and thread-safe.
+// graph from the same lines. A track on a clock that went back (a restarted server) begins a new
+// server run, and the run's RFID tags are landmarks of their own (landmark_runs.h).
+// Single-threaded; the Graph is shared and thread-safe.
 #pragma once
 
 #include <memory>
@@ -64,6 +66,10 @@ class RobotTracks {
   // when they are within kMaxWaitS of it, and are dropped otherwise.
   void FinishTrack();
   static constexpr double kMaxWaitS = 1.0;
+  // A new track whose first scan is this much earlier than the last scan of the one before
+  // starts a new server run: its RFID tags are other landmarks (landmark_runs.h).
+  static constexpr double kRunClockBackS = 1.0;
+  int run() const { return run_; }  // server runs seen before the current one
 
   RobotId robot() const { return robot_; }
   const std::string& name() const { return name_; }
@@ -103,6 +109,7 @@ class RobotTracks {
   std::vector<Reading> waiting_;  // later than the last scan, in arrival order
   ReportPoses report_;
   MappingStats stats_;
+  int run_ = 0;
 };
 
 }  // namespace manifold::station

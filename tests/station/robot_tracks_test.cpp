@@ -110,5 +110,79 @@ TEST(RobotTracks, AReadingLongAfterTheTracksLastScanIsDropped) {
   EXPECT_EQ(graph.Snapshot()->observations().size(), 0u);
 }
 
+// Issue 13: a restarted server reuses RFID IDs (ours counted dropped tags from 10000 in every
+// run). One track of 20 scans, stamped from t0 (the server's clock), seeing `tags` (ID, world
+// position) after each scan; a new track when `new_track`.
+void TrackSeeing(RobotTracks& tracks, double t0, bool new_track,
+                 const std::vector<std::pair<std::int64_t, Point2>>& tags) {
+  for (int i = 0; i < 20; ++i) {
+    const double t = 0.2 * i;
+    ScanInput scan = ScanAt(t);
+    std::const_pointer_cast<scan::LaserScan>(scan.scan)->timestamp_s = t0 + t;
+    scan.new_track = new_track && i == 0;
+    tracks.OnInput(scan);
+    for (const auto& [id, world_p] : tags) {
+      tracks.OnInput(SightingInput{"R", LandmarkId{LandmarkType::kRfid, id},
+                                   TruePose(t).Inverse() * world_p, t0 + t, ""});
+    }
+  }
+}
+
+std::vector<LandmarkEstimate> TagsWithId(const std::vector<LandmarkEstimate>& all,
+                                         std::int64_t id) {
+  std::vector<LandmarkEstimate> out;
+  for (const auto& l : all) {
+    if (l.id == LandmarkId{LandmarkType::kRfid, id}) out.push_back(l);
+  }
+  return out;
+}
+
+TEST(RobotTracks, ATagIdSeenAgainAfterAServerRestartElsewhereIsAnotherTag) {
+  graph::Graph graph;
+  RobotTracks tracks(RobotId{0}, "R", &graph, Options());
+  const Point2 dropped_before{3.2, 1.9}, dropped_after{0.5, -1.0};  // 3.9 m apart
+  const Point2 world_tag{2.0, -1.5};  // the world's own tag 4, in both runs
+  TrackSeeing(tracks, 300.0, false, {{10000, dropped_before}, {4, world_tag}});
+  // The restarted server: a new session, its clock from 5 s, its first dropped tag 10000 again.
+  TrackSeeing(tracks, 5.0, true, {{10000, dropped_after}, {4, world_tag}});
+  tracks.FinishTrack();
+  EXPECT_EQ(tracks.run(), 1);
+  const auto data = graph.Snapshot();
+  // No vertex of the graph ties the two runs through tag 10000.
+  EXPECT_EQ(data->ObservationsOf({LandmarkType::kRfid, 10000}).size(), 20u);
+  const auto landmarks = EstimateLandmarks(*data);
+  const auto tag = TagsWithId(landmarks, 10000);
+  ASSERT_EQ(tag.size(), 2u);
+  EXPECT_EQ(tag[0].run, 0);
+  EXPECT_EQ(tag[1].run, 1);
+  EXPECT_LT((tag[0].world_p - dropped_before).Norm(), 0.05);
+  EXPECT_LT((tag[1].world_p - dropped_after).Norm(), 0.05);
+  EXPECT_EQ(tag[0].observations, 20u);
+  // The world's tag, where both runs saw it, is one landmark of both runs' sightings.
+  const auto world = TagsWithId(landmarks, 4);
+  ASSERT_EQ(world.size(), 1u);
+  EXPECT_EQ(world[0].observations, 40u);
+  EXPECT_LT((world[0].world_p - world_tag).Norm(), 0.05);
+  // landmarks.csv lists tag 10000 twice, with the server's ID.
+  const std::string csv = LandmarksCsv(landmarks);
+  const auto first = csv.find("rfid,10000,");
+  ASSERT_NE(first, std::string::npos) << csv;
+  EXPECT_NE(csv.find("rfid,10000,", first + 1), std::string::npos) << csv;
+}
+
+TEST(RobotTracks, ARespawnOnTheSameServerClockKeepsOneTagPerId) {
+  // The clock goes on (a respawn, or a reconnection to the same server): one run, one tag per ID
+  // wherever it was seen, as before issue 13.
+  graph::Graph graph;
+  RobotTracks tracks(RobotId{0}, "R", &graph, Options());
+  TrackSeeing(tracks, 300.0, false, {{10000, {3.2, 1.9}}});
+  TrackSeeing(tracks, 305.0, true, {{10000, {0.5, -1.0}}});
+  tracks.FinishTrack();
+  EXPECT_EQ(tracks.run(), 0);
+  const auto tag = TagsWithId(EstimateLandmarks(*graph.Snapshot()), 10000);
+  ASSERT_EQ(tag.size(), 1u);
+  EXPECT_EQ(tag[0].observations, 40u);
+}
+
 }  // namespace
 }  // namespace manifold::station
