@@ -161,7 +161,9 @@ std::vector<HostileCase> Cases() {
       out.push_back({LaserLine(t, "0.0001", "3.1415", ones)});
     out.push_back({OdometryLine(t)});
   });
-  add({"A31kBeamLaserFlood", s, true, "stalled, stopped", 5, false, "duration"});
+  // Either end: a flood faster than the station decodes holds the server back (TCP), and its
+  // clock with it, until the wall bound (scripts/hostile_rss.sh at 50 MB/s).
+  add({"A31kBeamLaserFlood", s, true, "stalled, stopped", 5, false, ""});
   // A 0.25 degree laser as our simulator describes it (Resolution truncated to 0.0043): 721
   // beams, all good.
   s = {};
