@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -181,6 +182,9 @@ std::vector<HostileCase> Cases() {
   add({"AQuarterDegreeLaserWithTruncatedResolution", s, false, "", 0, true, "duration"});
   return cases;
 }
+
+// Its name, for gtest's and ctest's listings (not the bytes of the case).
+void PrintTo(const HostileCase& c, std::ostream* os) { *os << c.name; }
 
 class HostileServerTest : public ::testing::TestWithParam<HostileCase> {};
 
