@@ -134,13 +134,13 @@ Status RobotSession::Send(const usarsim::Message& message) {
 void RobotSession::OnLine(std::string_view line) {
   const double now = Now();
   std::unique_lock stream(stream_mu_);
-  if (recorder_ != nullptr) recorder_->Record(spawn_.name, io::Direction::kReceived, line);
   decoded_.clear();
   auto message = usarsim::Decode(line);
   const bool command = message && IsClientCommand(*message);  // from a server: not decoded
   Status st = !message  ? Status(message.error())
               : command ? OkStatus()
                         : decoder_.Feed(spawn_.name, *message, &decoded_);
+  RecordReceived(line, st.ok(), now);
   const ValidationStats* validation = decoder_.validation(spawn_.name);
   const std::optional<double> reading_s = st && message ? ReadingTime(*message) : std::nullopt;
   const bool ask_again =
@@ -182,6 +182,26 @@ void RobotSession::OnLine(std::string_view line) {
         spawn_.name, asked, LaserReaskOptions{}.max_asks);
     if (Status sent = AskSensorDescriptions(); !sent) spdlog::warn("{}", sent.error().Message());
   }
+}
+
+// Under stream_mu_, in stream order: a line the decoder took is recorded; one it refused or
+// could not parse within the budget (record_budget.h), the rest said in a comment.
+void RobotSession::RecordReceived(std::string_view line, bool usable, double now) {
+  if (recorder_ == nullptr) return;
+  if (usable || record_budget_.Allow(now, line.size())) {
+    recorder_->Record(spawn_.name, io::Direction::kReceived, line);
+  }
+  NoteUnrecorded(record_budget_.TakeSkipped(now));
+}
+
+void RobotSession::NoteUnrecorded(const std::optional<RecordBudget::Skipped>& skipped) {
+  if (!skipped || recorder_ == nullptr) return;
+  const std::string text = spawn_.name + ": " + std::to_string(skipped->lines) +
+                           " received lines the station refused or could not parse (" +
+                           std::to_string(skipped->bytes) + " bytes) not recorded";
+  recorder_->RecordComment(text);
+  spdlog::warn("{} in session.log (at most {} such lines per {} s are)", text,
+               RecordBudgetOptions{}.lines, RecordBudgetOptions{}.window_s);
 }
 
 void RobotSession::NoteValidation(const ValidationStats& v, double now) {
@@ -231,6 +251,7 @@ void RobotSession::FlushDecoder() {
   {
     std::lock_guard stream(stream_mu_);
     decoder_.Flush(spawn_.name, &held);
+    NoteUnrecorded(record_budget_.TakeSkipped(now, true));
   }
   for (auto& e : held) Push(std::move(e), now);
 }

@@ -40,6 +40,7 @@
 #include "slam/robot_slam.h"
 #include "station/input_queue.h"
 #include "station/laser_reask.h"
+#include "station/record_budget.h"
 #include "station/live_robot.h"
 #include "station/robot_tracks.h"
 #include "station/session_recorder.h"
@@ -91,6 +92,8 @@ class RobotSession final : public LiveRobot {
   // Takes the decoder's validation counts into the status and logs refusals (rate-limited);
   // under mu_.
   void NoteValidation(const ValidationStats& validation, double now);
+  void RecordReceived(std::string_view line, bool usable, double now);
+  void NoteUnrecorded(const std::optional<RecordBudget::Skipped>& skipped);
   // Releases the decoder's held readings of this robot into the queue (end of a session).
   void FlushDecoder();
   // The session clock (the recorder's), 0 without a recorder.
@@ -111,6 +114,7 @@ class RobotSession final : public LiveRobot {
   mutable std::mutex stream_mu_;  // recording + decoding order
   StreamDecoder decoder_;
   LaserReask reask_;  // under stream_mu_
+  RecordBudget record_budget_;  // under stream_mu_: what of the unusable lines is recorded
   std::vector<StreamInput> decoded_;
 
   mutable std::mutex mu_;  // queue and status

@@ -291,6 +291,13 @@ TEST_P(HostileServerTest, StationStopsTheRobotSaysWhyEndsAndItsLogReplays) {
     EXPECT_GE(result->sim_duration_s, DurationS());
   }
 
+  // The session log stays small whatever the server sends: of the lines the station refused
+  // or could not parse it records at most 20 per 5 s (record_budget.h). The flood's 31k-beam
+  // lines (63 KB each, 4 per tick) wrote 13.9 MB in this 6 s mission before, 411 MB in 17 s at the
+  // RSS script's 40 per tick.
+  const auto log_bytes = std::filesystem::file_size(dir / "out" / "session.log");
+  EXPECT_LT(log_bytes, 4u << 20) << "session.log of " << log_bytes << " bytes";
+
   // The session log replays (to no scan at all only when the live mission had none), and
   // nothing of it lies far from the room.
   ReplayOptions ro;
