@@ -195,9 +195,14 @@ for t in "${targets[@]}"; do
     -dict="$build/$t.dict" -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1 || rc=$?
   ran=$(($(date +%s) - started))  # wall seconds, with loading the corpus; less on a crash
   execs="$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || true)"
-  crashes="$(find "$artifacts" -maxdepth 1 -type f -newer "$build/$t.dict" | wc -l)"
+  # Crashes, leaks, timeouts and out-of-memory inputs; a slow-unit-* (libFuzzer's report of an
+  # input over 10 s, which at nice 19 beside a build can be one that runs in milliseconds) is
+  # listed apart, to be rerun by hand.
+  crashes="$(find "$artifacts" -maxdepth 1 -type f -newer "$build/$t.dict" ! -name 'slow-unit-*' | wc -l)"
+  slow="$(find "$artifacts" -maxdepth 1 -type f -newer "$build/$t.dict" -name 'slow-unit-*' | wc -l)"
+  [ "$slow" -eq 0 ] || echo "   $slow slow unit(s) in $artifacts (rerun: $build/fuzz/${t}_fuzz FILE)"
   [ "$rc" -eq 0 ] || [ "$crashes" -gt 0 ] || crashes="rc $rc"
-  [ "$crashes" = 0 ] || { found=1; grep -E '^(==|SUMMARY|.*ERROR)' "$log" | head -5; }
+  [ "$crashes" = 0 ] || { found=1; grep -E '^(==|SUMMARY|.*ERROR)' "$log" | head -5 || true; }
   summary+=("$(printf '%-15s %7s %10s %7s %s' "$t" "$ran" "${execs:-?}" \
     "$(find "$corpus" -maxdepth 1 -type f | wc -l)" "$crashes")")
 done
