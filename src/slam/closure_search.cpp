@@ -14,9 +14,6 @@ namespace {
 
 using geometry::SE2;
 using graph::Node;
-using NodePair = std::pair<NodeId, NodeId>;
-
-NodePair Ordered(NodeId a, NodeId b) { return a < b ? NodePair{a, b} : NodePair{b, a}; }
 
 double SigmaXy(const Eigen::Matrix3d& c) {
   const Eigen::Matrix2d xy = c.topLeftCorner<2, 2>();

@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "common/ids.h"
@@ -52,6 +53,10 @@ struct ClosureSearchOptions {
   double consensus_m = 0.2, consensus_rad = 0.05;
   PathUncertaintyOptions drift;
 };
+
+// A pair of nodes in a canonical order (first < second): a link or closure either way round.
+using NodePair = std::pair<NodeId, NodeId>;
+inline NodePair Ordered(NodeId a, NodeId b) { return a < b ? NodePair{a, b} : NodePair{b, a}; }
 
 struct ClosureCandidateStats {
   std::size_t pairs = 0, searched = 0, found = 0, refused_by_gate = 0, accepted = 0;

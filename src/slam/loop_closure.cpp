@@ -65,10 +65,6 @@ bool IsClosure(graph::LinkKind kind) {
          kind == graph::LinkKind::kReloc;
 }
 
-using NodePair = std::pair<NodeId, NodeId>;  // ordered: first < second
-
-NodePair Ordered(NodeId a, NodeId b) { return a < b ? NodePair{a, b} : NodePair{b, a}; }
-
 // Which edges of the component's pose graph get the robust loss: closures (some closure link
 // between the two vertices) other than the `trusted` pairs (closures through a unique landmark).
 std::vector<bool> ClosureEdges(const graph::GraphData& data, graph::ComponentId component,
@@ -174,10 +170,6 @@ Status Refit(graph::Graph& work, const LoopClosureOptions& options, LoopClosureR
   if (poses.empty()) return OkStatus();
   return work.SetPoses(poses);
 }
-
-}  // namespace
-
-namespace {
 
 ClosureSearchOptions SearchOptionsOf(const LoopClosureOptions& o) {
   ClosureSearchOptions s;

@@ -69,9 +69,11 @@ struct LoopClosureOptions {
   // in a frame of their own.
   bool shares_world_frame = true;
   matching::WeightedScanMatcherOptions matcher;
-  // Cauchy loss on the closures (loop closures, landmark merges, relocalisations; not on the
-  // sequential links), scale in whitened residual units; 0 = no robust loss. Closures are found
-  // within the drift's uncertainty, so a true one is a few sigmas at most.
+  // Cauchy loss on the proximity closures and the graph's relocalisation / merge links (not on
+  // the sequential links, nor on closures through a unique landmark), scale in whitened
+  // residual units; 0 = no robust loss. Applied in a second solve that starts from the least-
+  // squares one: from the drifted estimate a true closure is many sigmas of its own tight
+  // covariance away, and the loss would ignore it.
   double loss_scale = 3.0;
   // After the refit, a closure whose whitened residual exceeds this disagrees with the others
   // and the tracks: it is dropped and the refit done again without it (0 = keep all).
