@@ -18,8 +18,6 @@
 #include "station/previous_outputs.h"
 #include "station/replay_view.h"
 #include "station/graph_report.h"
-#include "station/health.h"
-#include "station/outputs.h"
 #include "station/robot_tracks.h"
 #include "station/scan_source.h"
 
@@ -50,6 +48,8 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"match_failures", std::to_string(s.slam.failures)},
                             {"lost", std::to_string(s.slam.lost)},
                             {"fallback_matches", std::to_string(s.slam.fallbacks)},
+                            {"scan_to_map_searches", std::to_string(s.slam.map_searches)},
+                            {"scan_to_map_matches", std::to_string(s.slam.map_matches)},
                             {"odometry_bridges", std::to_string(s.slam.bridges)},
                             {"odometry_rejections", std::to_string(s.slam.odometry_rejections)},
                             {"reloc_searches", std::to_string(s.slam.reloc_searches)},

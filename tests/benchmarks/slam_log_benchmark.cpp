@@ -7,7 +7,8 @@
 //    of the two nodes' scans in the reference.
 // Times are wall clock of the whole replay (reading, SLAM, loop closing, outputs), median of
 // --runs; the real-time factor is the log's duration over it ("-" when its stamps are unusable).
-//   build/benchmarks/slam_log_benchmark [--runs N] [--out DIR] [--config FILE] LOG[:RELATIONS]...
+//   build/benchmarks/slam_log_benchmark [--runs N] [--out DIR] [--config FILE] [--list-false]
+//     LOG[:RELATIONS]...   (--list-false: print each false closure of a keyframe log)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -81,7 +82,8 @@ void ScoreTrajectory(const std::string& tum, const Reference& ref, Row& row) {
 }
 
 // Loop closures of the graph against the reference's relative poses of their nodes' scans.
-void ScoreClosures(const graph::GraphData& g, const Reference& ref, Row& row) {
+// With `list`, each false one is printed (its nodes, their scans, how far it is off).
+void ScoreClosures(const graph::GraphData& g, const Reference& ref, bool list, Row& row) {
   g.links().ForEach([&](const graph::Link& l) {
     if (l.kind != graph::LinkKind::kLoopClosure) return;
     const graph::Node* a = g.FindNode(l.from);
@@ -91,7 +93,18 @@ void ScoreClosures(const graph::GraphData& g, const Reference& ref, Row& row) {
     if (ia == ref.index.end() || ib == ref.index.end()) return;
     ++row.closures;
     const SE2 truth = Between(ref.poses[ia->second], ref.poses[ib->second]);
-    if (Between(truth, l.from_T_to).translation().Norm() > 0.3) ++row.false_closures;
+    const SE2 error = Between(truth, l.from_T_to);
+    if (error.translation().Norm() <= 0.3) return;
+    ++row.false_closures;
+    if (list) {
+      std::printf(
+          "  false closure %u:%u (scan %zu) -> %u:%u (scan %zu): %.2f m (%.2f, %.2f in the "
+          "first node's frame), %.1f deg off; its sigma %.3f, %.3f m, %.2f deg\n",
+          a->id.robot.value, a->id.index, ia->second, b->id.robot.value, b->id.index, ib->second,
+          error.translation().Norm(), l.from_T_to.x() - truth.x(), l.from_T_to.y() - truth.y(),
+          error.theta() * 180.0 / M_PI, std::sqrt(l.covariance(0, 0)),
+          std::sqrt(l.covariance(1, 1)), std::sqrt(l.covariance(2, 2)) * 180.0 / M_PI);
+    }
   });
 }
 
@@ -140,12 +153,14 @@ bool Run(const std::string& log, const std::string& out, const config::SlamConfi
 int main(int argc, char** argv) {
   int runs = 1;
   std::string out_root = "out/slam_log_benchmark", config_path;
+  bool list_false = false;
   std::vector<std::string> logs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else if (a == "--out" && i + 1 < argc) out_root = argv[++i];
     else if (a == "--config" && i + 1 < argc) config_path = argv[++i];
+    else if (a == "--list-false") list_false = true;
     else logs.push_back(a);
   }
   config::SlamConfig settings = config::DefaultSlamConfig();
@@ -188,7 +203,7 @@ int main(int argc, char** argv) {
                       row.trans_m, row.rot_deg);
       } else {
         ScoreTrajectory(out + "/trajectory.tum", ref, row);
-        if (row.graph) ScoreClosures(*row.graph, ref, row);
+        if (row.graph) ScoreClosures(*row.graph, ref, list_false, row);
         std::snprintf(accuracy, sizeof accuracy,
                       "aligned ATE %.3f m (max %.2f); closures %zu, > 0.3 m off: %zu",
                       row.ate_rmse_m, row.ate_max_m, row.closures, row.false_closures);
