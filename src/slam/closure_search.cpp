@@ -132,8 +132,9 @@ std::vector<FoundClosure> ConsistentClosures(const graph::GraphData& data,
       if ((corrections[j].shift - corrections[i].shift).Norm() <= o.consensus_m &&
           std::abs(corrections[j].turn_rad - corrections[i].turn_rad) <= o.consensus_rad) {
         ++support;
-      } else {
-        ++against;
+      } else if (corrections[i].shift.Norm() <= found[j].window_m &&
+                 std::abs(corrections[i].turn_rad) <= found[j].window_rad) {
+        ++against;  // j's search could have found i's correction, and found another
       }
     }
     if (!far[i] || against <= support) {
@@ -205,7 +206,9 @@ std::vector<FoundClosure> SearchClosures(
           continue;
         }
         ++stats->accepted;
-        out.push_back({c.a->id, b.id, m.reference_T_current, m.covariance});
+        const matching::SearchWindow window = WindowOf(prior.search_covariance, match.window);
+        out.push_back({c.a->id, b.id, m.reference_T_current, m.covariance, window.linear_m,
+                       window.angular_rad});
       }
     }
   }

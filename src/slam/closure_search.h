@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <optional>
 #include <unordered_map>
@@ -68,6 +69,9 @@ struct FoundClosure {
   NodeId a, b;
   geometry::SE2 a_T_b;
   Eigen::Matrix3d covariance;
+  // The search window it was found in (half-widths about b's estimate); unbounded when unknown.
+  double window_m = std::numeric_limits<double>::infinity();
+  double window_rad = std::numeric_limits<double>::infinity();
 };
 
 // Consistency with the other closures (ROBUST-SLAM.md, section 4, episode consensus): a closure
@@ -76,7 +80,10 @@ struct FoundClosure {
 // it on b's track, to a's within consensus_nodes of its a on a's track (the same revisit). Those
 // whose correction of b agrees with it (consensus_m / consensus_rad) support it, the others
 // contradict it; it is refused (counted in stats->refused_without_consensus) when more
-// contradict than support. A revisit after real drift gives a run of closures that all move the
+// contradict than support. Only a closure whose search window held that correction can
+// contradict it: one searched more narrowly could not have found it, so its finding the track
+// where it was is no evidence against it (else a run of tight near closures outvotes the true
+// one a revisit after drift gives). A revisit after real drift gives a run of closures that all move the
 // track alike; an alias (the next office, a parallel wall) is a lone jump among neighbours that
 // found the track where it was. A far closure without neighbours (a sparse revisit) stands on
 // its own checks. Sets stats->accepted to what is kept.

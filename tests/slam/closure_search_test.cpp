@@ -74,5 +74,34 @@ TEST(ConsistentClosures, AFarClosureWithoutNeighboursAndClosuresOfAnotherRevisit
   EXPECT_EQ(stats.refused_without_consensus, 0u);
 }
 
+// A revisit after drift: robot 1's track is 1.4 m off from node 5 on. The closure of node 5 was
+// searched widely (its path back is long) and finds it; the neighbours' closures were searched
+// within +- 0.3 m (their windows could not hold a 1.4 m correction), so their finding the track
+// in place says nothing against it. The same closures with unknown windows do outvote it.
+TEST(ConsistentClosures, NeighboursSearchedTooNarrowlyToSeeACorrectionDoNotContradictIt) {
+  const auto data = TwoTracks(12);
+  const ClosureSearchOptions o;
+  std::vector<FoundClosure> found;
+  for (std::uint32_t i = 2; i <= 8; ++i) {
+    FoundClosure f = Closure(i, i == 5 ? -1.4 : 0.0);
+    f.window_m = i == 5 ? 2.0 : 0.3;
+    f.window_rad = i == 5 ? 0.3 : 0.08;
+    found.push_back(f);
+  }
+  ClosureCandidateStats stats;
+  EXPECT_EQ(ConsistentClosures(*data, found, o, &stats).size(), 7u);
+  EXPECT_EQ(stats.refused_without_consensus, 0u);
+  // One neighbour whose window held the correction (1.5 m) and found the track in place
+  // contradicts it, and none supports it: refused.
+  found[0].window_m = 1.5;
+  found[0].window_rad = 0.3;
+  ClosureCandidateStats one;
+  EXPECT_EQ(ConsistentClosures(*data, found, o, &one).size(), 6u);
+  EXPECT_EQ(one.refused_without_consensus, 1u);
+  for (auto& f : found) f.window_m = f.window_rad = std::numeric_limits<double>::infinity();
+  ClosureCandidateStats unknown;
+  EXPECT_EQ(ConsistentClosures(*data, found, o, &unknown).size(), 6u);
+}
+
 }  // namespace
 }  // namespace manifold::slam
