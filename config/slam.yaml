@@ -4,9 +4,9 @@
 slam:
   # none: the last estimate seeds each match (the paper's way; motion along a featureless
   # corridor is then unobservable); constant_velocity: the last displacement repeated (still
-  # laser only); odometry: the odometry increment (when the log or robot has it); auto: a
-  # replayed CARMEN log is measured first and gets odometry when it has real odometry, else
-  # constant_velocity (elsewhere auto is constant_velocity).
+  # laser only); odometry: the odometry increment (a step without a reading falls back to
+  # constant velocity); auto: odometry where the input has real odometry (live robots and their
+  # session logs; a replayed CARMEN log is measured first), else constant_velocity.
   motion_prior: auto
   new_node:                 # a node + link is made when the match against the current node...
     distance_m: 0.5         # ...has moved this far,
@@ -49,6 +49,8 @@ slam:
     min_correspondences: 20
     min_overlap_ratio: 0.25
     point_to_point_without_normal: false  # pair reference points with no fitted normal too
+    drop_blobs_narrower_than_m: 0.8  # where there are other robots (an input of several), narrow
+                                     # blobs before the walls (other robots) are left out
   prior:                    # every step's prior and its uncertainty (slam/step_prior.h)
     gate_chi2: 16.3         # an accepted match lands within this squared Mahalanobis distance
     noise_rate: 0.05        # the prior's noise scale is learnt from the log at this rate
@@ -81,9 +83,9 @@ loop_closure:               # before the outputs, on a copy of the graph (slam/l
   max_match_from_guess_m: 0.35
   max_pairs_per_landmark: 6
   proximity: true           # also match nearby nodes without a landmark (other robots', or
-  proximity_stride: 3       # the own track's proximity_min_node_gap back), every 3rd node,
+  proximity_stride: 1       # the own track's proximity_min_node_gap back), from every node,
   proximity_min_node_gap: 30
-  proximity_radius_m: 1.0   # within this distance and heading of the node
+  proximity_radius_m: 2.0   # within this distance and heading of the node
   proximity_max_heading_rad: 0.8
   proximity_window_m: 0.3   # the search window: proximity_drift_sigmas of the uncertainty of
   proximity_window_rad: 0.08  # the two nodes' relative pose (composed along the links between

@@ -68,26 +68,24 @@ struct RfidDropPolicy {
 };
 
 // Measured on recorded office missions (replayed with each variant; closing notes of the
-// station issue): the odometry prior, other robots left out of matching, the prediction kept
-// along corridors, no wide correlative searches (they alias along corridors), and a match more
-// than 0.15 m from the odometry's step refused (a rotation gate refused hundreds of good matches
-// in turns on the spot: the odometry lags the scans there). Before the outputs, every node is
-// also tied by a proximity closure to its own track's node nearest within 2 m and at least 3
-// nodes back (the heading error of a lone robot's chain was behind the worst maps).
+// station issue and of issue 12), and kept apart from config/slam.yaml because the public logs
+// measured otherwise (issue 12's note has both tables), three settings:
+//  - the prediction kept along corridors (intel 0.078 -> 0.186 m with it);
+//  - a match more than 0.15 m from the odometry's step refused, and one that never settled
+//    (intel 0.078 -> 10.7 m, aces 0.166 -> 4.5 m with the 0.15 m gate: real odometry is off by
+//    more per metre-long step; the recorded large1 mission 0.119 -> 0.150 m without it);
+//  - proximity closures also to the own track's nodes 3 or more nodes back, not 30 (the
+//    heading error of a lone robot's chain was behind the worst maps; on the keyframe logs,
+//    whose nodes are a metre apart, closures 3 nodes apart slide along corridors: aces
+//    0.185 -> 0.334 m, intel 2 and acapulco 3 false closures).
+// The rest (the motion prior, other robots left out of matching) is chosen from the input
+// (ChooseForInput), as for any input.
 inline SlamConfig DefaultMissionSlamConfig() {
   SlamConfig c = DefaultSlamConfig();
-  c.motion_prior_auto = false;  // live robots name their prior
-  c.slam.motion_prior = slam::MotionPrior::kOdometry;
-  c.slam.matcher.model.drop_blobs_narrower_than_m = 0.8;
   c.slam.degenerate_keeps_prediction = true;
-  c.slam.correlative_fallback = false;
-  c.slam.reloc_old_window_m = 0.3;
-  c.slam.reloc_old_window_rad = 0.1;
   c.slam.odometry_gate_m = 0.15;
   c.slam.odometry_gate_unsettled = true;
-  c.loop_closure.proximity_stride = 1;
   c.loop_closure.proximity_min_node_gap = 3;
-  c.loop_closure.proximity_radius_m = 2.0;
   return c;
 }
 
@@ -136,9 +134,9 @@ struct MissionConfig {
   RfidDropPolicy rfid_drop;
   WebConfig web;
   exploration::ExplorerOptions exploration = DefaultMissionExploration();
-  // Live robots have odometry, and see each other: the mission's built-in SLAM defaults
-  // (DefaultMissionSlamConfig) differ from the replay's. A slam_config file replaces them (its
-  // absent keys take config/slam.yaml's defaults; config/missions/slam-live.yaml holds these).
+  // The mission's built-in SLAM defaults (DefaultMissionSlamConfig) differ from the replay's in
+  // three settings. A slam_config file replaces them (its absent keys take config/slam.yaml's
+  // defaults; config/missions/slam-live.yaml holds these). ChooseForInput then picks the rest.
   SlamConfig slam = DefaultMissionSlamConfig();
   std::string slam_config_path;  // as resolved, empty for the built-in defaults
 };

@@ -135,6 +135,18 @@ SlamConfig DefaultSlamConfig() {
   // without echo clears nothing by default; echoes are used up to 30 m.
   c.map.max_range_m = 30.0;
   c.map.clear_no_echo_beams = false;
+  // Other robots are narrow blobs in front of the walls (the simulator's are about 0.6 m
+  // across); where there are other robots (ChooseForInput) they are left out of matching.
+  c.slam.matcher.model.drop_blobs_narrower_than_m = 0.8;
+  return c;
+}
+
+SlamConfig ChooseForInput(SlamConfig c, const InputKind& input) {
+  if (c.motion_prior_auto) {
+    c.slam.motion_prior =
+        input.real_odometry ? slam::MotionPrior::kOdometry : slam::MotionPrior::kConstantVelocity;
+  }
+  if (input.robots < 2) c.slam.matcher.model.drop_blobs_narrower_than_m = 0.0;
   return c;
 }
 

@@ -23,6 +23,7 @@
 // Every key is optional; absent keys keep the defaults of the structs.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -39,8 +40,9 @@ inline constexpr int kAutoOnlineEveryNodes = 25;
 
 struct SlamConfig {
   slam::SlamOptions slam;
-  // A replay of a CARMEN log measures it and picks slam.motion_prior: odometry when the log
-  // has real odometry, else constant_velocity (station/replay.h). False once a prior is named.
+  // slam.motion_prior is chosen from the input (ChooseForInput): odometry when it has real
+  // odometry (live robots, session logs, CARMEN logs measured to), else constant_velocity.
+  // False once a prior is named.
   bool motion_prior_auto = true;
   grid::GridOptions map;
   double map_margin_m = 1.0;
@@ -56,6 +58,20 @@ struct SlamConfig {
   int online_every_nodes = -1;
   slam::LoopClosureOptions loop_closure;
 };
+
+// What the SLAM knows of its input before the first scan: a live mission and its session log
+// know their robots, which report odometry; a replayed CARMEN log is measured first
+// (station/scan_source.h InputFacts), since some carry corrected poses as their "odometry".
+struct InputKind {
+  bool real_odometry = true;
+  std::size_t robots = 1;
+};
+
+// `c` with what it leaves to the input chosen: motion_prior auto becomes odometry where the
+// input has real odometry (a step without a reading still falls back to constant velocity),
+// else constant_velocity; other robots are left out of matching
+// (slam.matcher.drop_blobs_narrower_than_m) only where there are other robots.
+SlamConfig ChooseForInput(SlamConfig c, const InputKind& input);
 
 // "none", "constant_velocity" or "odometry"; nullopt for anything else.
 std::optional<slam::MotionPrior> ParseMotionPrior(const std::string& name);

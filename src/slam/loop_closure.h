@@ -44,9 +44,9 @@ struct LoopClosureOptions {
   // holds proximity_drift_sigmas of that uncertainty (no less than proximity_window_*, no more
   // than proximity_max_window_*), and the match must pass the sanity test against it (gate_chi2).
   bool proximity = true;
-  int proximity_stride = 3;
+  int proximity_stride = 1;
   int proximity_min_node_gap = 30;  // own track: nodes at least this far apart in index
-  double proximity_radius_m = 1.0;
+  double proximity_radius_m = 2.0;
   double proximity_max_heading_rad = 0.8;
   double proximity_window_m = 0.3;
   double proximity_window_rad = 0.08;

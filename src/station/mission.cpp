@@ -30,16 +30,25 @@ namespace {
 
 using usarsim::client::ConnectionState;
 
+// The mission's SLAM settings with what they leave to the input chosen: live robots report
+// odometry, and the team is known before the first scan.
+config::MissionConfig WithSlamChosen(config::MissionConfig c) {
+  const std::size_t robots =
+      c.robots.empty() ? static_cast<std::size_t>(c.robot_count) : c.robots.size();
+  c.slam = config::ChooseForInput(c.slam, {true, robots});
+  return c;
+}
+
 // The control loop of one mission: the units (startup, reconnection, exploration control, tag
 // drops, status and summary, autosaver) in the order the loop runs them.
 class MissionRun {
  public:
   explicit MissionRun(const MissionOptions& options)
       : options_(options),
-        config_(options.config),
+        config_(WithSlamChosen(options.config)),
         clock_(options.clock != nullptr ? *options.clock : SteadyMissionClock()),
         t0_s_(clock_.NowS()),
-        autosaver_(options.out_dir, options.config.slam, options.report),
+        autosaver_(options.out_dir, config_.slam, options.report),
         web_(options.web, "mission on " + Server(), robots_, life_, drops_, statuses_) {}
 
   Result<MissionSummary> Run();

@@ -1,5 +1,6 @@
 #include "station/replay.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -121,12 +122,11 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
   auto source = OpenScanSource(log_path);
   if (!source) return source.error();
   const InputFacts facts = (*source)->Facts();
-  config::SlamConfig config = options.config;
-  const bool choose_prior = facts.measured && config.motion_prior_auto;
-  if (choose_prior) {
-    config.slam.motion_prior =
-        facts.real_odometry ? slam::MotionPrior::kOdometry : slam::MotionPrior::kConstantVelocity;
-  }
+  // A session log's robots report odometry, as they did live; a CARMEN log is measured.
+  const bool choose_prior = options.config.motion_prior_auto;
+  const config::SlamConfig config = config::ChooseForInput(
+      options.config, {facts.measured ? facts.real_odometry : true,
+                       std::max<std::size_t>(1, (*source)->RobotOrder().size())});
 
   graph::Graph graph;
   std::map<std::string, std::unique_ptr<RobotTracks>> robots;  // by name: deterministic
@@ -219,7 +219,7 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
   s.input = facts.description;
   s.motion_prior =
       std::string(config::MotionPriorName(config.slam.motion_prior)) +
-      (choose_prior ? " (measured)" : "");
+      (choose_prior ? (facts.measured ? " (measured)" : " (the robots' own)") : "");
   s.times_usable = facts.times_usable;
   s.data_duration_s = facts.times_usable ? in.last_scan_time_s - in.first_scan_time_s : 0.0;
   s.slam_time_s = Seconds(t_slam, t_slam_end);

@@ -43,9 +43,11 @@ TEST_F(MissionConfigTest, DefaultsAreTheMissionDefaults) {
   EXPECT_NEAR(d.exploration.controller.max_speed_mps,
               DefaultMissionExploration().controller.max_speed_mps, 1e-12);
   EXPECT_NEAR(d.slam.map.max_range_m, DefaultSlamConfig().map.max_range_m, 1e-12);
-  // Live robots have odometry and see each other: the mission's SLAM defaults say so.
-  EXPECT_EQ(d.slam.slam.motion_prior, slam::MotionPrior::kOdometry);
-  EXPECT_GT(d.slam.slam.matcher.model.drop_blobs_narrower_than_m, 0.0);
+  // Live robots have odometry and see each other: what the mission's SLAM settings leave to
+  // the input is chosen so (ChooseForInput, as for a replay).
+  const SlamConfig live = ChooseForInput(d.slam, {true, 4});
+  EXPECT_EQ(live.slam.motion_prior, slam::MotionPrior::kOdometry);
+  EXPECT_GT(live.slam.matcher.model.drop_blobs_narrower_than_m, 0.0);
   // The operator's web view: on, on loopback, port 8080 or the next free one, token generated.
   EXPECT_TRUE(d.web.enabled);
   EXPECT_EQ(d.web.host, "127.0.0.1");

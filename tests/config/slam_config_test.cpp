@@ -30,6 +30,23 @@ TEST(SlamConfig, MotionPriorAutoIsTheDefaultUntilAPriorIsNamed) {
   EXPECT_TRUE(automatic->motion_prior_auto);
 }
 
+// What the settings leave to the input: the prior by its odometry, other robots dropped from
+// matching only where there are other robots; a named prior stays.
+TEST(SlamConfig, ChooseForInputPicksThePriorAndTheBlobsFromTheInput) {
+  const SlamConfig d = DefaultSlamConfig();
+  EXPECT_EQ(ChooseForInput(d, {true, 1}).slam.motion_prior, slam::MotionPrior::kOdometry);
+  EXPECT_EQ(ChooseForInput(d, {false, 1}).slam.motion_prior,
+            slam::MotionPrior::kConstantVelocity);
+  EXPECT_NEAR(ChooseForInput(d, {true, 1}).slam.matcher.model.drop_blobs_narrower_than_m, 0.0,
+              1e-12);
+  EXPECT_NEAR(ChooseForInput(d, {true, 3}).slam.matcher.model.drop_blobs_narrower_than_m,
+              d.slam.matcher.model.drop_blobs_narrower_than_m, 1e-12);
+  EXPECT_GT(d.slam.matcher.model.drop_blobs_narrower_than_m, 0.0);
+  auto named = LoadSlamConfig(Write("none", "slam: {motion_prior: none}\n"));
+  ASSERT_TRUE(named.ok()) << named.error().Message();
+  EXPECT_EQ(ChooseForInput(*named, {true, 2}).slam.motion_prior, slam::MotionPrior::kNone);
+}
+
 TEST(SlamConfig, ReadsValuesAndChoices) {
   auto c = LoadSlamConfig(Write("ok", "slam:\n  motion_prior: odometry\n  new_node: {distance_m: 1.5}\n"
                                       "map: {resolution_m: 0.1}\n"));
