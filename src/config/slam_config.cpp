@@ -177,6 +177,8 @@ Section SlamConfigSection(SlamConfig& c, std::string& prior) {
                 {"proximity_max_window_rad", &lc.proximity_max_window_rad, 0.0, 3.2},
                 {"proximity_drift_sigmas", &lc.proximity_drift_sigmas, 0.1, 100.0},
                 {"proximity_min_score", &lc.proximity_min_score, 0.0, 1.0},
+                {"proximity_ambiguity_ratio", &lc.proximity_ambiguity_ratio, 0.0, 1.0},
+                {"proximity_ambiguity_radius_m", &lc.proximity_ambiguity_radius_m, 0.0, 10.0},
                 {"gate_chi2", &lc.gate_chi2, 0.0, 1e6},
                 {"proximity_consensus", &lc.proximity_consensus},
                 {"proximity_consensus_nodes", &lc.proximity_consensus_nodes, 1, 1000000},

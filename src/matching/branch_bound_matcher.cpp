@@ -110,7 +110,8 @@ double BranchBoundMatcher::Score(const std::vector<Point2>& current, const SE2& 
 
 BranchBoundResult BranchBoundMatcher::Match(const std::vector<Point2>& current_all,
                                             const SE2& guess, const SearchWindow& window,
-                                            double min_score) const {
+                                            double min_score, const Point2* exclude,
+                                            double exclude_radius_m) const {
   BranchBoundResult result;
   result.pose = guess;
   if (current_all.empty()) return result;
@@ -170,6 +171,11 @@ BranchBoundResult BranchBoundMatcher::Match(const std::vector<Point2>& current_a
     for (const Candidate& c : list) {
       if (c.score <= best_score) break;
       if (level == 0) {
+        if (exclude != nullptr &&
+            std::hypot(guess.x() + c.ox * o.resolution_m - exclude->x,
+                       guess.y() + c.oy * o.resolution_m - exclude->y) <= exclude_radius_m) {
+          continue;  // the excluded peak
+        }
         best_score = c.score, best = c, found = true;
         break;  // sorted: the rest score lower
       }

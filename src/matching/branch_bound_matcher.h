@@ -55,8 +55,12 @@ class BranchBoundMatcher {
 
   // The best reference_T_current within `window` around `guess` for `current` (points in the
   // current robot frame) scoring above min_score.
+  // With `exclude`, poses whose translation lies within exclude_radius_m of it are passed over:
+  // the best pose elsewhere in the window (the runner-up to a peak found before).
   BranchBoundResult Match(const std::vector<geometry::Point2>& current, const geometry::SE2& guess,
-                          const SearchWindow& window, double min_score) const;
+                          const SearchWindow& window, double min_score,
+                          const geometry::Point2* exclude = nullptr,
+                          double exclude_radius_m = 0.0) const;
 
   // Mean likelihood of `current` placed at reference_T_current (finest grid).
   double Score(const std::vector<geometry::Point2>& current,

@@ -184,6 +184,8 @@ ClosureSearchOptions SearchOptionsOf(const LoopClosureOptions& o) {
   s.min_window_rad = o.proximity_window_rad;
   s.max_window_rad = std::max(o.proximity_window_rad, o.proximity_max_window_rad);
   s.match.min_score = o.proximity_min_score;
+  s.match.ambiguity_ratio = o.proximity_ambiguity_ratio;
+  s.match.ambiguity_radius_m = o.proximity_ambiguity_radius_m;
   s.min_overlap_ratio = o.min_overlap_ratio;
   s.gate_chi2 = o.gate_chi2;
   s.consensus = o.proximity_consensus;

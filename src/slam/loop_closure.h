@@ -54,6 +54,10 @@ struct LoopClosureOptions {
   double proximity_max_window_rad = 0.5;
   double proximity_drift_sigmas = 3.0;
   double proximity_min_score = 0.45;  // the search's mean likelihood of b's points
+  // Refused as ambiguous: a pose over proximity_ambiguity_radius_m from the found one scores at
+  // least this share of its score (0 = no such test; slam/scan_to_map.h).
+  double proximity_ambiguity_ratio = 0.0;
+  double proximity_ambiguity_radius_m = 0.3;
   double gate_chi2 = 16.3;
   // Consistency: a proximity closure that moves its node beyond proximity_window_* is refused
   // when more closures from nodes within proximity_consensus_nodes of it disagree with its

@@ -47,6 +47,16 @@ matching::MatchResult MatchToLocalMap(const std::vector<MapNode>& nodes,
     return failed;
   }
   ++stats->found;
+  if (o.ambiguity_ratio > 0.0) {
+    const geometry::Point2 peak = found.pose.translation();
+    if (search.Match(points, prior.node_T_robot, window, o.ambiguity_ratio * found.score, &peak,
+                     o.ambiguity_radius_m)
+            .found) {
+      ++stats->ambiguous;
+      failed.status = matching::MatchStatus::kLowOverlap;
+      return failed;
+    }
+  }
   matching::MatchResult m = matcher.Match(map, current, found.pose);
   if (!m.ok()) return m;
   if (m.degenerate()) {

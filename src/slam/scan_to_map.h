@@ -33,10 +33,15 @@ struct ScanToMapOptions {
   // Reference points without a normal pair point-to-point here (sparse 1-degree scans in large
   // halls fit a line on under half of their points), whatever the tracking matcher does.
   bool point_to_point = true;
+  // A match is refused as ambiguous when a pose farther than ambiguity_radius_m from the
+  // searched one scores at least ambiguity_ratio of its score (0 = no such test): a corridor
+  // or a row of doors where the scan fits as well a step along (loop closures).
+  double ambiguity_ratio = 0.0;
+  double ambiguity_radius_m = 0.3;
 };
 
 struct ScanToMapStats {
-  std::size_t searches = 0, found = 0, refined = 0;
+  std::size_t searches = 0, found = 0, refined = 0, ambiguous = 0;
 };
 
 // A node of the local map: its prepared scan and its pose in the map frame (the first node's).

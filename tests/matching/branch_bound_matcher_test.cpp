@@ -98,5 +98,49 @@ TEST(BranchBoundMatcher, NothingAboveTheMinimumScoreIsNotFound) {
   EXPECT_FALSE(m.Match({}, SE2(), window, 0.0).found);
 }
 
+// With the best peak excluded, the search returns the best pose outside the excluded disc (the
+// exhaustive optimum there). In a room with boxes that runner-up scores far below the peak; in
+// a featureless corridor a pose a step along scores as well as the peak: the match is ambiguous.
+TEST(BranchBoundMatcher, TheRunnerUpOutsideAnExcludedPeak) {
+  BranchBoundOptions o;
+  o.resolution_m = 0.05;
+  o.levels = 4;
+  o.max_points = 100000;
+  o.min_angular_step_rad = o.max_angular_step_rad = 0.01;
+  const SearchWindow window{0.3, 0.05};
+  const double radius_m = 0.15;
+  auto runner_up_share = [&](const testing::World& world, const SE2& world_T_ref,
+                             const SE2& truth) {
+    const auto ref = PointsOf(testing::Cast(world, world_T_ref, {}, 7));
+    const auto cur = PointsOf(testing::Cast(world, world_T_ref * truth, {}, 8));
+    const SE2 guess = truth * SE2(0.05, -0.05, 0.02);
+    Point2 lo, hi;
+    SearchRegion(cur, guess, window, &lo, &hi);
+    const BranchBoundMatcher m(ref, lo, hi, o);
+    const BranchBoundResult best = m.Match(cur, guess, window, 0.0);
+    EXPECT_TRUE(best.found);
+    const Point2 peak = best.pose.translation();
+    const BranchBoundResult second = m.Match(cur, guess, window, 0.0, &peak, radius_m);
+    EXPECT_TRUE(second.found);
+    EXPECT_GT((second.pose.translation() - peak).Norm(), radius_m);
+    // The exhaustive optimum outside the disc, on the same grid.
+    double outside = 0.0;
+    for (double a = -0.05; a <= 0.05 + 1e-9; a += 0.01) {
+      for (double y = -0.3; y <= 0.3 + 1e-9; y += 0.05) {
+        for (double x = -0.3; x <= 0.3 + 1e-9; x += 0.05) {
+          const SE2 pose(guess.x() + x, guess.y() + y, guess.theta() + a);
+          if ((pose.translation() - peak).Norm() <= radius_m) continue;
+          outside = std::max(outside, m.Score(cur, pose));
+        }
+      }
+    }
+    EXPECT_NEAR(second.score, outside, 1e-9);
+    return second.score / best.score;
+  };
+  EXPECT_LT(runner_up_share(testing::RoomWithBoxes(), SE2(0.3, -0.4, -0.2), SE2(0.4, -0.2, 0.1)),
+            0.8);
+  EXPECT_GT(runner_up_share(testing::Corridor(), SE2(0.0, 0.0, 0.0), SE2(0.4, 0.1, 0.05)), 0.95);
+}
+
 }  // namespace
 }  // namespace manifold::matching
