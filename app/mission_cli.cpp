@@ -53,9 +53,10 @@ void PrintMissionSummary(const station::MissionSummary& s, const std::string& ou
               "max SLAM lag %.3f s; %zu autosaves; %zu lines recorded\n",
               s.nodes, s.links, s.components, s.landmarks, s.explored_area_m2, s.max_lag_s,
               s.autosaves, s.session_records);
-  std::printf("loop closing (landmarks and nearby nodes): %zu links, %zu component(s) after "
-              "refitting\n",
-              s.loop_links, s.components_after_loop_closing);
+  std::printf("loop closing (landmarks and nearby nodes): %zu links online in %zu passes; "
+              "before the outputs %zu links, %zu component(s) after refitting\n",
+              s.online_closure_links, s.online_closings, s.loop_links,
+              s.components_after_loop_closing);
   std::printf("%s\n", manifold::station::HealthLine(s.health).c_str());
   for (const auto& w : s.health.warnings) std::printf("%s\n", w.c_str());
   for (const auto& r : s.robots) {

@@ -102,9 +102,8 @@ loop_closure:               # before the outputs, on a copy of the graph (slam/l
   loss_scale: 3.0           # Cauchy scale (whitened units) on the closures; 0 = no robust loss
   audit_max_sigma: 5.0      # after the refit a closure this many sigmas off is dropped (0 = keep)
   online_every_nodes: -1    # also close loops and refit the graph the SLAM goes on from every
-                            # this many new nodes; 0 = only before the outputs; -1 = every 25
-                            # for a measured log (CARMEN), 0 for a session log (its replay
-                            # reproduces its live mission)
+                            # this many new nodes of the whole graph, in live missions and
+                            # replays alike; 0 = only before the outputs; -1 = every 25
 map:
   resolution_m: 0.05
   max_range_m: 30.0

@@ -49,13 +49,20 @@ struct SlamConfig {
   // Before outputs are written, loop closing through landmarks refits a copy of the graph
   // (slam/loop_closure.h); its matcher is slam.matcher.
   bool close_loops = true;
-  // Offline replays only: also close loops (and refit the graph the SLAM goes on from) every
-  // this many new nodes, while the drift is still small; 0 = only before the outputs; -1 (the
-  // default) = kAutoOnlineEveryNodes for a measured log (CARMEN), 0 for a session log, whose
-  // replay reproduces its live mission.
+  // Also close loops (and refit the graph the SLAM goes on from) every this many new nodes of
+  // the whole graph, while the drift is still small: live missions (on a snapshot, off the SLAM
+  // threads, station/online_closer.h) and replays alike; 0 = only before the outputs; -1 (the
+  // default) = kAutoOnlineEveryNodes.
   int online_every_nodes = -1;
   slam::LoopClosureOptions loop_closure;
 };
+
+// The online closing period in new nodes (online_every_nodes resolved; 0 = none, also when
+// close_loops is off).
+inline int OnlinePeriodNodes(const SlamConfig& c) {
+  if (!c.close_loops) return 0;
+  return c.online_every_nodes >= 0 ? c.online_every_nodes : kAutoOnlineEveryNodes;
+}
 
 // "none", "constant_velocity" or "odometry"; nullopt for anything else.
 std::optional<slam::MotionPrior> ParseMotionPrior(const std::string& name);

@@ -2,6 +2,6 @@
 # sensor's parts. Single-threaded and synchronous.
 manifold_module(slam
   SOURCES robot_slam.cpp loop_closure.cpp victim_parts.cpp step_prior.cpp path_uncertainty.cpp closure_search.cpp
-          scan_to_map.cpp
+          scan_to_map.cpp online_refit.cpp
   DEPS manifold::common manifold::geometry manifold::scan manifold::matching manifold::graph
        manifold::optimization Eigen3::Eigen)

@@ -7,7 +7,7 @@ manifold_module(station
           mission_report.cpp mission_web.cpp operator_actions.cpp operator_view.cpp outputs.cpp
           previous_outputs.cpp abort_watch.cpp input_queue.cpp laser_reask.cpp record_budget.cpp
           reading_validator.cpp reconnection.cpp recent_poses.cpp replay.cpp replay_view.cpp
-          landmark_runs.cpp report_export.cpp robot_tracks.cpp robot_session.cpp scan_source.cpp
+          landmark_runs.cpp online_closer.cpp report_export.cpp robot_tracks.cpp robot_session.cpp scan_source.cpp
           session_recorder.cpp sim_clock.cpp startup.cpp stream_decoder.cpp tag_drop.cpp
           team_mask.cpp view_builder.cpp watchdog.cpp
   DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph

@@ -5,11 +5,13 @@
 //
 // Threads: every method is for the control thread only (the one that runs the mission), but
 // StartPoses(), StartTags(), TrajectoryPoses() and ReportedPoses(), which any thread may call (they
-// return copies under the robot's locks).
+// return copies under the robot's locks), and ParkSlam() / ResyncSlam(), for the online loop
+// closer's thread (online_closer.h).
 #pragma once
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "common/ids.h"
 #include "common/result.h"
 #include "geometry/se2.h"
+#include "graph/graph_data.h"
 #include "scan/laser_scan.h"
 #include "slam/robot_slam.h"
 #include "station/reading_validator.h"
@@ -88,6 +91,13 @@ class LiveRobot {
   // The victim-sensor and tag-release poses and the victim sensor's view (all sessions), a copy
   // (none for a robot that keeps no report, as the units' fakes).
   virtual ReportPoses ReportedPoses() const { return {}; }
+
+  // Online loop closing: the robot's SLAM thread stays parked between two inputs while the
+  // returned lock is held (an empty lock for a robot without one, as the units' fakes).
+  virtual std::unique_lock<std::mutex> ParkSlam() { return {}; }
+  // With ParkSlam's lock held: the graph's poses were refitted (`refitted`, a snapshot of the
+  // live graph after the refit); the SLAM goes on from its node's new pose.
+  virtual void ResyncSlam(const graph::GraphData& refitted) { static_cast<void>(refitted); }
 
   virtual RobotId id() const = 0;
   virtual const RobotSpawn& spawn() const = 0;

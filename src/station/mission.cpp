@@ -14,6 +14,7 @@
 #include "station/exploration_debug.h"
 #include "station/mission_report.h"
 #include "station/mission_web.h"
+#include "station/online_closer.h"
 #include "station/previous_outputs.h"
 #include "station/reconnection.h"
 #include "station/robot_session.h"
@@ -88,6 +89,7 @@ class MissionRun {
   std::map<std::string, geometry::SE2> start_poses_;
   std::unique_ptr<ExplorationControl> control_;
   Autosaver autosaver_;
+  OnlineCloser closer_{&graph_, &robots_, config_.slam};  // after robots_: joined before they go
   MissionWeb web_;
   bool export_pending_ = false;  // the operator asked for the outputs now
   SimClock sim_clock_;
@@ -196,6 +198,11 @@ MissionProgress MissionRun::Progress() const {
   p.live_map_s = control_ ? control_->live_map_time_s() : 0.0;
   p.planner_s = control_ ? control_->planner_time_s() : 0.0;
   p.autosaves_s = autosaver_.time_s();
+  const OnlineClosingStats online = closer_.stats();
+  p.online_closings = online.passes;
+  p.online_closure_links = online.links;
+  p.online_closing_s = online.search_s;
+  p.max_slam_parked_s = online.max_parked_s;
   return p;
 }
 
@@ -395,6 +402,7 @@ std::string MissionRun::LoopUntilStopped() {
                       [this](const std::string& l) { EmitStatus(l); });
     }
     WatchRobots();
+    closer_.MaybeStart();
     if (sim_clock_.started() && sim_t - last_plan_sim_s_ >= options_.plan_period_sim_s) {
       last_plan_sim_s_ = sim_t;
       ControlStep();
@@ -435,6 +443,7 @@ Result<MissionSummary> MissionRun::Run() {
   for (auto& r : robots_) static_cast<void>(r->Send(usarsim::Drive{}));
   clock_.SleepS(0.2);
   for (auto& r : robots_) r->StopSession();
+  closer_.Join();
   autosaver_.Join();
   RefreshStatuses();
   control_->UpdateMap(*graph_.Snapshot());

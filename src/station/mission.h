@@ -89,6 +89,7 @@ struct MissionSummary {
   double wall_time_s = 0.0;
   std::size_t nodes = 0, links = 0, components = 0, landmarks = 0, autosaves = 0;
   std::size_t loop_links = 0;  // added by loop closing before the final outputs (all kinds)
+  std::size_t online_closings = 0, online_closure_links = 0;  // while it ran (online_closer.h)
   std::size_t components_after_loop_closing = 0;
   std::size_t session_records = 0;
   double explored_area_m2 = 0.0;  // free cells of the final map

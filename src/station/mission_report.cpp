@@ -85,6 +85,11 @@ std::string SummaryYaml(const std::string& stop_reason, const MissionProgress& p
                                        {"time_live_map_s", Num(p.live_map_s, 3)},
                                        {"time_planner_s", Num(p.planner_s, 3)},
                                        {"time_autosaves_s", Num(p.autosaves_s, 3)},
+                                       {"online_closings", std::to_string(p.online_closings)},
+                                       {"online_closure_links",
+                                        std::to_string(p.online_closure_links)},
+                                       {"time_online_closing_s", Num(p.online_closing_s, 3)},
+                                       {"max_slam_parked_s", Num(p.max_slam_parked_s, 3)},
                                        {"session_records", std::to_string(p.session_records)}});
   out += "per_robot:\n";
   for (const RobotReport& r : robots) out += RobotYaml(r);
@@ -115,6 +120,8 @@ MissionSummary MakeMissionSummary(const std::string& stop_reason, const MissionP
   summary.landmarks = EstimateLandmarks(data).size();
   summary.autosaves = autosaves;
   summary.loop_links = loops.links + loops.proximity_links;
+  summary.online_closings = p.online_closings;
+  summary.online_closure_links = p.online_closure_links;
   summary.components_after_loop_closing =
       loops.components_after > 0 ? loops.components_after : summary.components;
   summary.session_records = p.session_records;

@@ -32,6 +32,10 @@ struct MissionProgress {
   std::size_t session_records = 0;
   // Where the control thread's time went (wall seconds), and the SLAM threads' in total.
   double slam_threads_s = 0.0, live_map_s = 0.0, planner_s = 0.0, autosaves_s = 0.0;
+  // Online loop closing (online_closer.h): passes applied, the closures they added, the wall
+  // time of their searches (off the SLAM threads) and the longest the SLAM threads were parked.
+  std::size_t online_closings = 0, online_closure_links = 0;
+  double online_closing_s = 0.0, max_slam_parked_s = 0.0;
 };
 
 // The mission's line, then one per robot.

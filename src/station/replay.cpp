@@ -12,6 +12,7 @@
 #include "io/atomic_file.h"
 #include "io/flat_yaml.h"
 #include "slam/loop_closure.h"
+#include "slam/online_refit.h"
 #include "slam/robot_slam.h"
 #include "station/health.h"
 #include "station/outputs.h"
@@ -90,13 +91,7 @@ Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const config::SlamConf
     std::uint32_t& next = (*first_b)[n.id.robot];
     next = std::max(next, n.id.index + 1);
   });
-  for (const auto& link : closed->added_links) {
-    if (Status st = graph.AddLink(link); !st) return st.error();
-  }
-  std::unordered_map<NodeId, geometry::SE2> poses;
-  closed->graph->ForEachNode([&](const graph::Node& n) { poses[n.id] = n.world_T_node; });
-  if (Status st = graph.SetPoses(poses); !st) return st.error();
-  return closed->added_links.size();
+  return slam::ApplyRefit(graph, *snapshot, *closed);  // nothing grew meanwhile
 }
 
 // The report's mission name: the log's folder for a session.log (a mission's output folder),
@@ -142,11 +137,9 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
   const auto t_slam = Clock::now();
   std::size_t events = 0;
   bool any_scan = false;
-  // Online loop closing (offline logs): every close_loops_every_nodes new nodes.
-  const int period = config.online_every_nodes >= 0
-                         ? config.online_every_nodes
-                         : (facts.measured ? config::kAutoOnlineEveryNodes : 0);
-  const int every = config.close_loops ? period : 0;
+  // Online loop closing: every online_every_nodes new nodes of the whole graph, as a live
+  // mission does (config::OnlinePeriodNodes), so that a session log's replay reproduces it.
+  const int every = config::OnlinePeriodNodes(config);
   std::map<RobotId, std::uint32_t> first_b;
   int new_nodes = 0;
   std::size_t online_links = 0, online_passes = 0;

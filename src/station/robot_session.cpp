@@ -283,38 +283,52 @@ void RobotSession::SlamLoop() {
     QueuedInput q = std::move(*popped);
     NoteQueue();
     lock.unlock();
+    {
+      // Parked here, between inputs, while the online closer applies a refit.
+      std::lock_guard park(slam_mu_);
+      const bool is_scan = std::holds_alternative<ScanInput>(q.event);
+      const auto work_start = std::chrono::steady_clock::now();
+      mapper_.OnInput(q.event);
+      MappingStats stats = mapper_.stats();
+      const slam::TrajectoryEntry* entry = is_scan ? mapper_.last_entry() : nullptr;
+      const double lag = recorder_ != nullptr ? Now() - q.receive_s : 0.0;
+      const double work_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - work_start).count();
 
-    const bool is_scan = std::holds_alternative<ScanInput>(q.event);
-    const auto work_start = std::chrono::steady_clock::now();
-    mapper_.OnInput(q.event);
-    MappingStats stats = mapper_.stats();
-    const slam::TrajectoryEntry* entry = is_scan ? mapper_.last_entry() : nullptr;
-    const double lag = recorder_ != nullptr ? Now() - q.receive_s : 0.0;
-    const double work_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - work_start).count();
-
-    lock.lock();
-    status_.mapping = stats;
-    status_.slam_time_s += work_s;
-    if (is_scan) {
-      ++status_.scans_processed;
-      status_.last_lag_s = lag;
-      status_.max_lag_s = std::max(status_.max_lag_s, lag);
-      if (lag > options_.late_lag_s) ++status_.late_scans;
-      status_.world_T_robot = mapper_.world_T_robot();
-      status_.last_scan = mapper_.last_scan();
-      if (entry != nullptr) trajectory_.push_back(*entry);
+      lock.lock();
+      status_.mapping = stats;
+      status_.slam_time_s += work_s;
+      if (is_scan) {
+        ++status_.scans_processed;
+        status_.last_lag_s = lag;
+        status_.max_lag_s = std::max(status_.max_lag_s, lag);
+        if (lag > options_.late_lag_s) ++status_.late_scans;
+        status_.world_T_robot = mapper_.world_T_robot();
+        status_.last_scan = mapper_.last_scan();
+        if (entry != nullptr) trajectory_.push_back(*entry);
+      }
+      CopyNewReportPoses(mapper_.report_poses(), report_);
+      lock.unlock();
     }
-    CopyNewReportPoses(mapper_.report_poses(), report_);
+    lock.lock();
   }
   // No more scans of this spawn: what still waits for one takes the last scan's pose.
   lock.unlock();
+  std::lock_guard park(slam_mu_);
   mapper_.FinishTrack();
   const MappingStats stats = mapper_.stats();
   lock.lock();
   status_.mapping = stats;
   CopyNewReportPoses(mapper_.report_poses(), report_);
   status_.session_running = false;
+}
+
+void RobotSession::ResyncSlam(const graph::GraphData& refitted) {
+  // The closer holds slam_mu_ (ParkSlam): mapper_ is its own until it unparks.
+  mapper_.Resync(refitted);
+  if (!mapper_.started()) return;
+  std::lock_guard lock(mu_);
+  status_.world_T_robot = mapper_.world_T_robot();
 }
 
 bool RobotSession::SessionEnded() const {

@@ -79,6 +79,9 @@ class RobotSession final : public LiveRobot {
   std::vector<slam::TrajectoryEntry> TrajectoryPoses() const override;
   ReportPoses ReportedPoses() const override;
 
+  std::unique_lock<std::mutex> ParkSlam() override { return std::unique_lock(slam_mu_); }
+  void ResyncSlam(const graph::GraphData& refitted) override;
+
   RobotId id() const override { return id_; }
   const RobotSpawn& spawn() const override { return spawn_; }
   void set_spawn(RobotSpawn spawn) override { spawn_ = std::move(spawn); }
@@ -106,7 +109,10 @@ class RobotSession final : public LiveRobot {
   RobotSpawn spawn_;
   RobotSessionOptions options_;
   SessionRecorder* recorder_;
-  RobotTracks mapper_;  // SLAM thread only (and after it is joined)
+  // Held by the SLAM thread around each input (mapper_ and the status it gives), and by the
+  // online closer while it applies a refit (ParkSlam). Taken before mu_, never while holding it.
+  std::mutex slam_mu_;
+  RobotTracks mapper_;  // under slam_mu_: the SLAM thread's, and the closer's while parked
 
   std::unique_ptr<usarsim::client::Connection> connection_;
   std::thread slam_thread_;

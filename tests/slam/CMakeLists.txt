@@ -12,3 +12,5 @@ manifold_test(slam_closure_search_test SOURCES closure_search_test.cpp
               DEPS manifold::slam)
 manifold_test(slam_path_uncertainty_test SOURCES path_uncertainty_test.cpp
               DEPS manifold::slam)
+manifold_test(slam_online_refit_test SOURCES online_refit_test.cpp
+              DEPS manifold::slam)

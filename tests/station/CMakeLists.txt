@@ -9,6 +9,7 @@ manifold_test(station_mission_units_test
   SOURCES startup_test.cpp reconnection_test.cpp tag_drop_test.cpp mission_report_test.cpp
           exploration_control_test.cpp autosaver_test.cpp watchdog_test.cpp health_test.cpp
           action_queue_test.cpp operator_actions_test.cpp view_builder_test.cpp abort_watch_test.cpp
+          online_closer_test.cpp
   DEPS manifold::station manifold::test_support)
 # Live missions over loopback TCP against the in-process simulator (threads: also run under
 # ThreadSanitizer by scripts/tsan.sh).

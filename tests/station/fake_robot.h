@@ -2,6 +2,8 @@
 // and answers as the test sets it up, with no socket and no thread.
 #pragma once
 
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,13 @@ class FakeRobot final : public LiveRobot {
   }
   std::vector<std::string> StartTags() const override { return start_tags; }
   std::vector<slam::TrajectoryEntry> TrajectoryPoses() const override { return {}; }
+  std::unique_lock<std::mutex> ParkSlam() override {
+    if (park_log != nullptr) park_log->push_back(id_.value);
+    return std::unique_lock(*slam_mu);
+  }
+  void ResyncSlam(const graph::GraphData& refitted) override {
+    resynced_nodes.push_back(refitted.num_nodes());
+  }
   RobotId id() const override { return id_; }
   const RobotSpawn& spawn() const override { return spawn_; }
   void set_spawn(RobotSpawn spawn) override { spawn_ = std::move(spawn); }
@@ -62,6 +71,9 @@ class FakeRobot final : public LiveRobot {
   mutable int start_pose_polls = 0;
   std::vector<usarsim::Message> sent;
   std::vector<std::map<std::string, geometry::SE2>> spawned_with;
+  std::vector<std::uint32_t>* park_log = nullptr;  // robot ids, in the order ParkSlam was called
+  std::shared_ptr<std::mutex> slam_mu = std::make_shared<std::mutex>();  // what ParkSlam locks
+  std::vector<std::size_t> resynced_nodes;         // the graph's nodes at each ResyncSlam
 
  private:
   RobotId id_;
