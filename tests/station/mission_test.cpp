@@ -21,6 +21,7 @@
 #include "evaluation/landmark_score.h"
 #include "evaluation/scoring.h"
 #include "io/session_log.h"
+#include "io/tum.h"
 #include "sim_fixture.h"
 #include "station/replay.h"
 #include "support/files.h"
@@ -49,6 +50,9 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
   const fs::path dir = testing::FreshTestDir("mission");
   Simulator sim(10.0, (dir / "truth").string());
   MissionOptions o = Options(sim.port(), dir / "out", 2, 45.0);
+  // Bit for bit needs the SLAM threads alone on the graph: a live online closing pass applies
+  // when its search ends, at no scan a replay can know (OnlineClosingLiveAndItsReplayAgree).
+  o.config.slam.online_every_nodes = 0;
   Lines lines;
   o.status = lines.Sink();
   auto result = RunMission(o);
@@ -107,6 +111,50 @@ TEST(Mission, TwoRobotsMapTheTestroomAccuratelyAndReplayReproducesIt) {
                         "landmarks.csv", "graph.g2o", "report/victims.txt", "report/victims.csv",
                         "report/tags.csv", "report/paths.geojson", "report/jury.tif"}) {
     EXPECT_EQ(testing::ReadText(dir / "out" / f), testing::ReadText(dir / "replay" / f)) << f;
+  }
+}
+
+// Online loop closing (station/online_closer.h) while the robots map: passes run on a thread of
+// their own, the SLAM threads are parked only to apply them, the result holds the testroom's
+// targets, and the session log's replay (closing with the same period) agrees with the live
+// trajectories to a few centimetres (not bit for bit: live, a pass applies when its search ends).
+TEST(Mission, OnlineClosingLiveAndItsReplayAgree) {
+  const fs::path dir = testing::FreshTestDir("mission");
+  Simulator sim(10.0, (dir / "truth").string());
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 45.0);
+  o.config.slam.online_every_nodes = 10;  // some 40-60 nodes in 45 s: several passes
+  auto result = RunMission(o);
+  sim.Stop();
+  ASSERT_TRUE(result.ok()) << result.error().Message();
+  EXPECT_GE(result->online_closings, 2u);
+  const std::string summary = testing::ReadText(dir / "out" / "summary.yaml");
+  EXPECT_NE(summary.find("online_closings: " + std::to_string(result->online_closings)),
+            std::string::npos);
+  auto score =
+      evaluation::ScoreMission((dir / "out").string(), Testroom(), (dir / "truth").string());
+  ASSERT_TRUE(score.ok()) << score.error().Message();
+  EXPECT_GE(score->map.precision, 0.95);
+  ASSERT_EQ(score->robots.size(), 2u);
+  for (const auto& r : score->robots) EXPECT_LE(r.agreement.ate_rmse_m, 0.10) << r.name;
+
+  ReplayOptions ro;
+  ro.config = o.config.slam;
+  auto replayed = Replay((dir / "out" / "session.log").string(), (dir / "replay").string(), ro);
+  ASSERT_TRUE(replayed.ok()) << replayed.error().Message();
+  EXPECT_GE(replayed->online_closings, 2u);
+  for (const char* f : {"trajectories/Robot1.tum", "trajectories/Robot2.tum"}) {
+    auto live = io::ReadTum((dir / "out" / f).string());
+    auto again = io::ReadTum((dir / "replay" / f).string());
+    ASSERT_TRUE(live.ok() && again.ok()) << f;
+    ASSERT_EQ(live->size(), again->size()) << f;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < live->size(); ++i) {
+      worst = std::max(worst,
+                       ((*live)[i].pose.translation() - (*again)[i].pose.translation()).Norm());
+    }
+    std::printf("%s: live and replay at most %.4f m apart (%zu online closings live, %zu in "
+                "the replay)\n", f, worst, result->online_closings, replayed->online_closings);
+    EXPECT_LT(worst, 0.05) << f;
   }
 }
 
@@ -245,6 +293,8 @@ TEST(Mission, ALostRobotReconnectsAsANewComponentWhileTheOtherGoesOn) {
   Simulator sim(8.0, "");
   MissionOptions o = Options(sim.port(), dir / "out", 2, 20.0);
   o.reconnect_delay_s = 0.3;
+  // Online closing would merge the new track into the team's component (one world frame).
+  o.config.slam.online_every_nodes = 0;
   Lines lines;
   o.status = lines.Sink();
   Result<MissionSummary> result = Error{"not run", "test"};
