@@ -104,6 +104,7 @@ loop_closure:               # before the outputs, on a copy of the graph (slam/l
   online_every_nodes: -1    # also close loops and refit the graph the SLAM goes on from every
                             # this many new nodes of the whole graph, in live missions and
                             # replays alike; 0 = only before the outputs; -1 = every 25
+  online_proximity: true    # online passes close proximity loops too (else landmarks only)
 map:
   resolution_m: 0.05
   max_range_m: 30.0

@@ -18,3 +18,5 @@ loop_closure:
   proximity_stride: 1                # before the outputs, every node is also matched with its own
   proximity_min_node_gap: 3          # track's nearest node 3 or more nodes back within 2 m: the
   proximity_radius_m: 2.0            # chain is tied across more than one link (less heading drift)
+  online_proximity: false            # online passes close through landmarks only: proximity closures
+                                     # of a graph still growing stay in it unaudited (mission_config.h)

@@ -73,7 +73,13 @@ struct RfidDropPolicy {
 // than 0.15 m from the odometry's step refused (a rotation gate refused hundreds of good matches
 // in turns on the spot: the odometry lags the scans there). Before the outputs, every node is
 // also tied by a proximity closure to its own track's node nearest within 2 m and at least 3
-// nodes back (the heading error of a lone robot's chain was behind the worst maps).
+// nodes back (the heading error of a lone robot's chain was behind the worst maps). Online
+// closing passes close through landmarks only: those proximity closures, found from a graph
+// that has not yet grown the nodes that would contradict a wrong one, stay in the live graph
+// where no later audit drops them (office, 4 robots, seeds 1-10 of scripts/live_series.sh: with
+// them online, mean worst RMSE 0.075 m live; those sessions replayed: 0.060 m with landmark
+// closures only online, 0.066 m with no online closing; seeds 1 and 4 replayed with them online:
+// 0.119 and 0.210 m).
 inline SlamConfig DefaultMissionSlamConfig() {
   SlamConfig c = DefaultSlamConfig();
   c.motion_prior_auto = false;  // live robots name their prior
@@ -88,6 +94,7 @@ inline SlamConfig DefaultMissionSlamConfig() {
   c.loop_closure.proximity_stride = 1;
   c.loop_closure.proximity_min_node_gap = 3;
   c.loop_closure.proximity_radius_m = 2.0;
+  c.online_proximity = false;
   return c;
 }
 

@@ -156,6 +156,7 @@ Section SlamConfigSection(SlamConfig& c, std::string& prior) {
                 {"proximity_stride", &lc.proximity_stride, 1, 1000},
                 {"proximity_passes", &lc.proximity_passes, 1, 100},
                 {"online_every_nodes", &c.online_every_nodes, -1, 1000000},
+                {"online_proximity", &c.online_proximity},
                 {"proximity_min_node_gap", &lc.proximity_min_node_gap, 1, 1000000},
                 {"proximity_radius_m", &lc.proximity_radius_m, 0.0, 100.0, true},
                 {"proximity_max_heading_rad", &lc.proximity_max_heading_rad, 0.0, 3.2},

@@ -54,6 +54,9 @@ struct SlamConfig {
   // threads, station/online_closer.h) and replays alike; 0 = only before the outputs; -1 (the
   // default) = kAutoOnlineEveryNodes.
   int online_every_nodes = -1;
+  // Online passes close proximity loops too (else only through landmarks, and proximity
+  // closing waits for the outputs: config/missions/slam-live.yaml says why for live missions).
+  bool online_proximity = true;
   slam::LoopClosureOptions loop_closure;
 };
 

@@ -50,7 +50,7 @@ OnlineClosingStats OnlineCloser::stats() const {
 
 void OnlineCloser::Pass(std::shared_ptr<const graph::GraphData> before) {
   const auto t0 = Clock::now();
-  auto closed = slam::CloseLoops(*before, LoopClosureOptionsOf(config_, true), first_b_);
+  auto closed = slam::CloseLoops(*before, OnlineLoopClosureOptionsOf(config_, true), first_b_);
   const double search_s = Since(t0);
   before->ForEachNode([&](const graph::Node& n) {
     std::uint32_t& next = first_b_[n.id.robot];

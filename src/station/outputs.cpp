@@ -126,6 +126,13 @@ slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, 
   return lc;
 }
 
+slam::LoopClosureOptions OnlineLoopClosureOptionsOf(const config::SlamConfig& config,
+                                                    bool shares_world_frame) {
+  slam::LoopClosureOptions lc = LoopClosureOptionsOf(config, shares_world_frame);
+  lc.proximity = lc.proximity && config.online_proximity;
+  return lc;
+}
+
 Result<OutputGraph> MakeOutputGraph(const std::shared_ptr<const graph::GraphData>& snapshot,
                             const std::vector<AnchoredTrajectory>& tracks, const config::SlamConfig& config,
                             bool shares_world_frame) {

@@ -60,6 +60,9 @@ struct AnchoredTrajectory {
 // The loop-closing options of `config` (its loop_closure section with the SLAM's matcher);
 // shares_world_frame: every track starts at a known world pose (ScanSource::SharesWorldFrame).
 slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool shares_world_frame);
+// The options of an online closing pass (online_closer.h, the replay's passes).
+slam::LoopClosureOptions OnlineLoopClosureOptionsOf(const config::SlamConfig& config,
+                                                    bool shares_world_frame);
 
 // The graph the outputs are written from: the snapshot, refitted by loop closing when the
 // config enables it, and every robot's track at its nodes' poses there. With shares_world_frame

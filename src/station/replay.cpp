@@ -85,7 +85,7 @@ Result<std::size_t> CloseLoopsOnline(graph::Graph& graph, const config::SlamConf
                                      std::map<RobotId, std::uint32_t>* first_b) {
   const auto snapshot = graph.Snapshot();
   auto closed =
-      slam::CloseLoops(*snapshot, LoopClosureOptionsOf(config, shares_world_frame), *first_b);
+      slam::CloseLoops(*snapshot, OnlineLoopClosureOptionsOf(config, shares_world_frame), *first_b);
   if (!closed) return closed.error();
   snapshot->ForEachNode([&](const graph::Node& n) {
     std::uint32_t& next = (*first_b)[n.id.robot];
