@@ -76,6 +76,7 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
                                                     1000.0);  // the operator ends it
   o.config.autosave_period_s = 0.0;  // outputs only when the operator exports, and at the end
   o.config.rfid_drop.enabled = false;  // the one tag is the operator's
+  o.config.slam.online_every_nodes = 0;  // bit for bit below (mission_test.cpp says why)
   o.web = &view;
   StatusLines lines;
   o.status = lines.Sink();
