@@ -1,5 +1,5 @@
 # SLAM settings of live missions (the built-in mission defaults, config/mission_config.h
-# DefaultMissionSlamConfig): the three settings where the recorded live missions and the public
+# DefaultMissionSlamConfig): the four settings where the recorded live missions and the public
 # logs measured otherwise (issue 12's closing note has the tables). Every other key keeps
 # config/slam.yaml's default, and what that leaves to the input (the motion prior, other robots
 # left out of matching) is chosen as for any input: the robots' odometry, a team of several.
@@ -12,3 +12,5 @@ loop_closure:
   proximity_min_node_gap: 3          # every node is also matched with its own track's nodes 3 or
                                      # more nodes back: the chain is tied across more than one
                                      # link (less heading drift)
+  online_proximity: false            # online passes close through landmarks only: proximity closures
+                                     # of a graph still growing stay in it unaudited (mission_config.h)

@@ -69,15 +69,23 @@ struct RfidDropPolicy {
 
 // Measured on recorded office missions (replayed with each variant; closing notes of the
 // station issue and of issue 12), and kept apart from config/slam.yaml because the public logs
-// measured otherwise (issue 12's note has both tables), three settings:
-//  - the prediction kept along corridors (intel 0.078 -> 0.186 m with it);
+// measured otherwise (issue 12's note has both tables; scripts/slam_sweep.sh gives the logs'
+// side), four settings:
+//  - the prediction kept along corridors (intel 0.077 -> 0.562 m with it, 2 false closures);
 //  - a match more than 0.15 m from the odometry's step refused, and one that never settled
-//    (intel 0.078 -> 10.7 m, aces 0.166 -> 4.5 m with the 0.15 m gate: real odometry is off by
+//    (intel 0.077 -> 10.7 m, aces 0.185 -> 4.6 m with the 0.15 m gate: real odometry is off by
 //    more per metre-long step; the recorded large1 mission 0.119 -> 0.150 m without it);
 //  - proximity closures also to the own track's nodes 3 or more nodes back, not 30 (the
 //    heading error of a lone robot's chain was behind the worst maps; on the keyframe logs,
 //    whose nodes are a metre apart, closures 3 nodes apart slide along corridors: aces
-//    0.185 -> 0.334 m, intel 2 and acapulco 3 false closures).
+//    0.185 -> 0.334 m, intel 2 and acapulco 3 false closures);
+//  - online closing passes close through landmarks only: those proximity closures, found from
+//    a graph that has not yet grown the nodes that would contradict a wrong one, stay in the
+//    live graph where no later audit drops them (office, 4 robots, seeds 1-10 of
+//    scripts/live_series.sh: with them online, mean worst RMSE 0.075 m live; those sessions
+//    replayed: 0.060 m with landmark closures only online, 0.066 m with no online closing;
+//    seeds 1 and 4 replayed with them online: 0.119 and 0.210 m). Replays of CARMEN logs
+//    close online through proximity too (their figures are this stop's defaults).
 // The rest (the motion prior, other robots left out of matching) is chosen from the input
 // (ChooseForInput), as for any input.
 inline SlamConfig DefaultMissionSlamConfig() {
@@ -86,6 +94,7 @@ inline SlamConfig DefaultMissionSlamConfig() {
   c.slam.odometry_gate_m = 0.15;
   c.slam.odometry_gate_unsettled = true;
   c.loop_closure.proximity_min_node_gap = 3;
+  c.online_proximity = false;
   return c;
 }
 
