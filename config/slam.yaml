@@ -93,6 +93,8 @@ loop_closure:               # before the outputs, on a copy of the graph (slam/l
   proximity_max_window_rad: 0.5  # proximity_max_window_*
   proximity_drift_sigmas: 3.0
   proximity_min_score: 0.45  # the search's mean likelihood of the node's points
+  proximity_ambiguity_ratio: 0.9  # refused as ambiguous when a pose over ambiguity_radius_m
+  proximity_ambiguity_radius_m: 0.3  # from the found one scores this share of its score too
   gate_chi2: 16.3           # a match must land within this of the prediction (Mahalanobis^2)
   proximity_consensus: true  # a match moving its node beyond proximity_window_* is refused when
   proximity_consensus_nodes: 10  # more closures from nodes this close on its track disagree

@@ -43,6 +43,7 @@ struct ClosureSearchOptions {
   int map_nodes = 6;
   double map_radius_m = 5.0;
   ScanToMapOptions match{.search = {.resolution_m = 0.1, .blur_sigma_m = 0.1, .levels = 6},
+                         .window = {},
                          .min_score = 0.45};
   double min_overlap_ratio = 0.55;
   double gate_chi2 = 16.3;  // the sanity test against the prediction (0 = none)

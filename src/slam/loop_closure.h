@@ -55,8 +55,9 @@ struct LoopClosureOptions {
   double proximity_drift_sigmas = 3.0;
   double proximity_min_score = 0.45;  // the search's mean likelihood of b's points
   // Refused as ambiguous: a pose over proximity_ambiguity_radius_m from the found one scores at
-  // least this share of its score (0 = no such test; slam/scan_to_map.h).
-  double proximity_ambiguity_ratio = 0.0;
+  // least this share of its score (0 = no such test; slam/scan_to_map.h). A corridor or a row
+  // of doors fits a step along as well: such a closure slid 0.56 m in maps/large.
+  double proximity_ambiguity_ratio = 0.9;
   double proximity_ambiguity_radius_m = 0.3;
   double gate_chi2 = 16.3;
   // Consistency: a proximity closure that moves its node beyond proximity_window_* is refused
