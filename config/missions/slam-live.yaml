@@ -12,5 +12,7 @@ loop_closure:
   proximity_min_node_gap: 3          # every node is also matched with its own track's nodes 3 or
                                      # more nodes back: the chain is tied across more than one
                                      # link (less heading drift)
-  online_proximity: false            # online passes close through landmarks only: proximity closures
-                                     # of a graph still growing stay in it unaudited (mission_config.h)
+  online_every_nodes: 0              # no online closing passes: on recorded live sessions they did
+                                     # not help (mission_config.h has the figures); when on, e.g. 25,
+  online_proximity: false            # they close through landmarks only: proximity closures of a
+                                     # graph still growing stay in it unaudited

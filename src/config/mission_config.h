@@ -70,7 +70,7 @@ struct RfidDropPolicy {
 // Measured on recorded office missions (replayed with each variant; closing notes of the
 // station issue and of issue 12), and kept apart from config/slam.yaml because the public logs
 // measured otherwise (issue 12's note has both tables; scripts/slam_sweep.sh gives the logs'
-// side), four settings:
+// side), four settings (and online closing off):
 //  - the prediction kept along corridors (intel 0.077 -> 0.562 m with it, 2 false closures);
 //  - a match more than 0.15 m from the odometry's step refused, and one that never settled
 //    (intel 0.077 -> 10.7 m, aces 0.185 -> 4.6 m with the 0.15 m gate: real odometry is off by
@@ -86,6 +86,10 @@ struct RfidDropPolicy {
 //    replayed: 0.060 m with landmark closures only online, 0.066 m with no online closing;
 //    seeds 1 and 4 replayed with them online: 0.119 and 0.210 m). Replays of CARMEN logs
 //    close online through proximity too (their figures are this stop's defaults).
+//    And online closing is off by default in live missions (online_every_nodes 0; 10 for a
+//    try): replaying recorded live sessions with the final settings of issue 12's stop, on the
+//    same inputs (scripts/replay_series.sh), landmark closing online gave maps/large mean worst
+//    RMSE 0.094 m (seed 1: 0.361 m) against 0.065 m without, office 0.071 against 0.068 m.
 // The rest (the motion prior, other robots left out of matching) is chosen from the input
 // (ChooseForInput), as for any input.
 inline SlamConfig DefaultMissionSlamConfig() {
@@ -95,6 +99,7 @@ inline SlamConfig DefaultMissionSlamConfig() {
   c.slam.odometry_gate_unsettled = true;
   c.loop_closure.proximity_min_node_gap = 3;
   c.online_proximity = false;
+  c.online_every_nodes = 0;
   return c;
 }
 
