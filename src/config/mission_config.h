@@ -86,8 +86,8 @@ struct RfidDropPolicy {
 //    replayed: 0.060 m with landmark closures only online, 0.066 m with no online closing;
 //    seeds 1 and 4 replayed with them online: 0.119 and 0.210 m). Replays of CARMEN logs
 //    close online through proximity too (their figures are this stop's defaults).
-//    And online closing is off by default in live missions (online_every_nodes 0; 10 for a
-//    try): replaying recorded live sessions with the final settings of issue 12's stop, on the
+//    And online closing is off by default in live missions (online_every_nodes 0; 25 turns
+//    it on): replaying recorded live sessions with the final settings of issue 12's stop, on the
 //    same inputs (scripts/replay_series.sh), landmark closing online gave maps/large mean worst
 //    RMSE 0.094 m (seed 1: 0.361 m) against 0.065 m without, office 0.071 against 0.068 m.
 // The rest (the motion prior, other robots left out of matching) is chosen from the input
@@ -149,7 +149,7 @@ struct MissionConfig {
   WebConfig web;
   exploration::ExplorerOptions exploration = DefaultMissionExploration();
   // The mission's built-in SLAM defaults (DefaultMissionSlamConfig) differ from the replay's in
-  // three settings. A slam_config file replaces them (its absent keys take config/slam.yaml's
+  // four settings, and close no loops online. A slam_config file replaces them (its absent keys take config/slam.yaml's
   // defaults; config/missions/slam-live.yaml holds these). ChooseForInput then picks the rest.
   SlamConfig slam = DefaultMissionSlamConfig();
   std::string slam_config_path;  // as resolved, empty for the built-in defaults

@@ -200,6 +200,7 @@ std::vector<FoundClosure> SearchClosures(
         const matching::MatchResult m = MatchToLocalMap(nodes, prepare(b), prior, matcher, match, &s2m);
         stats->searched += s2m.searches;
         stats->found += s2m.found;
+        stats->refused_ambiguous += s2m.ambiguous;
         if (!m.ok() || m.degenerate() || m.quality.overlap_ratio < o.min_overlap_ratio) continue;
         if (o.gate_chi2 > 0.0 && PriorDistance2(prior, m) > o.gate_chi2) {
           ++stats->refused_by_gate;

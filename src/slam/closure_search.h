@@ -63,6 +63,7 @@ inline NodePair Ordered(NodeId a, NodeId b) { return a < b ? NodePair{a, b} : No
 struct ClosureCandidateStats {
   std::size_t pairs = 0, searched = 0, found = 0, refused_by_gate = 0, accepted = 0;
   std::size_t refused_without_consensus = 0;
+  std::size_t refused_ambiguous = 0;  // a runner-up scored nearly as well (ScanToMapOptions)
 };
 
 // A closure link a -> b (from_T_to = a_T_b) with the matcher's covariance.

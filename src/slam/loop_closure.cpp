@@ -339,6 +339,7 @@ Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
       report.proximity_candidates += stats.pairs;
       report.proximity_links += stats.accepted;
       report.proximity_refused += stats.refused_by_gate;
+      report.proximity_ambiguous += stats.refused_ambiguous;
       report.proximity_unconfirmed += stats.refused_without_consensus;
     }
     auto refitted = RefitAudited(data, &closures, options, report, pass == 0 && closed.empty(),

@@ -98,6 +98,7 @@ struct LoopClosureReport {
   std::size_t proximity_candidates = 0;  // node pairs matched (nearby, no landmark)
   std::size_t proximity_links = 0;
   std::size_t proximity_refused = 0;  // matches that failed the sanity test against the drift
+  std::size_t proximity_ambiguous = 0;  // searches refused as ambiguous (proximity_ambiguity_ratio)
   std::size_t proximity_unconfirmed = 0;  // far matches that no neighbouring closure confirmed
   std::size_t closures_dropped = 0;   // closures the audit after the refit dropped
   std::size_t components_before = 0, components_after = 0;

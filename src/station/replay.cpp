@@ -63,6 +63,7 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                              std::to_string(s.proximity_candidates)},
                             {"proximity_closure_links", std::to_string(s.proximity_links)},
                             {"proximity_closures_refused", std::to_string(s.proximity_refused)},
+                            {"proximity_closures_ambiguous", std::to_string(s.proximity_ambiguous)},
                             {"proximity_closures_contradicted",
                              std::to_string(s.proximity_unconfirmed)},
                             {"closures_dropped_after_refit", std::to_string(s.closures_dropped)},
@@ -195,6 +196,7 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
   s.proximity_candidates = r.output.loops.proximity_candidates;
   s.proximity_links = r.output.loops.proximity_links;
   s.proximity_refused = r.output.loops.proximity_refused;
+  s.proximity_ambiguous = r.output.loops.proximity_ambiguous;
   s.proximity_unconfirmed = r.output.loops.proximity_unconfirmed;
   s.closures_dropped = r.output.loops.closures_dropped;
   const SourceStats& in = (*source)->stats();

@@ -44,6 +44,7 @@ struct ReplaySummary {
   // Proximity matches refused by the sanity test against the drift, far ones that their
   // neighbours contradicted, and closures the audit after the refit dropped.
   std::size_t proximity_refused = 0, proximity_unconfirmed = 0, closures_dropped = 0;
+  std::size_t proximity_ambiguous = 0;
   // Online loop closing (config::SlamConfig::online_every_nodes): passes run and the links
   // they added (the counts above are those of the last closing, before the outputs).
   std::size_t online_closings = 0, online_closure_links = 0;
