@@ -69,7 +69,9 @@ done
 
 # The defaults only, every public keyframe log and MIT CSAIL: aligned ATE against the GMapping
 # poses, components, accepted loop closures and how many are > 0.3 m off the reference's
-# relative pose; CSAIL relations without and with loop closing (tests/benchmarks/slam_log_benchmark.cpp).
+# relative pose, and the map's sharpness against the reference's (cells hit, ours over theirs:
+# whole log and per 20 scans); CSAIL relations without and with loop closing
+# (tests/benchmarks/slam_log_benchmark.cpp).
 table="$root/build/benchmarks/slam_log_benchmark"
 if [ -x "$table" ]; then
   echo

@@ -4,13 +4,20 @@
 //  - a GMapping-corrected keyframe log: the aligned ATE of the trajectory against the log's own
 //    corrected poses, paired by scan order (the logs' stamps may be unusable), the components,
 //    the accepted loop closures and how many are false: more than 0.3 m from the relative pose
-//    of the two nodes' scans in the reference.
+//    of the two nodes' scans in the reference; and, since a GMapping pose is a good reference
+//    but not ground truth (it can be a metre off in large open spaces), a measure that needs no
+//    reference: how sharp the scans' endpoints fall, placed by the trajectory and by the
+//    reference (the distinct 0.1 m cells they hit, ours over the reference's: above 1 ours is
+//    blurrier), over the whole log and summed over windows of 20 consecutive scans (local
+//    consistency: the front end's steps) - so that a large ATE can be told apart as our global
+//    error, our local error, or the reference's.
 // Times are wall clock of the whole replay (reading, SLAM, loop closing, outputs), median of
 // --runs; the real-time factor is the log's duration over it ("-" when its stamps are unusable).
 //   build/benchmarks/slam_log_benchmark [--runs N] [--out DIR] [--config FILE] [--list-false]
 //     LOG[:RELATIONS]...   (--list-false: print each false closure of a keyframe log)
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -24,6 +31,8 @@
 #include "io/relations.h"
 #include "config/slam_config.h"
 #include "io/tum.h"
+#include "scan/laser_scan.h"
+#include "evaluation/map_sharpness.h"
 #include "evaluation/trajectory_metrics.h"
 #include "station/replay.h"
 
@@ -34,6 +43,7 @@ using geometry::SE2;
 
 struct Reference {
   std::vector<SE2> poses;               // per scan, in order
+  std::vector<std::vector<geometry::Point2>> points;  // per scan: its echoes, robot frame
   std::map<double, std::size_t> index;  // scan stamp (as the replay sees it) -> scan
 };
 
@@ -48,6 +58,12 @@ Reference ReadReference(const std::string& path) {
     const double stamp = usable ? laser->scan.timestamp_s : static_cast<double>(r.poses.size());
     r.index.emplace(stamp, r.poses.size());
     r.poses.push_back(laser->laser_pose * laser->scan.robot_T_laser.Inverse());
+    // Up to the map's 30 m: beyond it lie the logs' no-echo placeholders (50, 51.1, 81.9 m).
+    scan::PointFilterOptions filter;
+    filter.max_usable_range_m = 30.0;
+    std::vector<geometry::Point2> pts;
+    for (const scan::ScanPoint& p : scan::ToPoints(laser->scan, filter)) pts.push_back(p.p);
+    r.points.push_back(std::move(pts));
   }
   return r;
 }
@@ -57,6 +73,7 @@ struct Row {
   bool times_usable = true;
   std::size_t scans = 0, nodes = 0, components = 0, closures = 0, false_closures = 0;
   double ate_rmse_m = -1.0, ate_max_m = 0.0;
+  double cells_ratio = 0.0, local_cells_ratio = 0.0;  // Sharpness, ours over the reference's
   double trans_m = 0.0, rot_deg = 0.0;  // relations
   std::shared_ptr<const graph::GraphData> graph;
 };
@@ -79,6 +96,15 @@ void ScoreTrajectory(const std::string& tum, const Reference& ref, Row& row) {
     row.ate_max_m = std::max(row.ate_max_m, e);
   }
   row.ate_rmse_m = std::sqrt(sum / static_cast<double>(a.size()));
+  std::vector<SE2> ours;
+  for (const auto& p : *traj) ours.push_back(p.pose);
+  const evaluation::Sharpness mine = evaluation::MapSharpness(ref.points, ours);
+  const evaluation::Sharpness theirs = evaluation::MapSharpness(ref.points, ref.poses);
+  if (theirs.cells > 0 && theirs.window_cells > 0) {
+    row.cells_ratio = static_cast<double>(mine.cells) / static_cast<double>(theirs.cells);
+    row.local_cells_ratio =
+        static_cast<double>(mine.window_cells) / static_cast<double>(theirs.window_cells);
+  }
 }
 
 // Loop closures of the graph against the reference's relative poses of their nodes' scans.
@@ -205,8 +231,10 @@ int main(int argc, char** argv) {
         ScoreTrajectory(out + "/trajectory.tum", ref, row);
         if (row.graph) ScoreClosures(*row.graph, ref, list_false, row);
         std::snprintf(accuracy, sizeof accuracy,
-                      "aligned ATE %.3f m (max %.2f); closures %zu, > 0.3 m off: %zu",
-                      row.ate_rmse_m, row.ate_max_m, row.closures, row.false_closures);
+                      "aligned ATE %.3f m (max %.2f); closures %zu, > 0.3 m off: %zu; "
+                      "cells hit / reference's %.3f, per 20 scans %.3f",
+                      row.ate_rmse_m, row.ate_max_m, row.closures, row.false_closures,
+                      row.cells_ratio, row.local_cells_ratio);
       }
       std::printf("%-26s %-14s %6zu %5zu %5zu %8.2f %7s %s\n", name.c_str(), label.c_str(),
                   row.scans, row.nodes, row.components, row.wall_s, rtf, accuracy);
