@@ -16,6 +16,18 @@ std::int64_t VoxelKey(const Point2& p, double voxel_m) {
   return (ix << 32) ^ (iy & 0xffffffff);
 }
 
+// No voxel has this key: floor(x / voxel) would have to be -2^31 with iy's bits all clear.
+constexpr std::int64_t kEmptyKey = std::numeric_limits<std::int64_t>::min();
+
+std::size_t Slot(std::int64_t key, std::size_t mask) {
+  // A 64-bit mix (the finaliser of MurmurHash3) so that neighbouring voxels spread.
+  auto h = static_cast<std::uint64_t>(key);
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdULL;
+  h ^= h >> 33;
+  return static_cast<std::size_t>(h) & mask;
+}
+
 // The point in the map frame: position, normal and tangent rotated, covariance R C R^T.
 PreparedPoint Placed(const PreparedPoint& in, const geometry::SE2& t) {
   PreparedPoint out = in;
@@ -38,20 +50,38 @@ LocalMap::LocalMap(const LocalMapOptions& options) : options_(options) {}
 
 void LocalMap::Add(const PreparedScan& scan, const geometry::SE2& map_T_robot) {
   ++scans_;
+  // Keep the table at most half full for every point this scan may add.
+  if (2 * (voxels_ + scan.points.size()) > voxel_point_.size()) {
+    std::size_t size = 64;
+    while (size < 2 * (voxels_ + scan.points.size())) size *= 2;
+    std::vector<std::pair<std::int64_t, std::uint32_t>> table(size, {kEmptyKey, 0});
+    for (const auto& entry : voxel_point_) {
+      if (entry.first == kEmptyKey) continue;
+      std::size_t i = Slot(entry.first, size - 1);
+      while (table[i].first != kEmptyKey) i = (i + 1) & (size - 1);
+      table[i] = entry;
+    }
+    voxel_point_ = std::move(table);
+  }
+  const std::size_t mask = voxel_point_.size() - 1;
   for (const PreparedPoint& in : scan.points) {
     PreparedPoint pt = Placed(in, map_T_robot);
-    const auto [it, fresh] = voxel_point_.try_emplace(VoxelKey(pt.p, options_.voxel_m),
-                                                      static_cast<std::uint32_t>(points_.size()));
-    if (fresh) {
+    const std::int64_t key = VoxelKey(pt.p, options_.voxel_m);
+    std::size_t i = Slot(key, mask);
+    while (voxel_point_[i].first != kEmptyKey && voxel_point_[i].first != key) i = (i + 1) & mask;
+    if (voxel_point_[i].first == kEmptyKey) {  // a fresh voxel: the first point wins it...
+      voxel_point_[i] = {key, static_cast<std::uint32_t>(points_.size())};
+      ++voxels_;
       points_.push_back(pt);
-    } else if (pt.has_normal && !points_[it->second].has_normal) {
-      points_[it->second] = pt;
+    } else if (pt.has_normal && !points_[voxel_point_[i].second].has_normal) {
+      points_[voxel_point_[i].second] = pt;  // ...unless it had no normal and this one has
     }
   }
 }
 
 void LocalMap::Build() {
   voxel_point_.clear();
+  voxels_ = 0;
   cell_start_.clear();
   order_.clear();
   width_ = height_ = 0;

@@ -8,7 +8,7 @@
 #pragma once
 
 #include <cstdint>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "geometry/se2.h"
@@ -39,7 +39,10 @@ class LocalMap {
  private:
   LocalMapOptions options_;
   std::vector<PreparedPoint> points_;
-  std::unordered_map<std::int64_t, std::uint32_t> voxel_point_;  // voxel key -> point, while adding
+  // Voxel key -> index in points_, while adding: an open-addressing table (linear probing,
+  // kEmptyKey marks a free slot, at most half full), cleared by Build().
+  std::vector<std::pair<std::int64_t, std::uint32_t>> voxel_point_;
+  std::size_t voxels_ = 0;
   std::size_t scans_ = 0;
   // Search grid: points sorted by cell, cell_start_[c] .. cell_start_[c + 1] in order_.
   double min_x_ = 0.0, min_y_ = 0.0;
