@@ -38,4 +38,10 @@ Matrix3 InverseCovariance(const SE2& a, const Matrix3& cov_a) {
   return j * cov_a * j.transpose();
 }
 
+Matrix3 InPoseFrame(const SE2& pose, const Matrix3& covariance) {
+  Matrix3 r = Matrix3::Identity();
+  r.topLeftCorner<2, 2>() << pose.cos(), pose.sin(), -pose.sin(), pose.cos();
+  return r * covariance * r.transpose();
+}
+
 }  // namespace manifold::geometry

@@ -27,4 +27,10 @@ Matrix3 ComposeCovariance(const SE2& a, const Matrix3& cov_a, const SE2& b, cons
 // Covariance of a^-1.
 Matrix3 InverseCovariance(const SE2& a, const Matrix3& cov_a);
 
+// A covariance of `pose` written in its parent's frame, expressed in the pose's own frame
+// (translation rotated by R(theta)^T). A link's covariance of i_T_j is written in i's frame;
+// the residual of a pose-graph edge, meas^-1 * (x_i^-1 * x_j) (g2o's EdgeSE2), is in the
+// measured j's frame, so its information is the inverse of InPoseFrame(i_T_j, covariance).
+Matrix3 InPoseFrame(const SE2& pose, const Matrix3& covariance);
+
 }  // namespace manifold::geometry

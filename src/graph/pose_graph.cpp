@@ -6,6 +6,8 @@
 #include <map>
 #include <tuple>
 
+#include "geometry/covariance.h"
+
 namespace manifold::graph {
 
 Result<std::vector<EdgeEnds>> ResolveEdges(const PoseGraph& graph) {
@@ -146,7 +148,11 @@ Result<ComponentPoseGraph> ToPoseGraph(const GraphData& data,
     const Link& link = data.links()[k];
     const auto i = index.find(link.from), j = index.find(link.to);
     if (i == index.end() || j == index.end()) continue;  // another component
-    Eigen::LLT<Eigen::Matrix3d> llt(link.covariance);
+    // The link's covariance is written in i's frame; the edge's residual is in the measured
+    // j's frame (EdgeResidual), so its information is that of the covariance rotated there.
+    // (Without: a closure or a corridor link whose covariance is long in one direction
+    // constrained a direction turned by the link's heading change.)
+    Eigen::LLT<Eigen::Matrix3d> llt(geometry::InPoseFrame(link.from_T_to, link.covariance));
     if (llt.info() != Eigen::Success) {
       return Error{"covariance not positive definite",
                    "link " + ToString(link.from) + " -> " + ToString(link.to)};

@@ -25,7 +25,8 @@ struct PoseGraph {
     std::int64_t from = 0;                                      // i
     std::int64_t to = 0;                                        // j
     geometry::SE2 delta;                                        // measured i_T_j
-    Eigen::Matrix3d information = Eigen::Matrix3d::Identity();  // of (x, y, theta), in i's frame
+    // Of the residual meas^-1 * (x_i^-1 * x_j) over (x, y, theta): in the measured j's frame.
+    Eigen::Matrix3d information = Eigen::Matrix3d::Identity();
   };
   // A unique landmark (RFID tag, victim) as a point vertex, and each sighting of it from a
   // pose vertex as a point constraint: measured = R(theta_i)^T (p_landmark - t_i).

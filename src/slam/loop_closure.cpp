@@ -11,6 +11,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "geometry/covariance.h"
 #include "graph/graph.h"
 #include "graph/pose_graph.h"
 #include "matching/correlative_matcher.h"
@@ -97,7 +98,8 @@ double WhitenedResidual(const graph::GraphData& data, const graph::Link& l,
   const Eigen::Vector3d floor(o.covariance_floor_m * o.covariance_floor_m,
                               o.covariance_floor_m * o.covariance_floor_m,
                               o.covariance_floor_rad * o.covariance_floor_rad);
-  const Eigen::Matrix3d cov = l.covariance + Eigen::Matrix3d(floor.asDiagonal());
+  const Eigen::Matrix3d cov =
+      geometry::InPoseFrame(l.from_T_to, l.covariance) + Eigen::Matrix3d(floor.asDiagonal());
   return std::sqrt(std::max(0.0, r.dot(cov.ldlt().solve(r))));
 }
 

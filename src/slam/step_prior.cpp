@@ -14,12 +14,6 @@ Eigen::Matrix3d StepCovariance(const geometry::SE2& step, const StepNoise& n) {
   return Eigen::Vector3d(s_t * s_t, s_t * s_t, s_r * s_r).asDiagonal();
 }
 
-Eigen::Matrix3d InPoseFrame(const geometry::SE2& pose, const Eigen::Matrix3d& cov) {
-  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-  r.topLeftCorner<2, 2>() << pose.cos(), pose.sin(), -pose.sin(), pose.cos();
-  return r * cov * r.transpose();
-}
-
 double PriorDistance2(const StepPrior& prior, const matching::MatchResult& match) {
   const geometry::SE2 e = geometry::Between(prior.node_T_robot, match.reference_T_current);
   // The match's covariance, from the node frame into the predicted pose's frame.

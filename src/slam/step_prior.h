@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "geometry/covariance.h"
 #include "geometry/se2.h"
 #include "matching/branch_bound_matcher.h"
 #include "matching/match_result.h"
@@ -40,7 +41,7 @@ struct StepPrior {
 };
 
 // A covariance of `pose` written in its parent's frame, expressed in the pose's own frame.
-Eigen::Matrix3d InPoseFrame(const geometry::SE2& pose, const Eigen::Matrix3d& covariance);
+using geometry::InPoseFrame;
 
 // Diagonal covariance of a step `step` under `noise`.
 Eigen::Matrix3d StepCovariance(const geometry::SE2& step, const StepNoise& noise);

@@ -90,6 +90,31 @@ TEST(ToPoseGraph, ConvertsOneComponentWithInverseCovariances) {
   EXPECT_FALSE(ToPoseGraph(*graph.Snapshot()).ok());
 }
 
+// A link's covariance is written in i's frame (the Weighted Scan Matcher's, the closures'), the
+// edge residual in the measured j's frame: the information must follow the covariance there.
+// A link that turns 90 degrees, sure across i's x axis and unsure along it (a corridor along
+// i's x): moving j along i's x costs little, across it much, whatever j's heading.
+TEST(ToPoseGraph, ALinksCovarianceInIsFrameWeighsTheResidualInJsFrame) {
+  Graph graph;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  cov.diagonal() << 1.0, 1e-4, 1e-4;  // sigma 1 m along i's x, 1 cm along i's y
+  const SE2 i_T_j(1.0, 0.0, kHalfPi);
+  const NodeId a = *graph.AddNode({RobotId{0}, 0.0, SE2(), nullptr, {}});
+  ASSERT_TRUE(graph.AddLinkedNode({RobotId{0}, 0.0, i_T_j, nullptr, {}}, a, i_T_j, cov).ok());
+  const auto pg = ToPoseGraph(*graph.Snapshot());
+  ASSERT_TRUE(pg.ok());
+  ASSERT_EQ(pg->graph.edges.size(), 1u);
+  auto chi2_with_j_at = [&](const SE2& j) {
+    const auto c = Chi2(pg->graph, {SE2(), j});
+    return c.ok() ? *c : -1.0;
+  };
+  EXPECT_NEAR(chi2_with_j_at(i_T_j), 0.0, 1e-12);
+  // 0.5 m along i's x: (0.5 / 1)^2.
+  EXPECT_NEAR(chi2_with_j_at(SE2(1.5, 0.0, kHalfPi)), 0.25, 1e-9);
+  // 1 cm along i's y: (0.01 / 0.01)^2.
+  EXPECT_NEAR(chi2_with_j_at(SE2(1.0, 0.01, kHalfPi)), 1.0, 1e-9);
+}
+
 TEST(ToPoseGraph, EveryLandmarkSeenFromTheComponentIsAPointVertexWithItsSightings) {
   Graph g;
   const auto a = g.AddNode({RobotId{0}, 0.0, geometry::SE2(0, 0, 0), nullptr, std::nullopt});
