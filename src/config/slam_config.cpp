@@ -171,6 +171,8 @@ Section SlamConfigSection(SlamConfig& c, std::string& prior) {
                 {"online_proximity", &c.online_proximity},
                 {"proximity_min_node_gap", &lc.proximity_min_node_gap, 1, 1000000},
                 {"proximity_radius_m", &lc.proximity_radius_m, 0.0, 100.0, true},
+                {"proximity_radius_per_median_range", &lc.proximity_radius_per_median_range, 0.0,
+                 100.0},
                 {"proximity_max_heading_rad", &lc.proximity_max_heading_rad, 0.0, 3.2},
                 {"proximity_window_m", &lc.proximity_window_m, 0.0, 10.0, true},
                 {"proximity_window_rad", &lc.proximity_window_rad, 0.0, 3.2, true},

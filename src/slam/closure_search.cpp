@@ -6,6 +6,7 @@
 #include <set>
 
 #include "geometry/covariance.h"
+#include "scan/laser_scan.h"
 #include "slam/step_prior.h"
 
 namespace manifold::slam {
@@ -20,6 +21,19 @@ double SigmaXy(const Eigen::Matrix3d& c) {
   return std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(xy).eigenvalues().maxCoeff()));
 }
 
+// The median of the scan's echoes: how far it typically sees (0 without echoes).
+double MedianRange(const scan::LaserScan& s) {
+  std::vector<float> r;
+  r.reserve(s.ranges_m.size());
+  for (std::size_t i = 0; i < s.ranges_m.size(); ++i) {
+    if (s.Valid(i)) r.push_back(s.ranges_m[i]);
+  }
+  if (r.empty()) return 0.0;
+  const auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
+  std::nth_element(r.begin(), mid, r.end());
+  return *mid;
+}
+
 struct Candidate {
   const Node* a = nullptr;
   double distance_m = 0.0;
@@ -30,9 +44,9 @@ struct Candidate {
 // largest window, facing within reach, not already linked to b.
 std::vector<const Node*> Nearby(const std::map<RobotId, std::vector<const Node*>>& by_robot,
                                 const Node& b, const ClosureSearchOptions& o,
-                                const std::set<NodePair>& seen) {
+                                const std::set<NodePair>& seen, double radius_m) {
   std::vector<const Node*> out;
-  const double reach_m = o.radius_m + o.max_window_m;
+  const double reach_m = radius_m + o.max_window_m;
   const double reach_rad = o.max_heading_rad + o.max_window_rad;
   for (const auto& [robot, nodes] : by_robot) {
     for (const Node* a : nodes) {
@@ -55,7 +69,7 @@ std::vector<const Node*> Nearby(const std::map<RobotId, std::vector<const Node*>
 // The candidates whose drift brings them within reach, nearest first per robot.
 std::vector<Candidate> WithinDrift(const graph::GraphData& data, const Node& b,
                                    const std::vector<const Node*>& nearby,
-                                   const ClosureSearchOptions& o) {
+                                   const ClosureSearchOptions& o, double radius_m) {
   std::vector<NodeId> targets;
   for (const Node* a : nearby) targets.push_back(a->id);
   const auto paths = PathUncertainty(data, b.id, targets, o.drift);
@@ -71,7 +85,7 @@ std::vector<Candidate> WithinDrift(const graph::GraphData& data, const Node& b,
       cov = Eigen::Vector3d(s_m * s_m, s_m * s_m, s_r * s_r).asDiagonal();
     }
     const double d = a_T_b.translation().Norm();
-    if (d - o.sigmas * SigmaXy(cov) > o.radius_m) continue;
+    if (d - o.sigmas * SigmaXy(cov) > radius_m) continue;
     if (std::abs(a_T_b.theta()) - o.sigmas * std::sqrt(cov(2, 2)) > o.max_heading_rad) continue;
     out.push_back({a, d, cov});
   }
@@ -172,9 +186,11 @@ std::vector<FoundClosure> SearchClosures(
     for (std::size_t k = 0; k < nodes_b.size(); k += stride) {
       const Node& b = *nodes_b[k];
       if (first != first_b.end() && b.id.index < first->second) continue;
-      const std::vector<const Node*> nearby = Nearby(by_robot, b, o, seen);
+      const double radius_m =
+          std::max(o.radius_m, o.radius_per_median_range * MedianRange(*b.scan));
+      const std::vector<const Node*> nearby = Nearby(by_robot, b, o, seen, radius_m);
       if (nearby.empty()) continue;
-      for (const Candidate& c : WithinDrift(data, b, nearby, o)) {
+      for (const Candidate& c : WithinDrift(data, b, nearby, o, radius_m)) {
         seen.insert(Ordered(c.a->id, b.id));
         ++stats->pairs;
         StepPrior prior;

@@ -31,6 +31,9 @@ struct ClosureSearchOptions {
   int stride = 3;             // every stride-th node of a track is a b
   int min_node_gap = 30;      // own track: a at least this many nodes before b
   double radius_m = 1.0;      // a within this of b (after three sigmas of drift)...
+  // ...or within this many of the median range of b's scan, when farther: a revisit within what
+  // the scan typically sees can overlap it (metres apart in a hall, only close by in a room).
+  double radius_per_median_range = 0.0;
   double max_heading_rad = 0.8;  // ...and facing within this (after three sigmas)
   int candidates_per_robot = 1;  // the nearest a of each robot (by estimate)
   bool shares_world_frame = true;

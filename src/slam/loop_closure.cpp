@@ -178,6 +178,7 @@ ClosureSearchOptions SearchOptionsOf(const LoopClosureOptions& o) {
   s.stride = o.proximity_stride;
   s.min_node_gap = o.proximity_min_node_gap;
   s.radius_m = o.proximity_radius_m;
+  s.radius_per_median_range = o.proximity_radius_per_median_range;
   s.max_heading_rad = o.proximity_max_heading_rad;
   s.shares_world_frame = o.shares_world_frame;
   s.sigmas = o.proximity_drift_sigmas;

@@ -47,6 +47,12 @@ struct LoopClosureOptions {
   int proximity_stride = 1;
   int proximity_min_node_gap = 30;  // own track: nodes at least this far apart in index
   double proximity_radius_m = 2.0;
+  // ...or this many median ranges of b's scan, when farther (ClosureSearchOptions); 0 = off.
+  // Off: at 1.0 (with the frame fix of ToPoseGraph) acapulco's aligned ATE went 0.337 -> 0.185 m
+  // and the other logs and the replayed office series held, but on the replayed maps/large
+  // series a closure from 6 m away was 1.15 m false (seed 8: 0.078 -> 0.144 m; mean worst RMSE
+  // 0.0635 -> 0.0694 m). Far candidates need a stronger check first.
+  double proximity_radius_per_median_range = 0.0;
   double proximity_max_heading_rad = 0.8;
   double proximity_window_m = 0.3;
   double proximity_window_rad = 0.08;

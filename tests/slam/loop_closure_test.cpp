@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "graph/graph.h"
@@ -162,6 +163,64 @@ TEST(LoopClosure, NearbyNodesOfTwoRobotsAreLinkedWithoutALandmark) {
   closed = CloseLoops(*before, options);
   ASSERT_TRUE(closed.ok());
   EXPECT_EQ(closed->report.proximity_candidates, 0u);
+}
+
+// Two robots cross a 30 x 20 m hall on parallel tracks 4 m apart; robot 1's links each claim
+// 0.55 m where it moved 0.5 m. Nothing is within proximity_radius_m (2 m), but from the middle
+// of a hall each scan sees walls and pillars metres away (median range well over 4 m): with
+// proximity_radius_per_median_range 1 the tracks are candidates and the closures link them.
+TEST(LoopClosure, InAHallTheCandidateRadiusGrowsWithWhatTheScanSees) {
+  synth::World hall;
+  hall.AddBox(-12.0, -8.0, 18.0, 12.0);
+  hall.AddBox(-2.0, -1.5, -1.5, -1.0);  // pillars
+  hall.AddBox(3.0, 6.0, 3.5, 6.5);
+  hall.AddBox(6.0, -3.0, 6.5, -2.5);
+  hall.AddBox(1.0, 9.0, 1.5, 9.5);
+  hall.AddBox(9.0, 2.0, 9.5, 2.5);
+  graph::Graph g;
+  const Eigen::Matrix3d cov = Eigen::Vector3d(1e-4, 1e-4, 1e-5).asDiagonal();
+  NodeId prev = *g.AddNode({RobotId{0}, 0.0, SE2(-6, 0, 0), ScanAt(hall, SE2(-6, 0, 0), 1),
+                            std::nullopt});
+  for (int i = 1; i <= 4; ++i) {
+    const SE2 pose(-6 + 0.5 * i, 0, 0);
+    prev = *g.AddLinkedNode({RobotId{0}, 1.0 * i, pose, ScanAt(hall, pose, 1 + i), {}}, prev,
+                            SE2(0.5, 0, 0), cov);
+  }
+  NodeId p1 = *g.AddNode({RobotId{1}, 0.0, SE2(-6, 4, 0), ScanAt(hall, SE2(-6, 4, 0), 20),
+                          std::nullopt});
+  for (int i = 1; i <= 4; ++i) {
+    const SE2 truth(-6 + 0.5 * i, 4, 0), estimate(-6 + 0.55 * i, 4, 0);
+    p1 = *g.AddLinkedNode({RobotId{1}, 1.0 * i, estimate, ScanAt(hall, truth, 20 + i), {}}, p1,
+                          SE2(0.55, 0, 0), cov);
+  }
+  const auto before = g.Snapshot();
+  const double error_before = std::abs(before->FindNode(p1)->world_T_node.x() - -4.0);
+  ASSERT_NEAR(error_before, 0.2, 1e-9);
+
+  LoopClosureOptions options;
+  options.proximity_stride = 1;
+  options.proximity_radius_m = 2.0;
+  options.proximity_radius_per_median_range = 0.0;
+  auto fixed = CloseLoops(*before, options);
+  ASSERT_TRUE(fixed.ok()) << fixed.error().Message();
+  EXPECT_EQ(fixed->report.proximity_candidates, 0u);
+  EXPECT_EQ(fixed->graph->components().size(), 2u);
+
+  options.proximity_radius_per_median_range = 1.0;
+  auto grown = CloseLoops(*before, options);
+  ASSERT_TRUE(grown.ok()) << grown.error().Message();
+  EXPECT_GE(grown->report.proximity_links, 3u);
+  EXPECT_EQ(grown->graph->components().size(), 1u);
+  const double error_after = std::abs(grown->graph->FindNode(p1)->world_T_node.x() - -4.0);
+  // Each closure is within 0.15 m of the truth (matched in a sparse hall against a's local
+  // map, which the drift smears by 5 cm a node), and together they bring the track back.
+  for (const auto& l : grown->added_links) {
+    const double true_y = l.from.robot == l.to.robot ? 0.0 : (l.from.robot.value == 0 ? 4.0 : -4.0);
+    const double true_x = 0.5 * (static_cast<double>(l.to.index) - static_cast<double>(l.from.index));
+    EXPECT_LT(std::hypot(l.from_T_to.x() - true_x, l.from_T_to.y() - true_y), 0.15)
+        << ToString(l.from) << " -> " << ToString(l.to);
+  }
+  EXPECT_LT(error_after, error_before);
 }
 
 // One robot's straight track, nodes 0.5 m apart, whose link 3 -> 4 claims 0.35 m too much. With
