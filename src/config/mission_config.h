@@ -149,8 +149,9 @@ struct MissionConfig {
   WebConfig web;
   exploration::ExplorerOptions exploration = DefaultMissionExploration();
   // The mission's built-in SLAM defaults (DefaultMissionSlamConfig) differ from the replay's in
-  // four settings, and close no loops online. A slam_config file replaces them (its absent keys take config/slam.yaml's
-  // defaults; config/missions/slam-live.yaml holds these). ChooseForInput then picks the rest.
+  // four settings, and close no loops online. A slam_config file replaces them (its absent keys
+  // take config/slam.yaml's defaults; config/missions/slam-live.yaml holds these).
+  // ChooseForInput then picks the rest.
   SlamConfig slam = DefaultMissionSlamConfig();
   std::string slam_config_path;  // as resolved, empty for the built-in defaults
 };

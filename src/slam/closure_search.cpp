@@ -187,7 +187,9 @@ std::vector<FoundClosure> SearchClosures(
       const Node& b = *nodes_b[k];
       if (first != first_b.end() && b.id.index < first->second) continue;
       const double radius_m =
-          std::max(o.radius_m, o.radius_per_median_range * MedianRange(*b.scan));
+          o.radius_per_median_range > 0.0
+              ? std::max(o.radius_m, o.radius_per_median_range * MedianRange(*b.scan))
+              : o.radius_m;
       const std::vector<const Node*> nearby = Nearby(by_robot, b, o, seen, radius_m);
       if (nearby.empty()) continue;
       for (const Candidate& c : WithinDrift(data, b, nearby, o, radius_m)) {

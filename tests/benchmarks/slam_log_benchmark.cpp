@@ -17,7 +17,6 @@
 //     LOG[:RELATIONS]...   (--list-false: print each false closure of a keyframe log)
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>

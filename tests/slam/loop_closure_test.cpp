@@ -215,8 +215,10 @@ TEST(LoopClosure, InAHallTheCandidateRadiusGrowsWithWhatTheScanSees) {
   // Each closure is within 0.15 m of the truth (matched in a sparse hall against a's local
   // map, which the drift smears by 5 cm a node), and together they bring the track back.
   for (const auto& l : grown->added_links) {
-    const double true_y = l.from.robot == l.to.robot ? 0.0 : (l.from.robot.value == 0 ? 4.0 : -4.0);
-    const double true_x = 0.5 * (static_cast<double>(l.to.index) - static_cast<double>(l.from.index));
+    // Every closure links the two robots (5 nodes each: none of a track's own are far enough).
+    const double true_y = l.from.robot.value == 0 ? 4.0 : -4.0;
+    const double true_x =
+        0.5 * (static_cast<double>(l.to.index) - static_cast<double>(l.from.index));
     EXPECT_LT(std::hypot(l.from_T_to.x() - true_x, l.from_T_to.y() - true_y), 0.15)
         << ToString(l.from) << " -> " << ToString(l.to);
   }
