@@ -306,10 +306,18 @@ bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& 
   for (const auto& [c, score, old] : eligible) {
     const SE2 guess = Between(c->world_T_node, world_T_robot);
     if (old) ++stats_.reloc_searches;
-    const matching::MatchResult m = old ? reloc_search_.Match(PreparedOf(c->id), current, guess)
-                                        : matcher_.Match(PreparedOf(c->id), current, guess);
+    matching::MatchResult m = old ? reloc_search_.Match(PreparedOf(c->id), current, guess)
+                                  : matcher_.Match(PreparedOf(c->id), current, guess);
+    // Along a corridor the match does not know where the robot is, whatever it returns there
+    // (the correlative search drifts towards the node, where the overlap is largest): the
+    // tracked estimate stands along the weak direction, as in tracking (MatchWithPrior). Else
+    // a corridor pulls the robot back onto an old node, again and again (office seed 3).
+    const bool kept = m.ok() && m.degenerate() && options_.degenerate_keeps_prediction;
+    if (kept) KeepPriorAlongWeakDirection(m, guess, options_.matcher.rotation_scale_m);
     if (!m.ok() || m.quality.overlap_ratio < options_.reloc_min_overlap_ratio || NeedsNewNode(m)) {
-      if (old) reloc_failed_at_[c->id] = current_->index;
+      // Kept at the guess along a corridor, the node may still be reached farther along it:
+      // only a node the match itself failed on waits reloc_retry_after_nodes.
+      if (old && !kept) reloc_failed_at_[c->id] = current_->index;
       continue;
     }
     if (!RelocalizationAgrees(*snapshot, *c, m, from_current)) {

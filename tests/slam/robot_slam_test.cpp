@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 
 #include "support/synthetic_world.h"
 
@@ -158,6 +160,52 @@ TEST(RobotSlam, APredictionKeptAlongACorridorDoesNotMakeANodePerScan) {
   EXPECT_LT(worst, 0.01);
   // Counting the widened variance, each scan becomes a node.
   EXPECT_GE(run(false, &worst), 25u);
+}
+
+// A relocalisation onto an old node in a featureless corridor knows the robot's offset across
+// the corridor and its heading, not where along it the robot is. Whatever the correlative search
+// returns along it is an artefact: the overlap with the node's scan is largest at the node
+// itself, so the search pulls the robot towards the node (here 1.1 m at the first old node
+// without the fix; office seed 3 went 2.9 m off live through the same pull, relocalisation
+// after relocalisation). The tracked estimate must stand along the corridor, as it does in
+// tracking. The robot drives 6 m east, turns, drives 9 m back, turns and drives east again,
+// onto its first pass's nodes (the second pass's face the other way).
+TEST(RobotSlam, ARelocalisationInACorridorDoesNotMoveTheRobotAlongIt) {
+  const synth::World world = synth::Corridor();
+  std::vector<SE2> path{SE2()};
+  auto drive = [&](int steps) {
+    for (int k = 0; k < steps; ++k) path.push_back(path.back() * SE2(0.1, 0.0, 0.0));
+  };
+  auto turn_around = [&] {
+    for (int k = 0; k < 30; ++k) path.push_back(path.back() * SE2(0.0, 0.0, std::numbers::pi / 30));
+  };
+  drive(60);  // east to x = 6
+  turn_around();
+  drive(90);  // west, past the start to x = -3
+  turn_around();
+  drive(90);  // east again, onto the first pass's nodes
+  graph::Graph graph;
+  SlamOptions options;
+  options.motion_prior = MotionPrior::kOdometry;
+  // As in live missions: the prediction stands along a weak direction. (Without it every
+  // match here is as uncertain along the corridor as the matcher allows: each scan makes a node
+  // and no relocalisation passes NeedsNewNode.)
+  options.degenerate_keeps_prediction = true;
+  options.reloc_old_node_gap = 5;  // the first pass's nodes are old by the third
+  RobotSlam slam(RobotId{0}, &graph, options, path.front());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    slam.AddScan(ScanAt(world, path[i], i, 0.2 * i), path[i]);  // exact odometry
+    worst = std::max(worst, (slam.world_T_robot().translation() - path[i].translation()).Norm());
+  }
+  std::printf("corridor: %zu nodes, %zu relocalisations, %zu old-node searches, worst %.3f m\n",
+              graph.Snapshot()->num_nodes(), slam.stats().relocalizations,
+              slam.stats().reloc_searches, worst);
+  EXPECT_GT(slam.stats().reloc_searches, 0u);
+  EXPECT_GT(slam.stats().relocalizations, 0u);
+  EXPECT_EQ(slam.stats().failures, 0u);
+  // Exact odometry along the corridor, 1 cm range noise across it.
+  EXPECT_LT(worst, 0.05);
 }
 
 // With odometry bridging, a scan that matches nothing (the robot kidnapped: its scans come
