@@ -160,6 +160,19 @@ std::vector<MapNode> RobotSlam::LocalMapNodes() {
   return out;
 }
 
+const matching::LocalMap& RobotSlam::LocalMapOfRecentNodes(const std::vector<MapNode>& nodes) {
+  const auto same = [](const MapNode& a, const MapNode& b) {
+    return a.first == b.first && a.second.x() == b.second.x() && a.second.y() == b.second.y() &&
+           a.second.theta() == b.second.theta();
+  };
+  if (!local_map_ || !std::equal(nodes.begin(), nodes.end(), local_map_nodes_.begin(),
+                                 local_map_nodes_.end(), same)) {
+    local_map_ = BuildLocalMap(nodes);
+    local_map_nodes_ = nodes;
+  }
+  return *local_map_;
+}
+
 // Step 3's test: has the match against the current node grown too uncertain, too far, or too
 // weakly overlapping to keep extending it?
 bool RobotSlam::NeedsNewNode(const matching::MatchResult& m) const {
@@ -386,8 +399,10 @@ matching::MatchResult RobotSlam::MatchCurrent(const matching::PreparedScan& prep
   }
   ++stats_.map_searches;
   ScanToMapStats map_stats;
-  matching::MatchResult from_map = MatchToLocalMap(LocalMapNodes(), prepared, *prior, map_matcher_,
-                                                   options_.scan_to_map_options, &map_stats);
+  const std::vector<MapNode> nodes = LocalMapNodes();
+  matching::MatchResult from_map =
+      MatchToLocalMap(LocalMapOfRecentNodes(nodes), prepared, *prior, map_matcher_,
+                      options_.scan_to_map_options, &map_stats);
   if (from_map.ok()) {
     ++stats_.map_matches;
     return from_map;
@@ -426,10 +441,8 @@ matching::MatchResult RobotSlam::RefinedOnLocalMap(const matching::PreparedScan&
   if (!options_.scan_to_map || options_.local_map_nodes < 2) return m;
   const std::vector<MapNode> nodes = LocalMapNodes();
   if (nodes.size() < 2) return m;
-  matching::LocalMap map;
-  for (const auto& [node_scan, map_T_node] : nodes) map.Add(*node_scan, map_T_node);
-  map.Build();
-  matching::MatchResult r = matcher_.Match(map, prepared, m.reference_T_current);
+  matching::MatchResult r =
+      matcher_.Match(LocalMapOfRecentNodes(nodes), prepared, m.reference_T_current);
   if (!r.ok() || r.quality.degenerate_directions > m.quality.degenerate_directions) return m;
   const SE2 shift = Between(m.reference_T_current, r.reference_T_current);
   if (shift.translation().Norm() > options_.refine_max_shift_m ||

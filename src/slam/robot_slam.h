@@ -22,6 +22,7 @@
 #include "geometry/se2.h"
 #include "graph/graph.h"
 #include "matching/correlative_matcher.h"
+#include "matching/local_map.h"
 #include "matching/weighted_scan_matcher.h"
 #include "scan/laser_scan.h"
 #include "slam/scan_to_map.h"
@@ -196,6 +197,9 @@ class RobotSlam {
   matching::MatchResult MatchNode(const matching::PreparedScan& scan, StepPrior* prior);
   // The current node first, then the recent nodes within reach, in the current node's frame.
   std::vector<MapNode> LocalMapNodes();
+  // The map of LocalMapNodes(), built once for as long as the nodes and their poses stay the
+  // same: the scans tracked on one node, and that node's successor's refinement, share it.
+  const matching::LocalMap& LocalMapOfRecentNodes(const std::vector<MapNode>& nodes);
   matching::MatchResult RefinedOnLocalMap(const matching::PreparedScan& prepared,
                                           const matching::MatchResult& m);
   void Visit(NodeId node);
@@ -265,6 +269,10 @@ class RobotSlam {
   std::unordered_map<NodeId, matching::PreparedScan> prepared_;  // own nodes' match models
   std::unordered_map<NodeId, std::uint32_t> reloc_failed_at_;  // old node -> current index then
   std::deque<NodeId> recent_;  // nodes the robot was last at, newest first (the local map)
+  // The last local map built and what it was built from (prepared_ never drops a node, so a
+  // scan's address names its node for the robot's lifetime).
+  std::vector<MapNode> local_map_nodes_;
+  std::optional<matching::LocalMap> local_map_;
   std::vector<TrajectoryEntry> trajectory_;
   SlamStats stats_;
   std::string last_error_;

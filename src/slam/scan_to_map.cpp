@@ -18,7 +18,28 @@ void KeepPriorAlongWeakDirection(matching::MatchResult& m, const SE2& prior, dou
       SE2(prior.x() + delta.x(), prior.y() + delta.y(), prior.theta() + delta.z() / scale_m);
 }
 
+matching::LocalMap BuildLocalMap(const std::vector<MapNode>& nodes) {
+  matching::LocalMap map;
+  for (const auto& [scan, map_T_node] : nodes) map.Add(*scan, map_T_node);
+  map.Build();
+  return map;
+}
+
 matching::MatchResult MatchToLocalMap(const std::vector<MapNode>& nodes,
+                                      const matching::PreparedScan& current,
+                                      const StepPrior& prior,
+                                      const matching::WeightedScanMatcher& matcher,
+                                      const ScanToMapOptions& o, ScanToMapStats* stats) {
+  if (nodes.empty() || current.points.empty()) {
+    matching::MatchResult failed;
+    failed.status = matching::MatchStatus::kTooFewPoints;
+    failed.reference_T_current = prior.node_T_robot;
+    return failed;
+  }
+  return MatchToLocalMap(BuildLocalMap(nodes), current, prior, matcher, o, stats);
+}
+
+matching::MatchResult MatchToLocalMap(const matching::LocalMap& map,
                                       const matching::PreparedScan& current,
                                       const StepPrior& prior,
                                       const matching::WeightedScanMatcher& matcher,
@@ -26,10 +47,7 @@ matching::MatchResult MatchToLocalMap(const std::vector<MapNode>& nodes,
   matching::MatchResult failed;
   failed.status = matching::MatchStatus::kTooFewPoints;
   failed.reference_T_current = prior.node_T_robot;
-  if (nodes.empty() || current.points.empty()) return failed;
-  matching::LocalMap map;
-  for (const auto& [scan, map_T_node] : nodes) map.Add(*scan, map_T_node);
-  map.Build();
+  if (map.scans() == 0 || current.points.empty()) return failed;
   std::vector<geometry::Point2> reference, points;
   reference.reserve(map.points().size());
   for (const auto& p : map.points()) reference.push_back(p.p);

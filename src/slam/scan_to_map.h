@@ -54,6 +54,16 @@ matching::MatchResult MatchToLocalMap(const std::vector<MapNode>& nodes,
                                       const StepPrior& prior,
                                       const matching::WeightedScanMatcher& matcher,
                                       const ScanToMapOptions& options, ScanToMapStats* stats);
+// The same against the map of the nodes built beforehand (BuildLocalMap), so that the scans
+// matched against one set of nodes share one map.
+matching::MatchResult MatchToLocalMap(const matching::LocalMap& map,
+                                      const matching::PreparedScan& current,
+                                      const StepPrior& prior,
+                                      const matching::WeightedScanMatcher& matcher,
+                                      const ScanToMapOptions& options, ScanToMapStats* stats);
+
+// The local map of `nodes`, each scan at its pose, the first node's winning its voxels.
+matching::LocalMap BuildLocalMap(const std::vector<MapNode>& nodes);
 
 // Replaces the component of (estimate - prior) along the match's degenerate direction (over
 // x, y, L*theta) by zero: the prior stands where the scans say nothing.
