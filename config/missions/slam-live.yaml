@@ -4,7 +4,8 @@
 # config/slam.yaml's default, and what that leaves to the input (the motion prior, other robots
 # left out of matching) is chosen as for any input: the robots' odometry, a team of several.
 slam:
-  degenerate_keeps_prediction: true  # along a featureless corridor the odometry stands
+  degenerate_keeps_prediction: true  # along a featureless corridor the odometry stands, and so
+                                     # does its uncertainty in the links made there
   odometry_gate:
     translation_m: 0.15              # a match this far from the odometry's step is refused
     unsettled: true                  # and one that never settled (crept along a weak direction)

@@ -230,7 +230,8 @@ ScanEvent RobotSlam::StartComponent(std::shared_ptr<const scan::LaserScan> scan,
 }
 
 ScanEvent RobotSlam::AddNodeHere(std::shared_ptr<const scan::LaserScan> scan,
-                                 matching::PreparedScan prepared, const matching::MatchResult& m) {
+                                 matching::PreparedScan prepared, matching::MatchResult m) {
+  KeptPriorCovariance(m);
   const SE2 world_T_node = world_T_current_ * m.reference_T_current;
   graph::NewNode n{robot_, scan->timestamp_s, world_T_node, scan, std::nullopt};
   auto id = graph_->AddLinkedNode(n, *current_, m.reference_T_current, m.covariance);
@@ -243,6 +244,16 @@ ScanEvent RobotSlam::AddNodeHere(std::shared_ptr<const scan::LaserScan> scan,
   ++stats_.nodes;
   ++stats_.links;
   return ScanEvent::kNewNode;
+}
+
+// Along a degenerate match's weak direction the prediction stands (degenerate_keeps_prediction):
+// there the link knows the displacement as the odometry (or the motion model) does.
+void RobotSlam::KeptPriorCovariance(matching::MatchResult& m) const {
+  if (!options_.degenerate_keeps_prediction || !m.ok() || !m.degenerate()) return;
+  const StepNoise noise = options_.motion_prior == MotionPrior::kOdometry ? OdometryNoise(options_)
+                                                                           : options_.motion_noise;
+  PriorCovarianceAlongWeakDirection(m, StepCovariance(m.reference_T_current, noise),
+                                    options_.matcher.rotation_scale_m);
 }
 
 bool RobotSlam::OdometryRefuses(const matching::MatchResult& m, const SE2& prediction) const {
@@ -326,7 +337,10 @@ bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& 
     // tracked estimate stands along the weak direction, as in tracking (MatchWithPrior). Else
     // a corridor pulls the robot back onto an old node, again and again (office seed 3).
     const bool kept = m.ok() && m.degenerate() && options_.degenerate_keeps_prediction;
-    if (kept) KeepPriorAlongWeakDirection(m, guess, options_.matcher.rotation_scale_m);
+    if (kept) {
+      KeepPriorAlongWeakDirection(m, guess, options_.matcher.rotation_scale_m);
+      KeptPriorCovariance(m);
+    }
     if (!m.ok() || m.quality.overlap_ratio < options_.reloc_min_overlap_ratio || NeedsNewNode(m)) {
       // Kept at the guess along a corridor, the node may still be reached farther along it:
       // only a node the match itself failed on waits reloc_retry_after_nodes.

@@ -67,7 +67,11 @@ struct SlamOptions {
   // Along a direction the match cannot observe (WSM's degenerate direction, e.g. along a
   // featureless corridor), keep the prediction instead of the matcher's estimate there. Worth
   // it when the prediction is informed (odometry); the live missions turn it on. The variance
-  // widened along that direction then does not count towards new_node_max_sigma_m either.
+  // widened along that direction then does not count towards new_node_max_sigma_m either, and
+  // the links made of such matches (new nodes, relocalisations) carry the prediction's variance
+  // there: a corridor's chain is as stiff as the odometry, so a closure aliased along the
+  // corridor cannot slide it. The price: where the odometry slips (a robot pushing against an
+  // obstacle) the chain keeps that error too.
   bool degenerate_keeps_prediction = false;
   // Consecutive failed matches after which the robot is lost: a new component starts.
   int lost_after_failures = 8;
@@ -222,7 +226,10 @@ class RobotSlam {
                             const matching::MatchResult& m,
                             const matching::MatchResult& from_current) const;
   ScanEvent AddNodeHere(std::shared_ptr<const scan::LaserScan> scan, matching::PreparedScan prepared,
-                        const matching::MatchResult& m);
+                        matching::MatchResult m);
+  // With degenerate_keeps_prediction, m's variance along its weak direction is the motion
+  // prior's over m's displacement (PriorCovarianceAlongWeakDirection).
+  void KeptPriorCovariance(matching::MatchResult& m) const;
   // The odometry gate: m lands too far from the odometry's prediction, or never settled.
   bool OdometryRefuses(const matching::MatchResult& m, const geometry::SE2& prediction) const;
   // Covariance of an odometry-only link over the displacement d.

@@ -18,6 +18,20 @@ void KeepPriorAlongWeakDirection(matching::MatchResult& m, const SE2& prior, dou
       SE2(prior.x() + delta.x(), prior.y() + delta.y(), prior.theta() + delta.z() / scale_m);
 }
 
+void PriorCovarianceAlongWeakDirection(matching::MatchResult& m,
+                                       const Eigen::Matrix3d& prior_covariance, double scale_m) {
+  const Eigen::Vector3d d = m.quality.degenerate_direction;
+  if (d.norm() < 0.5) return;
+  const Eigen::DiagonalMatrix<double, 3> s(1.0, 1.0, scale_m);
+  const Eigen::DiagonalMatrix<double, 3> s_inv(1.0, 1.0, 1.0 / scale_m);
+  const Eigen::Vector3d u = d.normalized();
+  const Eigen::Matrix3d off = Eigen::Matrix3d::Identity() - u * u.transpose();
+  const Eigen::Matrix3d scaled = s * m.covariance * s;
+  const double along = u.dot(s * prior_covariance * s * u);
+  const Eigen::Matrix3d result = off * scaled * off + along * u * u.transpose();
+  m.covariance = s_inv * result * s_inv;
+}
+
 matching::LocalMap BuildLocalMap(const std::vector<MapNode>& nodes) {
   matching::LocalMap map;
   for (const auto& [scan, map_T_node] : nodes) map.Add(*scan, map_T_node);

@@ -70,4 +70,12 @@ matching::LocalMap BuildLocalMap(const std::vector<MapNode>& nodes);
 void KeepPriorAlongWeakDirection(matching::MatchResult& match, const geometry::SE2& prior,
                                  double rotation_scale_m);
 
+// The match's covariance with its variance along the degenerate direction (over x, y, L*theta)
+// replaced by that of `prior_covariance` there, and no correlation left with that direction:
+// where the prior stands (KeepPriorAlongWeakDirection), the link is as sure as the prior, not
+// as unsure as the matcher's widened variance says.
+void PriorCovarianceAlongWeakDirection(matching::MatchResult& match,
+                                       const Eigen::Matrix3d& prior_covariance,
+                                       double rotation_scale_m);
+
 }  // namespace manifold::slam

@@ -14,3 +14,5 @@ manifold_test(slam_path_uncertainty_test SOURCES path_uncertainty_test.cpp
               DEPS manifold::slam)
 manifold_test(slam_online_refit_test SOURCES online_refit_test.cpp
               DEPS manifold::slam)
+manifold_test(slam_scan_to_map_test SOURCES scan_to_map_test.cpp
+              DEPS manifold::slam)

@@ -136,10 +136,12 @@ TEST(RobotSlam, OdometryPriorSeedsTheMatch) {
 
 // Along a featureless corridor every match is degenerate (WSM widens its variance along the
 // corridor to the sliding range). When the odometry's prediction is kept along that direction,
-// that variance is not the match's: nodes come every new_node_distance_m, not at every scan.
+// that variance is not the match's: nodes come every new_node_distance_m, not at every scan,
+// and each link is as sure along the corridor as the odometry over its 0.6 m (0.03 + 0.1 * 0.6
+// = 0.09 m), not the matcher's widened sigma: a chain along a corridor does not slide.
 TEST(RobotSlam, APredictionKeptAlongACorridorDoesNotMakeANodePerScan) {
   const synth::World world = synth::Corridor();
-  auto run = [&](bool keeps_prediction, double* worst) {
+  auto run = [&](bool keeps_prediction, double* worst, double* widest_sigma_m) {
     graph::Graph graph;
     SlamOptions options;
     options.motion_prior = MotionPrior::kOdometry;
@@ -152,14 +154,21 @@ TEST(RobotSlam, APredictionKeptAlongACorridorDoesNotMakeANodePerScan) {
       *worst = std::max(*worst, (slam.world_T_robot().translation() - truth.translation()).Norm());
     }
     EXPECT_EQ(slam.stats().failures, 0u);
-    return graph.Snapshot()->num_nodes();
+    const auto snap = graph.Snapshot();
+    *widest_sigma_m = 0.0;
+    for (std::size_t k = 0; k < snap->links().size(); ++k) {
+      *widest_sigma_m = std::max(*widest_sigma_m, std::sqrt(snap->links()[k].covariance(0, 0)));
+    }
+    return snap->num_nodes();
   };
-  double worst = 0.0;
+  double worst = 0.0, widest = 0.0;
   // 3 m at 0.5 m per node: the first node and 6 more (7, at most one early).
-  EXPECT_LE(run(true, &worst), 8u);
+  EXPECT_LE(run(true, &worst, &widest), 8u);
   EXPECT_LT(worst, 0.01);
-  // Counting the widened variance, each scan becomes a node.
-  EXPECT_GE(run(false, &worst), 25u);
+  EXPECT_LT(widest, 0.095);
+  // Counting the widened variance, each scan becomes a node, linked by the widened variance.
+  EXPECT_GE(run(false, &worst, &widest), 25u);
+  EXPECT_GT(widest, 0.3);
 }
 
 // A relocalisation onto an old node in a featureless corridor knows the robot's offset across
