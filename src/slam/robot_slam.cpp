@@ -250,9 +250,11 @@ ScanEvent RobotSlam::AddNodeHere(std::shared_ptr<const scan::LaserScan> scan,
 // there the link knows the displacement as the odometry (or the motion model) does.
 void RobotSlam::KeptPriorCovariance(matching::MatchResult& m) const {
   if (!options_.degenerate_keeps_prediction || !m.ok() || !m.degenerate()) return;
-  const StepNoise noise = options_.motion_prior == MotionPrior::kOdometry ? OdometryNoise(options_)
-                                                                           : options_.motion_noise;
-  PriorCovarianceAlongWeakDirection(m, StepCovariance(m.reference_T_current, noise),
+  const SE2& d = m.reference_T_current;
+  PriorCovarianceAlongWeakDirection(m,
+                                    options_.motion_prior == MotionPrior::kOdometry
+                                        ? OdometryCovariance(d)
+                                        : StepCovariance(d, options_.motion_noise),
                                     options_.matcher.rotation_scale_m);
 }
 
@@ -336,11 +338,8 @@ bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& 
     // (the correlative search drifts towards the node, where the overlap is largest): the
     // tracked estimate stands along the weak direction, as in tracking (MatchWithPrior). Else
     // a corridor pulls the robot back onto an old node, again and again (office seed 3).
-    const bool kept = m.ok() && m.degenerate() && options_.degenerate_keeps_prediction;
-    if (kept) {
-      KeepPriorAlongWeakDirection(m, guess, options_.matcher.rotation_scale_m);
-      KeptPriorCovariance(m);
-    }
+    const bool kept = KeepPrediction(m, guess);
+    if (kept) KeptPriorCovariance(m);
     if (!m.ok() || m.quality.overlap_ratio < options_.reloc_min_overlap_ratio || NeedsNewNode(m)) {
       // Kept at the guess along a corridor, the node may still be reached farther along it:
       // only a node the match itself failed on waits reloc_retry_after_nodes.
@@ -428,10 +427,14 @@ matching::MatchResult RobotSlam::MatchWithPrior(const matching::PreparedScan& re
                                                 const matching::PreparedScan& current,
                                                 const SE2& guess) {
   matching::MatchResult m = matcher_.Match(reference, current, guess);
-  if (m.ok() && m.degenerate() && options_.degenerate_keeps_prediction) {
-    KeepPriorAlongWeakDirection(m, guess, options_.matcher.rotation_scale_m);
-  }
+  KeepPrediction(m, guess);
   return m;
+}
+
+bool RobotSlam::KeepPrediction(matching::MatchResult& m, const SE2& guess) const {
+  if (!m.ok() || !m.degenerate() || !options_.degenerate_keeps_prediction) return false;
+  KeepPriorAlongWeakDirection(m, guess, options_.matcher.rotation_scale_m);
+  return true;
 }
 
 // Steps 2-4 for a successful match against the current node.

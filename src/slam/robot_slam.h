@@ -211,6 +211,9 @@ class RobotSlam {
   matching::MatchResult MatchWithPrior(const matching::PreparedScan& reference,
                                        const matching::PreparedScan& current,
                                        const geometry::SE2& guess);
+  // With degenerate_keeps_prediction, a degenerate match takes `guess` along its weak
+  // direction (KeepPriorAlongWeakDirection); says whether it did.
+  bool KeepPrediction(matching::MatchResult& m, const geometry::SE2& guess) const;
   ScanEvent Track(std::shared_ptr<const scan::LaserScan> scan, matching::PreparedScan prepared,
                   const matching::MatchResult& m);
   const matching::PreparedScan& PreparedOf(NodeId id);

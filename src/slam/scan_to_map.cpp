@@ -44,12 +44,6 @@ matching::MatchResult MatchToLocalMap(const std::vector<MapNode>& nodes,
                                       const StepPrior& prior,
                                       const matching::WeightedScanMatcher& matcher,
                                       const ScanToMapOptions& o, ScanToMapStats* stats) {
-  if (nodes.empty() || current.points.empty()) {
-    matching::MatchResult failed;
-    failed.status = matching::MatchStatus::kTooFewPoints;
-    failed.reference_T_current = prior.node_T_robot;
-    return failed;
-  }
   return MatchToLocalMap(BuildLocalMap(nodes), current, prior, matcher, o, stats);
 }
 
