@@ -22,6 +22,7 @@
 #include "station/sim_clock.h"
 #include "station/startup.h"
 #include "station/tag_drop.h"
+#include "station/team_board.h"
 #include "station/watchdog.h"
 #include "usarsim/messages.h"
 
@@ -91,6 +92,7 @@ class MissionRun {
   double t0_s_;
   std::unique_ptr<SessionRecorder> recorder_;
   graph::Graph graph_;
+  TeamBoard team_;  // the robots' positions, to mask them out of each other's scans
   std::vector<std::unique_ptr<LiveRobot>> robots_;
   std::vector<RobotLife> life_;
   std::vector<TagDropState> drops_;
@@ -355,7 +357,7 @@ void MissionRun::MakeRobots(const std::vector<config::MissionRobot>& robots) {
     robots_.push_back(std::make_unique<RobotSession>(
         RobotId{static_cast<std::uint32_t>(i)},
         RobotSpawn{r.name, r.class_name, r.start_tag, r.world_T_start}, ro, &graph_,
-        config_.slam.slam, recorder_.get()));
+        config_.slam.slam, recorder_.get(), &team_));
   }
   life_.resize(robots_.size());
   drops_.resize(robots_.size());

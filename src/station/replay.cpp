@@ -125,12 +125,13 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
                        std::max<std::size_t>(1, (*source)->RobotOrder().size())});
 
   graph::Graph graph;
+  TeamBoard team;  // the log's order makes its masks the same every time (team_board.h)
   std::map<std::string, std::unique_ptr<RobotTracks>> robots;  // by name: deterministic
   std::uint32_t next_id = 0;
   auto tracks_of = [&](const std::string& name) -> RobotTracks& {
     auto& slot = robots[name];
     if (!slot) {
-      slot = std::make_unique<RobotTracks>(RobotId{next_id++}, name, &graph, config.slam);
+      slot = std::make_unique<RobotTracks>(RobotId{next_id++}, name, &graph, config.slam, &team);
     }
     return *slot;
   };

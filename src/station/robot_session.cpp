@@ -40,12 +40,12 @@ std::string_view StripLineEnd(std::string_view line) {
 
 RobotSession::RobotSession(RobotId id, RobotSpawn spawn, RobotSessionOptions options,
                            graph::Graph* graph, const slam::SlamOptions& slam,
-                           SessionRecorder* recorder)
+                           SessionRecorder* recorder, TeamBoard* team)
     : id_(id),
       spawn_(std::move(spawn)),
       options_(std::move(options)),
       recorder_(recorder),
-      mapper_(id, spawn_.name, graph, slam),
+      mapper_(id, spawn_.name, graph, slam, team),
       queue_(InputQueueOptions{options_.max_queued_events, options_.max_queued_bytes}) {
   options_.connection.label = spawn_.name;
 }

@@ -58,8 +58,9 @@ struct RobotSessionOptions {
 
 class RobotSession final : public LiveRobot {
  public:
+  // `team`, when given, is the mission's board of the robots' positions (team_board.h).
   RobotSession(RobotId id, RobotSpawn spawn, RobotSessionOptions options, graph::Graph* graph,
-               const slam::SlamOptions& slam, SessionRecorder* recorder);
+               const slam::SlamOptions& slam, SessionRecorder* recorder, TeamBoard* team = nullptr);
   ~RobotSession() override;  // StopSession()
   RobotSession(const RobotSession&) = delete;
   RobotSession& operator=(const RobotSession&) = delete;

@@ -1,6 +1,7 @@
 #include "station/robot_tracks.h"
 
 #include "station/landmark_runs.h"
+#include "station/team_mask.h"
 
 namespace manifold::station {
 
@@ -14,8 +15,8 @@ void Merge(std::optional<T>& into, const std::optional<T>& from) {
 }  // namespace
 
 RobotTracks::RobotTracks(RobotId robot, std::string name, graph::Graph* graph,
-                         const slam::SlamOptions& options)
-    : robot_(robot), name_(std::move(name)), graph_(graph), options_(options) {}
+                         const slam::SlamOptions& options, TeamBoard* team)
+    : robot_(robot), name_(std::move(name)), graph_(graph), options_(options), team_(team) {}
 
 slam::ScanEvent RobotTracks::OnScan(const ScanInput& e) {
   if (!slam_ || e.new_track) {
@@ -31,11 +32,27 @@ slam::ScanEvent RobotTracks::OnScan(const ScanInput& e) {
                                               e.world_T_start.value_or(geometry::SE2()));
     ++stats_.tracks;
     last_pose_.reset();
+    last_odom_.reset();
     recent_.Clear();
+    if (team_) team_->Withdraw(robot_);
   }
-  const slam::ScanEvent event = slam_->AddScan(e.scan, e.odom_T_robot);
+  std::shared_ptr<const scan::LaserScan> scan = e.scan;
+  if (team_ && scan) {
+    // Where the scan was taken: the last estimate moved by the odometry since (the mask's
+    // margin covers the rest), the start pose for a track's first scan.
+    geometry::SE2 guess = slam_->world_T_robot();
+    if (!last_pose_) {
+      guess = e.world_T_start.value_or(geometry::SE2());
+    } else if (last_odom_ && e.odom_T_robot) {
+      guess = guess * (last_odom_->Inverse() * *e.odom_T_robot);
+    }
+    scan = MaskTeammates(scan, guess, team_->Others(robot_, scan->timestamp_s, kTeamMaxDtS));
+  }
+  const slam::ScanEvent event = slam_->AddScan(scan, e.odom_T_robot);
   last_scan_ = e.scan;
+  last_odom_ = e.odom_T_robot;
   const geometry::SE2 pose = slam_->world_T_robot();
+  if (team_ && e.scan) team_->Publish(robot_, e.scan->timestamp_s, pose.translation());
   if (last_pose_) stats_.distance_m += (pose.translation() - last_pose_->translation()).Norm();
   last_pose_ = pose;
   if (!slam_->trajectory().empty()) recent_.Add(slam_->trajectory().back(), pose);

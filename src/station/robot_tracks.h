@@ -23,6 +23,7 @@
 #include "slam/robot_slam.h"
 #include "station/recent_poses.h"
 #include "station/stream_decoder.h"
+#include "station/team_board.h"
 
 namespace manifold::station {
 
@@ -53,8 +54,10 @@ struct MappingStats {
 
 class RobotTracks {
  public:
+  // With a team board (team_board.h), each scan is matched with the beams on the other robots'
+  // latest positions taken out (team_mask.h), and the robot's own position is published there.
   RobotTracks(RobotId robot, std::string name, graph::Graph* graph,
-              const slam::SlamOptions& options);
+              const slam::SlamOptions& options, TeamBoard* team = nullptr);
 
   slam::ScanEvent OnScan(const ScanInput& scan);
   void OnSighting(const SightingInput& sighting);
@@ -69,6 +72,9 @@ class RobotTracks {
   // A new track whose first scan is this much earlier than the last scan of the one before
   // starts a new server run: its RFID tags are other landmarks (landmark_runs.h).
   static constexpr double kRunClockBackS = 1.0;
+  // A teammate's position older (or newer) than this, from the scan's time, is not masked: at
+  // 1 m/s it may have moved more than the mask's margin around the robot (team_mask.h).
+  static constexpr double kTeamMaxDtS = 0.25;
   int run() const { return run_; }  // server runs seen before the current one
 
   RobotId robot() const { return robot_; }
@@ -101,9 +107,11 @@ class RobotTracks {
   std::string name_;
   graph::Graph* graph_;
   slam::SlamOptions options_;
+  TeamBoard* team_;
   std::unique_ptr<slam::RobotSlam> slam_;
   std::vector<std::unique_ptr<slam::RobotSlam>> finished_;  // earlier tracks
   std::shared_ptr<const scan::LaserScan> last_scan_;
+  std::optional<geometry::SE2> last_odom_;  // odometry at last_scan_, when it had one
   std::optional<geometry::SE2> last_pose_;
   RecentPoses recent_;            // of the current track
   std::vector<Reading> waiting_;  // later than the last scan, in arrival order

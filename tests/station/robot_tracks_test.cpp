@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "station/outputs.h"
 #include "support/synthetic_world.h"
@@ -182,6 +184,52 @@ TEST(RobotTracks, ARespawnOnTheSameServerClockKeepsOneTagPerId) {
   const auto tag = TagsWithId(EstimateLandmarks(*graph.Snapshot()), 10000);
   ASSERT_EQ(tag.size(), 1u);
   EXPECT_EQ(tag[0].observations, 40u);
+}
+
+// Teammates are the only things that move in a scan. At a crowded start a still robot saw the
+// robots in front of it drive off along a corridor, and its match went with them (a live
+// maps/large run had Robot3 0.87 m off within 5 s). Here robot A stands still in a 3 m wide
+// corridor, facing along it, with robot B (a 0.5 m box) 1 m ahead; B drives off at 0.5 m/s.
+// B is all that A sees along the corridor. With a team board each track takes the other robot
+// out of its scans; without one A is dragged. (The live settings' filter of narrow blobs is
+// off here: the mask alone keeps A still.)
+TEST(RobotTracks, ATeammateDrivingOffDoesNotDragAStillRobotWithATeamBoard) {
+  synth::World corridor;
+  corridor.segments.push_back({{-100.0, -1.5}, {100.0, -1.5}});
+  corridor.segments.push_back({{-100.0, 1.5}, {100.0, 1.5}});
+  const SE2 a_pose(0.0, -0.5, 0.0);
+  auto b_pose = [](double t) { return SE2(1.0 + 0.5 * t, -0.5, 0.0); };
+  auto scan_of = [&](const std::string& robot, const SE2& pose, const SE2& other, double t,
+                     std::uint64_t seed) {
+    synth::World w = corridor;
+    w.AddBox(other.x() - 0.25, other.y() - 0.25, other.x() + 0.25, other.y() + 0.25);
+    auto scan = std::make_shared<scan::LaserScan>(synth::Cast(w, pose, synth::LaserSpec{}, seed));
+    scan->timestamp_s = t;
+    const SE2 start = robot == "A" ? a_pose : b_pose(0.0);
+    return ScanInput{robot, scan, pose, start, false};
+  };
+  auto run = [&](TeamBoard* team) {
+    graph::Graph graph;
+    slam::SlamOptions o = Options();
+    o.degenerate_keeps_prediction = true;  // as live: along the empty corridor, the odometry
+    RobotTracks a(RobotId{0}, "A", &graph, o, team);
+    RobotTracks b(RobotId{1}, "B", &graph, o, team);
+    double worst = 0.0;
+    for (int i = 0; i <= 40; ++i) {  // 8 s: B ends 5 m ahead
+      const double t = 0.2 * i;
+      b.OnInput(scan_of("B", b_pose(t), a_pose, t, 2 * i));
+      a.OnInput(scan_of("A", a_pose, b_pose(t), t, 2 * i + 1));  // exact odometry: still
+      worst = std::max(worst, (a.world_T_robot().translation() - a_pose.translation()).Norm());
+    }
+    return worst;
+  };
+  TeamBoard team;
+  const double with_board = run(&team);
+  const double without = run(nullptr);
+  std::printf("still robot's worst error: %.3f m with the team board, %.3f m without\n", with_board,
+              without);
+  EXPECT_LT(with_board, 0.02);
+  EXPECT_GT(without, 0.1);  // the failure the board fixes, shown on the same input
 }
 
 }  // namespace
