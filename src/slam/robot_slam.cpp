@@ -293,8 +293,13 @@ bool RobotSlam::RelocalizationAgrees(const graph::GraphData& snapshot, const gra
 
 // Step 4: continue from an existing node of the own component when the robot is back near it.
 bool RobotSlam::TryRelocalize(const matching::PreparedScan& current, const SE2& world_T_robot,
-                              const matching::MatchResult& from_current) {
+                              const matching::MatchResult& tracked) {
   if (!options_.relocalize) return false;
+  // Kept along its weak direction, the tracked step is known there as the prediction knows it,
+  // not by the matcher's widened variance: with that, a robot turning in place in a corridor
+  // agreed with a confident wrong match 1.1 m along it (maps/large seed 6, Robot7).
+  matching::MatchResult from_current = tracked;
+  KeptPriorCovariance(from_current);
   const auto snapshot = graph_->Snapshot();
   const graph::Node* here = snapshot->FindNode(*current_);
   if (here == nullptr) return false;

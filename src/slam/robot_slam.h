@@ -222,7 +222,7 @@ class RobotSlam {
   ScanEvent StartComponent(std::shared_ptr<const scan::LaserScan> scan, const geometry::SE2& world_T_robot,
                            ScanEvent event);
   bool TryRelocalize(const matching::PreparedScan& current, const geometry::SE2& world_T_robot,
-                     const matching::MatchResult& from_current);
+                     const matching::MatchResult& tracked);
   // The sanity test of a relocalisation onto `node`: m (node_T_robot) against the tracked
   // estimate, given the uncertainty of the path between the current node and `node`.
   bool RelocalizationAgrees(const graph::GraphData& snapshot, const graph::Node& node,
