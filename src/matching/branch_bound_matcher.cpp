@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace manifold::matching {
 
@@ -37,7 +38,7 @@ BranchBoundMatcher::BranchBoundMatcher(const std::vector<Point2>& reference, Poi
   height_ = std::max(1, static_cast<int>(std::ceil((region_max.y - region_min.y) / res)) + 1);
   pad_ = 1 << (std::max(1, options_.levels) - 1);
   const int stride = width_ + pad_;
-  std::vector<float> fine(static_cast<std::size_t>(stride) * (height_ + pad_), 0.0f);
+  auto fine = std::make_unique<float[]>(static_cast<std::size_t>(stride) * (height_ + pad_));
   const int reach = static_cast<int>(std::ceil(reach_m / res));
   const double inv_two_var = 1.0 / (2.0 * options_.blur_sigma_m * options_.blur_sigma_m);
   // exp(-d^2 / 2 sigma^2) tabulated over d^2 up to the reach (the stamping's hot loop).
@@ -65,20 +66,27 @@ BranchBoundMatcher::BranchBoundMatcher(const std::vector<Point2>& reference, Poi
   }
   levels_.push_back(std::move(fine));
   // Level h: the maximum over the 2^h x 2^h finest cells from (x, y), from level h - 1's four
-  // cells (x, y), (x + s, y), (x, y + s), (x + s, y + s), s = 2^(h-1).
+  // cells (x, y), (x + s, y), (x, y + s), (x + s, y + s), s = 2^(h-1), those of them inside the
+  // grid. Row by row, without a branch per cell; every cell is written (no zeroing first).
+  const std::size_t size = static_cast<std::size_t>(stride) * (height_ + pad_);
+  const int rows = height_ + pad_;
   for (int h = 1; h < options_.levels; ++h) {
     const int s = 1 << (h - 1);
-    const std::vector<float>& prev = levels_.back();
-    std::vector<float> next(prev.size(), 0.0f);
-    for (int y = -pad_; y < height_; ++y) {
-      for (int x = -pad_; x < width_; ++x) {
-        const std::size_t i = static_cast<std::size_t>(y + pad_) * stride + x + pad_;
-        float m = prev[i];
-        const bool right = x + s < width_, up = y + s < height_;
-        if (right) m = std::max(m, prev[i + s]);
-        if (up) m = std::max(m, prev[i + static_cast<std::size_t>(s) * stride]);
-        if (right && up) m = std::max(m, prev[i + static_cast<std::size_t>(s) * stride + s]);
-        next[i] = m;
+    const float* prev = levels_.back().get();
+    auto next = std::make_unique_for_overwrite<float[]>(size);
+    const int with_right = std::max(0, stride - s);  // columns whose x + s is inside the grid
+    for (int yy = 0; yy < rows; ++yy) {
+      const float* row = prev + static_cast<std::size_t>(yy) * stride;
+      float* out = next.get() + static_cast<std::size_t>(yy) * stride;
+      if (yy + s < rows) {
+        const float* up = row + static_cast<std::size_t>(s) * stride;
+        for (int x = 0; x < with_right; ++x) {
+          out[x] = std::max(std::max(row[x], row[x + s]), std::max(up[x], up[x + s]));
+        }
+        for (int x = with_right; x < stride; ++x) out[x] = std::max(row[x], up[x]);
+      } else {
+        for (int x = 0; x < with_right; ++x) out[x] = std::max(row[x], row[x + s]);
+        for (int x = with_right; x < stride; ++x) out[x] = row[x];
       }
     }
     levels_.push_back(std::move(next));

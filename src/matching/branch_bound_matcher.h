@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "geometry/se2.h"
@@ -76,7 +77,7 @@ class BranchBoundMatcher {
   geometry::Point2 origin_;  // centre of finest cell (0, 0)
   int width_ = 0, height_ = 0;
   int pad_ = 0;  // cells of padding on the low sides, so a coarse cell may start before the grid
-  std::vector<std::vector<float>> levels_;  // (width_ + pad_) x (height_ + pad_) each
+  std::vector<std::unique_ptr<float[]>> levels_;  // (width_ + pad_) x (height_ + pad_) each
 };
 
 // Region the current points can reach from `guess` within `window` (their bounding box at the
