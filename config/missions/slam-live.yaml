@@ -5,7 +5,8 @@
 # left out of matching) is chosen as for any input: the robots' odometry, a team of several.
 slam:
   degenerate_keeps_prediction: true  # along a featureless corridor the odometry stands, and so
-                                     # does its uncertainty in the links made there
+                                     # does its uncertainty in the links made there; within
+                                     # near_degenerate_decades (1) of degenerate, in part
   odometry_gate:
     translation_m: 0.15              # a match this far from the odometry's step is refused
     unsettled: true                  # and one that never settled (crept along a weak direction)

@@ -89,7 +89,8 @@ Section SlamSection(slam::SlamOptions& s, std::string& prior) {
   return Section{
       {{"motion_prior", &prior, 0, 0, false, {"auto", "none", "constant_velocity", "odometry"}},
        {"lost_after_failures", &s.lost_after_failures, 1, 100000},
-       {"degenerate_keeps_prediction", &s.degenerate_keeps_prediction}},
+       {"degenerate_keeps_prediction", &s.degenerate_keeps_prediction},
+       {"near_degenerate_decades", &s.near_degenerate_decades, 0.0, 6.0}},
       {{"matcher", matcher},
        {"new_node", new_node},
        {"relocalization", reloc},

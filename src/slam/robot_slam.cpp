@@ -432,7 +432,11 @@ matching::MatchResult RobotSlam::MatchWithPrior(const matching::PreparedScan& re
                                                 const matching::PreparedScan& current,
                                                 const SE2& guess) {
   matching::MatchResult m = matcher_.Match(reference, current, guess);
-  KeepPrediction(m, guess);
+  if (!KeepPrediction(m, guess) && options_.degenerate_keeps_prediction) {
+    ShrinkTowardsPriorAlongWeakest(m, guess, options_.matcher.degenerate_eigen_ratio,
+                                   options_.near_degenerate_decades,
+                                   options_.matcher.rotation_scale_m);
+  }
   return m;
 }
 

@@ -73,6 +73,10 @@ struct SlamOptions {
   // corridor cannot slide it. The price: where the odometry slips (a robot pushing against an
   // obstacle) the chain keeps that error too.
   bool degenerate_keeps_prediction = false;
+  // With it, a tracking match within this many decades above degenerate_eigen_ratio moves from
+  // the prediction along its weakest direction only in part (ShrinkTowardsPriorAlongWeakest):
+  // no knife-edge between a kept and a believed direction. 0: off.
+  double near_degenerate_decades = 1.0;
   // Consecutive failed matches after which the robot is lost: a new component starts.
   int lost_after_failures = 8;
   // With the odometry prior and odometry at hand, a robot whose scan does not match is not
@@ -212,7 +216,8 @@ class RobotSlam {
                                        const matching::PreparedScan& current,
                                        const geometry::SE2& guess);
   // With degenerate_keeps_prediction, a degenerate match takes `guess` along its weak
-  // direction (KeepPriorAlongWeakDirection); says whether it did.
+  // direction (KeepPriorAlongWeakDirection); says whether it did. (A nearly degenerate one is
+  // moved part of the way in MatchWithPrior, tracking only.)
   bool KeepPrediction(matching::MatchResult& m, const geometry::SE2& guess) const;
   ScanEvent Track(std::shared_ptr<const scan::LaserScan> scan, matching::PreparedScan prepared,
                   const matching::MatchResult& m);

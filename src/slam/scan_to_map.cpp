@@ -1,5 +1,6 @@
 #include "slam/scan_to_map.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "matching/local_map.h"
@@ -30,6 +31,25 @@ void PriorCovarianceAlongWeakDirection(matching::MatchResult& m,
   const double along = u.dot(s * prior_covariance * s * u);
   const Eigen::Matrix3d result = off * scaled * off + along * u * u.transpose();
   m.covariance = s_inv * result * s_inv;
+}
+
+bool ShrinkTowardsPriorAlongWeakest(matching::MatchResult& m, const SE2& prior, double threshold,
+                                    double decades, double scale_m) {
+  const Eigen::Vector3d& ev = m.quality.information_eigenvalues;
+  if (!m.ok() || m.degenerate() || decades <= 0.0 || threshold <= 0.0 || !(ev(2) > 0.0)) {
+    return false;
+  }
+  const double ratio = ev(0) / ev(2);
+  const double share = std::log10(std::max(ratio, threshold) / threshold) / decades;
+  if (share >= 1.0) return false;
+  const Eigen::Vector3d u = m.quality.information_eigenvectors.col(0).normalized();
+  const SE2& e = m.reference_T_current;
+  Eigen::Vector3d delta(e.x() - prior.x(), e.y() - prior.y(),
+                        scale_m * geometry::AngleDiff(e.theta(), prior.theta()));
+  delta -= (1.0 - share) * delta.dot(u) * u;
+  m.reference_T_current =
+      SE2(prior.x() + delta.x(), prior.y() + delta.y(), prior.theta() + delta.z() / scale_m);
+  return true;
 }
 
 matching::LocalMap BuildLocalMap(const std::vector<MapNode>& nodes) {

@@ -78,4 +78,15 @@ void PriorCovarianceAlongWeakDirection(matching::MatchResult& match,
                                        const Eigen::Matrix3d& prior_covariance,
                                        double rotation_scale_m);
 
+// A match that is nearly degenerate: the information's smallest eigenvalue is above
+// `threshold` times its largest (the matcher's degenerate_eigen_ratio) by less than `decades`
+// decades. Along that weakest direction (over x, y, L*theta) the match moves from `prior` by
+// the share log10(ratio / threshold) / decades of what it found: none at the threshold, as for
+// a degenerate match (KeepPriorAlongWeakDirection), all of it `decades` above. Without this the
+// rule is a knife-edge: at a ratio of 1.25e-3 a live corridor match claimed 0.026 m along the
+// corridor, was 0.12 m off, and pulled the robot back scan after scan (where 0.98e-3 had kept
+// the odometry). Returns whether the match was moved; the covariance is left as it is.
+bool ShrinkTowardsPriorAlongWeakest(matching::MatchResult& match, const geometry::SE2& prior,
+                                    double threshold, double decades, double rotation_scale_m);
+
 }  // namespace manifold::slam

@@ -1,5 +1,5 @@
 // The rules for a degenerate match's weak direction (slam/scan_to_map.h): the prior's pose
-// stands there, and so does the prior's uncertainty.
+// stands there, and so does the prior's uncertainty; a nearly degenerate one moves in part.
 #include "slam/scan_to_map.h"
 
 #include <gtest/gtest.h>
@@ -71,6 +71,42 @@ TEST(ScanToMap, AWellConstrainedMatchKeepsItsCovariance) {
   const Eigen::Matrix3d before = m.covariance;
   PriorCovarianceAlongWeakDirection(m, Eigen::Matrix3d::Identity(), 1.0);
   EXPECT_EQ(m.covariance, before);
+}
+
+// Nearly degenerate: the weakest direction (x here) moves from the prior by the share
+// log10(ratio / threshold) of what the match found, over one decade above the threshold.
+matching::MatchResult NearlyDegenerate(double ratio) {
+  matching::MatchResult m = CorridorMatch();
+  m.quality.degenerate_directions = 0;
+  m.quality.degenerate_direction = Eigen::Vector3d::Zero();
+  m.quality.information_eigenvalues = Eigen::Vector3d(ratio * 1e6, 2e5, 1e6);
+  m.quality.information_eigenvectors = Eigen::Matrix3d::Identity();  // x is the weakest
+  return m;
+}
+
+TEST(ScanToMap, ANearlyDegenerateMatchMovesFromThePriorInPart) {
+  const double threshold = 1e-3;
+  const SE2 prior(0.5, 0.0, 0.0);  // the match says x = 0.9
+  auto x_after = [&](double ratio, bool* moved) {
+    matching::MatchResult m = NearlyDegenerate(ratio);
+    *moved = ShrinkTowardsPriorAlongWeakest(m, prior, threshold, 1.0, 1.0);
+    EXPECT_NEAR(m.reference_T_current.y(), 0.02, 1e-12);  // the other directions: the match's
+    EXPECT_NEAR(m.reference_T_current.theta(), 0.01, 1e-12);
+    return m.reference_T_current.x();
+  };
+  bool moved = false;
+  EXPECT_NEAR(x_after(threshold, &moved), 0.5, 1e-12);  // at the threshold: the prior's
+  EXPECT_TRUE(moved);
+  EXPECT_NEAR(x_after(threshold * std::sqrt(10.0), &moved), 0.7, 1e-12);  // half a decade: half
+  EXPECT_NEAR(x_after(threshold * 10.0, &moved), 0.9, 1e-12);  // a decade above: the match's
+  EXPECT_FALSE(moved);
+  // A degenerate match is KeepPriorAlongWeakDirection's; a failed one is left alone.
+  matching::MatchResult degenerate = CorridorMatch();
+  EXPECT_FALSE(ShrinkTowardsPriorAlongWeakest(degenerate, prior, threshold, 1.0, 1.0));
+  matching::MatchResult failed = NearlyDegenerate(threshold);
+  failed.status = matching::MatchStatus::kDiverged;
+  EXPECT_FALSE(ShrinkTowardsPriorAlongWeakest(failed, prior, threshold, 1.0, 1.0));
+  EXPECT_NEAR(failed.reference_T_current.x(), 0.9, 1e-12);
 }
 
 }  // namespace
