@@ -38,7 +38,9 @@ BranchBoundMatcher::BranchBoundMatcher(const std::vector<Point2>& reference, Poi
   height_ = std::max(1, static_cast<int>(std::ceil((region_max.y - region_min.y) / res)) + 1);
   pad_ = 1 << (std::max(1, options_.levels) - 1);
   const int stride = width_ + pad_;
-  auto fine = std::make_unique<float[]>(static_cast<std::size_t>(stride) * (height_ + pad_));
+  const int rows = height_ + pad_;
+  const std::size_t size = static_cast<std::size_t>(stride) * rows;
+  auto fine = std::make_unique<float[]>(size);
   const int reach = static_cast<int>(std::ceil(reach_m / res));
   const double inv_two_var = 1.0 / (2.0 * options_.blur_sigma_m * options_.blur_sigma_m);
   // exp(-d^2 / 2 sigma^2) tabulated over d^2 up to the reach (the stamping's hot loop).
@@ -68,8 +70,6 @@ BranchBoundMatcher::BranchBoundMatcher(const std::vector<Point2>& reference, Poi
   // Level h: the maximum over the 2^h x 2^h finest cells from (x, y), from level h - 1's four
   // cells (x, y), (x + s, y), (x, y + s), (x + s, y + s), s = 2^(h-1), those of them inside the
   // grid. Row by row, without a branch per cell; every cell is written (no zeroing first).
-  const std::size_t size = static_cast<std::size_t>(stride) * (height_ + pad_);
-  const int rows = height_ + pad_;
   for (int h = 1; h < options_.levels; ++h) {
     const int s = 1 << (h - 1);
     const float* prev = levels_.back().get();

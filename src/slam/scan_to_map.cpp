@@ -9,14 +9,24 @@ namespace manifold::slam {
 
 using geometry::SE2;
 
-void KeepPriorAlongWeakDirection(matching::MatchResult& m, const SE2& prior, double scale_m) {
-  const Eigen::Vector3d d = m.quality.degenerate_direction;
+namespace {
+
+// Takes `pulled` (1: all) of the component of (estimate - prior) along u (over x, y, L*theta)
+// away: the estimate moves that far back towards the prior along u, and nowhere else.
+void PullTowardsPriorAlong(matching::MatchResult& m, const SE2& prior, const Eigen::Vector3d& u,
+                           double pulled, double scale_m) {
   const SE2& e = m.reference_T_current;
   Eigen::Vector3d delta(e.x() - prior.x(), e.y() - prior.y(),
                         scale_m * geometry::AngleDiff(e.theta(), prior.theta()));
-  delta -= delta.dot(d) * d;
+  delta -= pulled * delta.dot(u) * u;
   m.reference_T_current =
       SE2(prior.x() + delta.x(), prior.y() + delta.y(), prior.theta() + delta.z() / scale_m);
+}
+
+}  // namespace
+
+void KeepPriorAlongWeakDirection(matching::MatchResult& m, const SE2& prior, double scale_m) {
+  PullTowardsPriorAlong(m, prior, m.quality.degenerate_direction, 1.0, scale_m);
 }
 
 void PriorCovarianceAlongWeakDirection(matching::MatchResult& m,
@@ -42,13 +52,8 @@ bool ShrinkTowardsPriorAlongWeakest(matching::MatchResult& m, const SE2& prior, 
   const double ratio = ev(0) / ev(2);
   const double share = std::log10(std::max(ratio, threshold) / threshold) / decades;
   if (share >= 1.0) return false;
-  const Eigen::Vector3d u = m.quality.information_eigenvectors.col(0).normalized();
-  const SE2& e = m.reference_T_current;
-  Eigen::Vector3d delta(e.x() - prior.x(), e.y() - prior.y(),
-                        scale_m * geometry::AngleDiff(e.theta(), prior.theta()));
-  delta -= (1.0 - share) * delta.dot(u) * u;
-  m.reference_T_current =
-      SE2(prior.x() + delta.x(), prior.y() + delta.y(), prior.theta() + delta.z() / scale_m);
+  PullTowardsPriorAlong(m, prior, m.quality.information_eigenvectors.col(0).normalized(),
+                        1.0 - share, scale_m);
   return true;
 }
 

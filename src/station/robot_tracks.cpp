@@ -37,7 +37,7 @@ slam::ScanEvent RobotTracks::OnScan(const ScanInput& e) {
     if (team_) team_->Withdraw(robot_);
   }
   std::shared_ptr<const scan::LaserScan> scan = e.scan;
-  if (team_ && scan) {
+  if (team_) {
     // Where the scan was taken: the last estimate moved by the odometry since (the mask's
     // margin covers the rest), the start pose for a track's first scan.
     geometry::SE2 guess = slam_->world_T_robot();
@@ -52,7 +52,7 @@ slam::ScanEvent RobotTracks::OnScan(const ScanInput& e) {
   last_scan_ = e.scan;
   last_odom_ = e.odom_T_robot;
   const geometry::SE2 pose = slam_->world_T_robot();
-  if (team_ && e.scan) team_->Publish(robot_, e.scan->timestamp_s, pose.translation());
+  if (team_) team_->Publish(robot_, e.scan->timestamp_s, pose.translation());
   if (last_pose_) stats_.distance_m += (pose.translation() - last_pose_->translation()).Norm();
   last_pose_ = pose;
   if (!slam_->trajectory().empty()) recent_.Add(slam_->trajectory().back(), pose);

@@ -22,7 +22,8 @@ class TeamBoard {
   // The robot's latest position (world frame) at time_s; an earlier report than the one held is
   // ignored.
   void Publish(RobotId robot, double time_s, geometry::Point2 world_p);
-  // The robot is gone (a new track, a lost session): its last position says nothing any more.
+  // The robot starts a new track (respawned elsewhere): its last position says nothing any
+  // more. (A robot that stops reporting drops out by itself: Others wants recent reports.)
   void Withdraw(RobotId robot);
   // The latest positions of the robots but `self` reported within max_dt_s of time_s: older
   // ones may have moved by more than a mask covers.
