@@ -487,6 +487,10 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     if (event == ScanEvent::kRefused) return event;  // no node yet: nothing to record against
   } else {
     const SE2 before = world_T_robot();
+    const bool odometry_repeats = options_.motion_prior == MotionPrior::kOdometry && odom &&
+                                  last_odom_ && odom->x() == last_odom_->x() &&
+                                  odom->y() == last_odom_->y() &&
+                                  odom->theta() == last_odom_->theta();
     StepPrior prior = MakePrior(odom);
     matching::PreparedScan prepared = matcher_.Prepare(*scan);
     matching::MatchResult m = MatchCurrent(prepared, &prior);
@@ -508,7 +512,10 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
       event = Track(scan, std::move(prepared), m);
     } else {
       ++stats_.failures;
-      node_T_robot_ = guess;
+      // A repeated odometry reading measured no motion: the robot stays where it was, not
+      // carried on by its last displacement (a robot that stopped turning at a wall went on
+      // turning in the estimate, 61 deg in 1.6 s of failed matches: maps/large seed 4).
+      node_T_robot_ = odometry_repeats ? Between(world_T_current_, before) : guess;
       event = ScanEvent::kMatchFailed;
       // A scan with enough points can anchor a node: bridged by the odometry when so configured,
       // else, after lost_after_failures, a new component from the dead-reckoned pose (lost). A

@@ -217,6 +217,42 @@ TEST(RobotSlam, ARelocalisationInACorridorDoesNotMoveTheRobotAlongIt) {
   EXPECT_LT(worst, 0.05);
 }
 
+// A robot turns on the spot, stops, and its laser sees nothing for a while: the odometry repeats
+// its reading, so the robot stays where it stopped, not turning on by its last step in the
+// estimate (live maps/large seed 4: 61 deg in 1.6 s of failed matches, then lost at that
+// heading). When the laser is back, the scan matches from there.
+TEST(RobotSlam, ARobotThatStopsTurningStaysStillThroughFailedMatches) {
+  const auto world = synth::OfficeLoop();
+  const SE2 start(0.0, 0.0, 0.0);
+  graph::Graph graph;
+  SlamOptions options;
+  options.motion_prior = MotionPrior::kOdometry;
+  RobotSlam slam(RobotId{0}, &graph, options, start);
+  const double step = 10.0 * std::numbers::pi / 180.0;
+  SE2 pose = start;
+  for (int i = 0; i < 10; ++i) {
+    pose = start * SE2(0.0, 0.0, step * i);
+    ASSERT_NE(slam.AddScan(ScanAt(world, pose, i, 0.2 * i), Between(start, pose)),
+              ScanEvent::kMatchFailed);
+  }
+  const SE2 odom_at_stop = Between(start, pose);
+  auto blind = std::make_shared<scan::LaserScan>(*ScanAt(world, pose, 10, 2.0));
+  for (auto& r : blind->ranges_m) r = static_cast<float>(blind->range_max_m);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(slam.AddScan(blind, odom_at_stop), ScanEvent::kMatchFailed);
+  }
+  auto heading_error_deg = [&] {
+    const auto est = WorldTrajectory(slam.trajectory(), *graph.Snapshot());
+    return std::abs(geometry::NormalizeAngle(est.back().second.theta() - pose.theta())) * 180.0 /
+           std::numbers::pi;
+  };
+  EXPECT_LT(heading_error_deg(), 1.0);
+  EXPECT_NE(slam.AddScan(ScanAt(world, pose, 20, 3.2), odom_at_stop), ScanEvent::kMatchFailed);
+  EXPECT_LT(heading_error_deg(), 1.0);
+  const auto est = WorldTrajectory(slam.trajectory(), *graph.Snapshot());
+  EXPECT_LT((est.back().second.translation() - pose.translation()).Norm(), 0.05);
+}
+
 // With odometry bridging, a scan that matches nothing (the robot kidnapped: its scans come
 // from elsewhere while its odometry goes on) becomes a node linked by the odometry, and the
 // scans after it track against that node: one component, never lost. Without bridging the
