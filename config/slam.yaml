@@ -86,9 +86,9 @@ loop_closure:               # before the outputs, on a copy of the graph (slam/l
   proximity_stride: 1       # the own track's proximity_min_node_gap back), from every node,
   proximity_min_node_gap: 30
   proximity_radius_m: 2.0   # within this distance and heading of the node, or within
-  proximity_radius_per_median_range: 0.0  # this many median ranges of its scan if farther
-                            # (0 = off; 1 halves acapulco's error but admitted a false closure
-                            # on maps/large: slam/loop_closure.h)
+  proximity_radius_per_median_range: 1.0  # this many median ranges of its scan if farther
+                            # (0 = off: a hall's parallel passes metres apart stay open,
+                            # slam/loop_closure.h)
   proximity_max_heading_rad: 0.8
   proximity_window_m: 0.3   # the search window: proximity_drift_sigmas of the uncertainty of
   proximity_window_rad: 0.08  # the two nodes' relative pose (composed along the links between

@@ -48,11 +48,13 @@ struct LoopClosureOptions {
   int proximity_min_node_gap = 30;  // own track: nodes at least this far apart in index
   double proximity_radius_m = 2.0;
   // ...or this many median ranges of b's scan, when farther (ClosureSearchOptions); 0 = off.
-  // Off: at 1.0 (with the frame fix of ToPoseGraph) acapulco's aligned ATE went 0.337 -> 0.185 m
-  // and the other logs and the replayed office series held, but on the replayed maps/large
-  // series a closure from 6 m away was 1.15 m false (seed 8: 0.078 -> 0.144 m; mean worst RMSE
-  // 0.0635 -> 0.0694 m). Far candidates need a stronger check first.
-  double proximity_radius_per_median_range = 0.0;
+  // In a hall a pass metres beside an earlier one sees the same walls: acapulco's aligned ATE
+  // 0.337 -> 0.185 m at 1.0 (its map's cells hit / the reference's 1.26 -> 1.10: fewer doubled
+  // walls), the other logs within 0.002 m. A trial on older code admitted a closure 1.15 m
+  // false from 6 m away on a replayed maps/large session; on the code of 293af40, 46 replayed
+  // live sessions (maps/large and office) hold: mean worst robot RMSE 0.0431 -> 0.0418 m, the
+  // worst 0.082 -> 0.088 m (issue 12's closing note has the table).
+  double proximity_radius_per_median_range = 1.0;
   double proximity_max_heading_rad = 0.8;
   double proximity_window_m = 0.3;
   double proximity_window_rad = 0.08;
