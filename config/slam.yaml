@@ -34,7 +34,9 @@ slam:
     rotation_rad: 0.0
     unsettled: false        # also refuse a match that never settled (live missions: true)
   odometry_bridge:          # with the odometry prior: a scan that does not match becomes a
-    enabled: false          # node linked by the odometry increment instead (never lost);
+    enabled: true           # node linked by the odometry increment instead (never lost), when
+                            # the odometry puts it out of the current node's reach and no gate
+                            # refused its match (slam/robot_slam.h);
     sigma_floor_m: 0.03     # its sigma = floor + per_m * distance (+ per_rad * |turn|)
     sigma_per_m: 0.1
     sigma_m_per_rad: 0.15   # translation sigma per radian turned (turns on the spot slip)

@@ -3,7 +3,9 @@
 # absent): accuracy (Kümmerle relations on MIT CSAIL; agreement with GMapping-corrected poses
 # on Intel and ACES with the default settings and either motion prior; MIT CSAIL without and
 # with loop closing) and speed (real-time factor of
-# the whole replay incl. map export, median of N runs). Needs a Release build in build/
+# the whole replay incl. map export, median of N runs); then the defaults' table of every
+# keyframe log and MIT CSAIL, and the keyframe logs again with every other scan dropped (about
+# 2 m steps). Needs a Release build in build/
 # (scripts/setup.sh).
 #   scripts/bench.sh [runs=3] [out=out/bench]
 set -euo pipefail
@@ -82,4 +84,24 @@ if [ -x "$table" ]; then
     "$data/mit-csail/mit-csail.clf:$data/mit-csail/mit-csail.relations"
 else
   echo "slam_log_benchmark: skipped: $table is absent (cmake --build build --target slam_log_benchmark)"
+fi
+
+# The same keyframe logs with every other scan dropped (about 2 m between scans, as sparser
+# logs of the family have): a check of the front end beyond the spacing it was built on. A
+# dropped FLASER takes the ODOM record after it along (GMapping's reset to the dropped scan's
+# corrected pose), so the odometry between the scans kept stays raw.
+if [ -x "$table" ]; then
+  sparse="$out/every-other-scan"; mkdir -p "$sparse"; logs=()
+  for log in "$data/intel/intel-corrected.log.gz" "$data/aces/aces-corrected.log.gz" \
+             "$data/gfs-corrected/acapulco-corrected.log.gz" \
+             "$data/gfs-corrected/fhw-corrected.log.gz" "$data/gfs-corrected/seattle-corrected.log.gz"; do
+    [ -f "$log" ] || continue
+    name=$(basename "$log" -corrected.log.gz)
+    gzip -dc "$log" | awk '/^FLASER/ {k++; if (k % 2 == 0) {drop = 1; next} drop = 0}
+                            /^ODOM/ && drop {drop = 0; next} {print}' | gzip > "$sparse/$name-every2.log.gz"
+    logs+=("$sparse/$name-every2.log.gz")
+  done
+  echo
+  echo "every other scan (about 2 m steps):"
+  [ ${#logs[@]} -gt 0 ] && "$table" --runs 1 --out "$sparse/table" "${logs[@]}"
 fi

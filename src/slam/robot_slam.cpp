@@ -496,9 +496,13 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     matching::MatchResult m = MatchCurrent(prepared, &prior);
     const SE2 guess = prior.node_T_robot;  // relative to the node the match is against
     const bool with_odometry = prior.from_odometry;
+    // A match a gate refuses (the scans agree with each other, not with the prior) is not
+    // bridged: there the odometry's step is what is in doubt.
+    bool refused_by_gate = false;
     if (m.ok() && with_odometry && OdometryRefuses(m, guess)) {
       m.status = matching::MatchStatus::kDiverged;  // the odometry stands against the match
       ++stats_.odometry_rejections;
+      refused_by_gate = true;
     }
     if (m.ok() && options_.prior_noise_rate > 0.0) {
       noise_scale_.Observe(Between(prior.node_T_robot, m.reference_T_current), prior.nominal);
@@ -506,6 +510,7 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     if (m.ok() && !Agrees(prior, m)) {
       m.status = matching::MatchStatus::kDiverged;  // farther from the prior than both allow
       ++stats_.prior_rejections;
+      refused_by_gate = true;
     }
     if (m.ok()) {
       pending_covariance_.setZero();
@@ -522,7 +527,9 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
       // blind scan anchors nothing: the robot stays on its node until one arrives.
       const bool anchors =
           prepared.points.size() >= static_cast<std::size_t>(options_.matcher.min_points);
-      if (options_.odometry_bridges_failures && with_odometry) {
+      // Bridged only out of the node's reach, and not against a gate (odometry_bridges_failures).
+      const bool out_of_reach = guess.translation().Norm() > 2.0 * options_.new_node_distance_m;
+      if (options_.odometry_bridges_failures && with_odometry && !refused_by_gate && out_of_reach) {
         if (anchors) {
           matching::MatchResult bridge;
           bridge.status = matching::MatchStatus::kOk;

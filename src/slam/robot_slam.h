@@ -83,11 +83,24 @@ struct SlamOptions {
   // lost: the scan (when it has enough points to anchor matches) becomes a node linked by the
   // odometry increment, with a covariance that grows with the motion
   // (sigma = floor + per-metre * distance + per-radian * |turn|). The component stays whole
-  // and loop closing can later tie the bridged stretch back to the map. The same figures are the
-  // odometry prior's uncertainty (step_prior.h); they cover the odometry of the public keyframe
-  // logs (GMapping's ODOM records against its corrected poses: at most 1-4 steps in 1000 of
-  // intel, aces, acapulco, fhw, seattle, csail beyond the prior gate) and of the simulator.
-  bool odometry_bridges_failures = false;
+  // and loop closing can later tie the bridged stretch back to the map.
+  // Only a scan that could not be matched, and that the odometry puts out of the current
+  // node's reach (beyond twice new_node_distance_m from it), is bridged:
+  // - nearer, the next scan may match the node again. A turn on the spot is no reason: the
+  //   search covers any heading, and robots turning in a crowded start bridged scans of few
+  //   points that later misled them;
+  // - a match a gate refused says the scans agree with each other, not with the odometry,
+  //   whose step is then what is in doubt. MIT CSAIL's odometry stalls while the robot drives
+  //   on: bridging every failed scan took its relations error from 0.049 to 1.27 m, sparing
+  //   only the refused ones to 0.77 m; with both rules no scan is bridged there.
+  // Keyframe logs at 2 m steps (every other scan of the public logs) need it: without, a failed
+  // match leaves the robot metres from its node, the next scans fail too, and the track is
+  // lost or taken by a wrong match (intel 8.2 m, acapulco 2.0 m aligned ATE).
+  // The same figures are the odometry prior's uncertainty (step_prior.h); they cover the
+  // odometry of the public keyframe logs (GMapping's ODOM records against its corrected poses:
+  // at most 1-4 steps in 1000 of intel, aces, acapulco, fhw, seattle, csail beyond the prior
+  // gate) and of the simulator.
+  bool odometry_bridges_failures = true;
   double odometry_sigma_floor_m = 0.03;
   double odometry_sigma_per_m = 0.1;
   double odometry_sigma_m_per_rad = 0.15;

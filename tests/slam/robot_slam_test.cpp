@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <tuple>
 
 #include "support/synthetic_world.h"
 
@@ -254,13 +255,21 @@ TEST(RobotSlam, ARobotThatStopsTurningStaysStillThroughFailedMatches) {
 }
 
 // With odometry bridging, a scan that matches nothing (the robot kidnapped: its scans come
-// from elsewhere while its odometry goes on) becomes a node linked by the odometry, and the
-// scans after it track against that node: one component, never lost. Without bridging the
-// same input loses the track.
+// from elsewhere while its odometry goes on) and that the odometry puts out of the current
+// node's reach (1.2 m steps, as a keyframe log's) becomes a node linked by the odometry, and
+// the scans after it track against that node: one component, never lost. Without bridging the
+// same input loses the track; so does a kidnap in 0.1 m steps, which stays within the node's
+// reach, where the next scan may match the node again.
 TEST(RobotSlam, OdometryBridgesAScanThatDoesNotMatch) {
   const auto world = synth::OfficeLoop();
   const auto path = LoopPath(1);
-  auto run = [&](bool bridge, graph::Graph* graph, std::vector<ScanEvent>* events) {
+  synth::World hall;
+  hall.AddBox(-12.0, -8.0, 18.0, 12.0);
+  hall.AddBox(-2.0, 1.0, -1.5, 1.5);
+  hall.AddBox(3.0, 3.0, 3.5, 3.5);
+  hall.AddBox(6.0, -5.0, 6.5, -4.5);
+  hall.AddBox(9.0, 1.0, 9.5, 1.5);
+  auto run = [&](bool bridge, int stride, graph::Graph* graph, std::vector<ScanEvent>* events) {
     SlamOptions options;
     options.motion_prior = MotionPrior::kOdometry;
     options.odometry_bridges_failures = bridge;
@@ -270,17 +279,18 @@ TEST(RobotSlam, OdometryBridgesAScanThatDoesNotMatch) {
     for (int i = 0; i < 20; ++i) {
       slam->AddScan(ScanAt(world, path[i], i, 0.2 * i), Between(path.front(), path[i]));
     }
-    // From scan 20 on, the scans are taken 4 m and 1 rad away from where the odometry is.
-    const SE2 offset(4.0, 3.0, 1.0);
-    for (int i = 20; i < 26; ++i) {
-      events->push_back(slam->AddScan(ScanAt(world, path[i] * offset, i, 0.2 * i),
-                                      Between(path.front(), path[i])));
+    // After scan 19, along the first straight side, the scans come from another place (a
+    // hall with pillars) that nothing of the office matches, while the odometry goes on.
+    for (int k = 0; k < 6; ++k) {
+      const int i = 19 + stride * (k + 1);
+      events->push_back(
+          slam->AddScan(ScanAt(hall, path[i], i, 0.2 * i), Between(path.front(), path[i])));
     }
     return slam;
   };
   graph::Graph graph;
   std::vector<ScanEvent> events;
-  const auto slam = run(true, &graph, &events);
+  const auto slam = run(true, 12, &graph, &events);
   EXPECT_EQ(events.front(), ScanEvent::kBridged);
   for (std::size_t k = 1; k < events.size(); ++k) {
     EXPECT_TRUE(events[k] == ScanEvent::kTracked || events[k] == ScanEvent::kNewNode)
@@ -289,17 +299,23 @@ TEST(RobotSlam, OdometryBridgesAScanThatDoesNotMatch) {
   EXPECT_EQ(slam->stats().bridges, 1u);
   EXPECT_EQ(slam->stats().lost, 0u);
   EXPECT_EQ(graph.Snapshot()->components().size(), 1u);
-  // The bridge put the robot where the odometry said: the 21st pose follows path[20].
+  // The bridge put the robot where the odometry said.
   const auto est = WorldTrajectory(slam->trajectory(), *graph.Snapshot());
   ASSERT_EQ(est.size(), 26u);
-  EXPECT_LT((est[20].second.translation() - path[20].translation()).Norm(), 0.05);
+  EXPECT_LT((est[20].second.translation() - path[31].translation()).Norm(), 0.05);
 
   graph::Graph plain_graph;
   std::vector<ScanEvent> plain_events;
-  const auto plain = run(false, &plain_graph, &plain_events);
+  const auto plain = run(false, 12, &plain_graph, &plain_events);
   EXPECT_EQ(plain->stats().bridges, 0u);
   EXPECT_EQ(plain->stats().lost, 1u);
   EXPECT_EQ(plain_graph.Snapshot()->components().size(), 2u);
+
+  graph::Graph near_graph;
+  std::vector<ScanEvent> near_events;
+  const auto near = run(true, 1, &near_graph, &near_events);
+  EXPECT_EQ(near->stats().bridges, 0u);
+  EXPECT_EQ(near->stats().lost, 1u);
 }
 
 // The odometry prior with a translation gate of gate_m, no correlative fallback and no prior
@@ -316,24 +332,33 @@ SlamOptions GatedOdometryOptions(double gate_m) {
 
 // The odometry gate: when the odometry jumps 0.45 m ahead of where the scans say the robot is,
 // WSM still finds the true pose, 0.45 m from the odometry's prediction; with a 0.3 m gate that
-// match is refused (the scan counts as failed), without the gate it is taken.
+// match is refused (the scan counts as failed), without the gate it is taken. A refused match
+// is not bridged by the odometry even where bridging is on and the odometry puts the scan out
+// of the node's reach: there the odometry's step is what is in doubt.
 TEST(RobotSlam, OdometryGateRefusesAMatchFarFromTheOdometry) {
   const auto world = synth::OfficeLoop();
   const auto path = LoopPath(1);
-  auto run = [&](double gate_m) {
+  auto run = [&](double gate_m, bool bridge = false) {
     graph::Graph graph;
-    RobotSlam slam(RobotId{0}, &graph, GatedOdometryOptions(gate_m), path.front());
+    SlamOptions options = GatedOdometryOptions(gate_m);
+    options.odometry_bridges_failures = bridge;
+    options.new_node_distance_m = 0.2;  // the reach: 0.4 m, short of the 0.45 m jump
+    RobotSlam slam(RobotId{0}, &graph, options, path.front());
     for (int i = 0; i < 20; ++i) {
       slam.AddScan(ScanAt(world, path[i], i, 0.2 * i), Between(path.front(), path[i]));
     }
     const SE2 jumped = path[20] * SE2(0.45, 0.0, 0.0);
     const ScanEvent e = slam.AddScan(ScanAt(world, path[20], 20, 4.0), Between(path.front(), jumped));
-    return std::make_pair(e, slam.stats().odometry_rejections);
+    return std::make_tuple(e, slam.stats().odometry_rejections, slam.stats().bridges);
   };
-  const auto [gated, rejections] = run(0.3);
+  const auto [gated, rejections, no_bridges] = run(0.3);
   EXPECT_EQ(gated, ScanEvent::kMatchFailed);
   EXPECT_EQ(rejections, 1u);
-  const auto [open, none] = run(0.0);
+  const auto [gated_bridging, rejections_bridging, bridges] = run(0.3, true);
+  EXPECT_EQ(gated_bridging, ScanEvent::kMatchFailed);
+  EXPECT_EQ(rejections_bridging, 1u);
+  EXPECT_EQ(bridges, 0u);
+  const auto [open, none, open_bridges] = run(0.0);
   EXPECT_NE(open, ScanEvent::kMatchFailed);
   EXPECT_EQ(none, 0u);
 }
