@@ -45,6 +45,12 @@ const char* ToString(ScanEvent e) {
 
 namespace {
 
+// The odometry repeats its reading: nothing new measured (a robot standing, or a frozen reading).
+bool SameReading(const std::optional<SE2>& odom, const std::optional<SE2>& last) {
+  return odom && last && odom->x() == last->x() && odom->y() == last->y() &&
+         odom->theta() == last->theta();
+}
+
 matching::CorrelativeMatcherOptions CorrelativeOptions(
     const matching::WeightedScanMatcherOptions& refine, double window_m, double window_rad) {
   matching::CorrelativeMatcherOptions c;
@@ -101,10 +107,7 @@ std::optional<SE2> RobotSlam::OdometryPrediction(const std::optional<SE2>& odom)
   if (options_.motion_prior != MotionPrior::kOdometry || !odom || !anchor_ || !last_odom_) {
     return std::nullopt;
   }
-  const SE2& last = *last_odom_;
-  if (odom->x() == last.x() && odom->y() == last.y() && odom->theta() == last.theta()) {
-    return std::nullopt;  // the same reading again: nothing new measured
-  }
+  if (SameReading(odom, last_odom_)) return std::nullopt;
   SE2 node_T_anchor;
   if (anchor_->node != *current_) {
     const auto snapshot = graph_->Snapshot();
@@ -487,10 +490,8 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     if (event == ScanEvent::kRefused) return event;  // no node yet: nothing to record against
   } else {
     const SE2 before = world_T_robot();
-    const bool odometry_repeats = options_.motion_prior == MotionPrior::kOdometry && odom &&
-                                  last_odom_ && odom->x() == last_odom_->x() &&
-                                  odom->y() == last_odom_->y() &&
-                                  odom->theta() == last_odom_->theta();
+    const bool odometry_repeats =
+        options_.motion_prior == MotionPrior::kOdometry && SameReading(odom, last_odom_);
     StepPrior prior = MakePrior(odom);
     matching::PreparedScan prepared = matcher_.Prepare(*scan);
     matching::MatchResult m = MatchCurrent(prepared, &prior);
@@ -556,9 +557,8 @@ ScanEvent RobotSlam::AddScan(std::shared_ptr<const scan::LaserScan> scan,
     }
   }
   if (odom) {
-    const bool fresh = !last_odom_ || odom->x() != last_odom_->x() ||
-                       odom->y() != last_odom_->y() || odom->theta() != last_odom_->theta();
-    if (fresh || !anchor_ || event == ScanEvent::kFirstNode || event == ScanEvent::kLost) {
+    if (!SameReading(odom, last_odom_) || !anchor_ || event == ScanEvent::kFirstNode ||
+        event == ScanEvent::kLost) {
       anchor_ = OdometryAnchor{*current_, node_T_robot_, *odom};
     }
     last_odom_ = odom;
