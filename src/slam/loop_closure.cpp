@@ -200,18 +200,25 @@ ClosureSearchOptions SearchOptionsOf(const LoopClosureOptions& o) {
   return s;
 }
 
-// `data` with the closures added and refitted; a closure that disagrees with the rest after the
-// refit (audit_max_sigma) is dropped from *closures and the refit done again without it. The
-// `trusted` closures (through a unique landmark, whose correction was bounded by
-// max_correction_m) are neither robust nor audited: a lone true closure after real drift sits
-// many sigmas of its own covariance from an over-confident chain, and only another closure, not
-// the chain, could say it is wrong.
+// `data` with the closures added and refitted. After the refit, audited twice over:
+// - a closure that disagrees with the rest (audit_max_sigma) is dropped;
+// - a sequential link stretched beyond audit_max_sigma means closures outvoted the track's own
+//   measured step: closures that agree with each other and not with the track (a robot turning
+//   on the spot, matched twice to one aliased place along a corridor, pulled its last 15 nodes
+//   0.66 m off its correct step: maps/large seed 8, Robot7). The closures with an end within
+//   proximity_consensus_nodes of that link on its track are dropped, on both sides of it: the
+//   track's step stands, and the refit cannot say which side's closures are the wrong ones.
+// Then the refit is done again without them (at most twice). The `trusted` closures (through a
+// unique landmark, whose correction was bounded by max_correction_m) are neither robust nor
+// audited: a lone true closure after real drift sits many sigmas of its own covariance from an
+// over-confident chain, and only another closure, not the chain, could say it is wrong.
 Result<std::shared_ptr<const graph::GraphData>> RefitAudited(const graph::GraphData& data,
                                                             std::vector<graph::Link>* closures,
                                                             const LoopClosureOptions& options,
                                                             LoopClosureReport& report,
                                                             bool first_pass,
                                                             const std::set<NodePair>& trusted) {
+  constexpr int kMaxRounds = 3;
   for (int round = 0;; ++round) {
     graph::Graph work(data);
     std::vector<graph::Link> added;
@@ -223,11 +230,17 @@ Result<std::shared_ptr<const graph::GraphData>> RefitAudited(const graph::GraphD
       return st.error();
     }
     auto refitted = work.Snapshot();
-    if (options.audit_max_sigma <= 0.0 || round > 0) return refitted;
+    if (options.audit_max_sigma <= 0.0 || round + 1 >= kMaxRounds) return refitted;
+    const std::vector<TrackSegment> stretched = StretchedSegments(*refitted, options);
+    report.sequential_stretched += stretched.size();
     const std::size_t before = closures->size();
     std::erase_if(*closures, [&](const graph::Link& l) {
-      return trusted.count(Ordered(l.from, l.to)) == 0 &&
-             WhitenedResidual(*refitted, l, options) > options.audit_max_sigma;
+      if (trusted.count(Ordered(l.from, l.to)) > 0) return false;
+      for (const TrackSegment& segment : stretched) {
+        if (segment.Holds(l.from) || segment.Holds(l.to)) return true;
+      }
+      // The closures' own audit, once: later rounds only settle stretched tracks.
+      return round == 0 && WhitenedResidual(*refitted, l, options) > options.audit_max_sigma;
     });
     if (closures->size() == before) return refitted;
     report.closures_dropped += before - closures->size();
@@ -235,6 +248,25 @@ Result<std::shared_ptr<const graph::GraphData>> RefitAudited(const graph::GraphD
 }
 
 }  // namespace
+
+std::vector<TrackSegment> StretchedSegments(const graph::GraphData& refitted,
+                                            const LoopClosureOptions& o) {
+  std::vector<TrackSegment> out;
+  if (o.audit_max_sigma <= 0.0) return out;
+  const auto reach = static_cast<std::uint32_t>(std::max(0, o.proximity_consensus_nodes));
+  refitted.links().ForEach([&](const graph::Link& l) {
+    if (l.kind != graph::LinkKind::kOdometry || l.from.robot != l.to.robot) return;
+    // A link from a robot's first node, held at its known start by the refit: the start and the
+    // first step disagree, and the closures may be what sets it right (maps/large seed 10 of
+    // stop 24: a first link 9 deg off, which the closures at the crowded start mended).
+    if (l.from.index == 0 || l.to.index == 0) return;
+    if (WhitenedResidual(refitted, l, o) <= o.audit_max_sigma) return;
+    const std::uint32_t lo = std::min(l.from.index, l.to.index);
+    const std::uint32_t hi = std::max(l.from.index, l.to.index);
+    out.push_back({l.from.robot, lo > reach ? lo - reach : 0u, hi + reach});
+  });
+  return out;
+}
 
 Result<LoopClosureResult> CloseLoops(const graph::GraphData& data,
                                      const LoopClosureOptions& options,

@@ -89,7 +89,9 @@ struct LoopClosureOptions {
   // covariance away, and the loss would ignore it.
   double loss_scale = 3.0;
   // After the refit, a closure whose whitened residual exceeds this disagrees with the others
-  // and the tracks: it is dropped and the refit done again without it (0 = keep all).
+  // and the tracks: it is dropped and the refit done again without it (0 = keep all). A
+  // sequential link stretched beyond it drops the closures near it on its track (those within
+  // proximity_consensus_nodes): closures that outvoted the track's own step.
   double audit_max_sigma = 5.0;
   // Added to every link's covariance before the refit (standard deviations). WSM's own
   // covariance says a link is good to a millimetre along its strong directions while its real
@@ -109,6 +111,7 @@ struct LoopClosureReport {
   std::size_t proximity_ambiguous = 0;  // searches refused as ambiguous (proximity_ambiguity_ratio)
   std::size_t proximity_unconfirmed = 0;  // far matches that no neighbouring closure confirmed
   std::size_t closures_dropped = 0;   // closures the audit after the refit dropped
+  std::size_t sequential_stretched = 0;  // sequential links a refit stretched (audit_max_sigma)
   std::size_t components_before = 0, components_after = 0;
   double chi2_before = 0.0, chi2_after = 0.0;  // summed over the refitted components
   double time_s = 0.0;
@@ -119,6 +122,24 @@ struct LoopClosureResult {
   std::vector<graph::Link> added_links;           // the closures it holds beyond `data`'s
   LoopClosureReport report;
 };
+
+// A stretch of one robot's track, by node index (both ends included).
+struct TrackSegment {
+  RobotId robot;
+  std::uint32_t first = 0, last = 0;
+  bool Holds(const NodeId& n) const {
+    return n.robot == robot && n.index >= first && n.index <= last;
+  }
+};
+
+// The tracks around every sequential (odometry) link that the poses of `refitted` stretch
+// beyond options.audit_max_sigma (whitened, its covariance floored as in the refit): from
+// proximity_consensus_nodes before the link to as many after it. A refit stretches a track's
+// own measured step that far only when closures outvote it; CloseLoops drops the closures with
+// an end in such a segment and refits again. Links from a robot's first node (held at its
+// known start) are left out. Empty when audit_max_sigma is 0.
+std::vector<TrackSegment> StretchedSegments(const graph::GraphData& refitted,
+                                            const LoopClosureOptions& options);
 
 // Closes loops on `data`. Proximity closures are looked for from the nodes b of each robot whose
 // index is at least first_b[robot] (all for robots not named: an online closing passes the

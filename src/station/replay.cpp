@@ -67,6 +67,8 @@ std::string SummaryText(const ReplaySummary& s, const std::string& input) {
                             {"proximity_closures_contradicted",
                              std::to_string(s.proximity_unconfirmed)},
                             {"closures_dropped_after_refit", std::to_string(s.closures_dropped)},
+                            {"sequential_links_stretched",
+                             std::to_string(s.sequential_stretched)},
                             {"online_closings", std::to_string(s.online_closings)},
                             {"online_closure_links", std::to_string(s.online_closure_links)},
                             {"landmark_sightings", std::to_string(s.landmark_sightings)},
@@ -200,6 +202,7 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
   s.proximity_ambiguous = r.output.loops.proximity_ambiguous;
   s.proximity_unconfirmed = r.output.loops.proximity_unconfirmed;
   s.closures_dropped = r.output.loops.closures_dropped;
+  s.sequential_stretched = r.output.loops.sequential_stretched;
   const SourceStats& in = (*source)->stats();
   s.robots = r.output.tracks.size();
   s.landmarks = EstimateLandmarks(*snapshot).size();

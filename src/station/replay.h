@@ -42,8 +42,10 @@ struct ReplaySummary {
   std::size_t loop_candidates = 0, loop_landmarks = 0;
   std::size_t proximity_candidates = 0, proximity_links = 0;  // loop closing without landmarks
   // Proximity matches refused by the sanity test against the drift, far ones that their
-  // neighbours contradicted, and closures the audit after the refit dropped.
+  // neighbours contradicted, closures the audit after the refit dropped, and the sequential
+  // links a refit stretched (the closures near them were dropped).
   std::size_t proximity_refused = 0, proximity_unconfirmed = 0, closures_dropped = 0;
+  std::size_t sequential_stretched = 0;
   std::size_t proximity_ambiguous = 0;
   // Online loop closing (config::SlamConfig::online_every_nodes): passes run and the links
   // they added (the counts above are those of the last closing, before the outputs).

@@ -285,3 +285,54 @@ TEST(LoopClosure, ProximityOnTheOwnRecentTrackIsGatedByThePathUncertainty) {
 
 }  // namespace
 }  // namespace manifold::slam
+
+namespace manifold::slam {
+namespace {
+
+// A track whose estimate puts nodes 3 and 4 0.8 m apart where their link measured 0.5 m (good
+// to 2 cm: 13 sigmas with the 1 cm floor), and nodes 1 and 2 0.05 m off theirs (2 sigmas).
+// Only the first is stretched; its segment reaches proximity_consensus_nodes either side, on
+// that robot's track only. Nodes 0 and 1 are 0.8 m apart too, but node 0 is the robot's known
+// start, held by the refit: its link does not count.
+TEST(LoopClosure, AStretchedSequentialLinkMarksTheTrackAroundIt) {
+  const synth::World world = synth::RoomWithBoxes();
+  const Eigen::Matrix3d cov = Eigen::Vector3d(4e-4, 4e-4, 1e-5).asDiagonal();
+  graph::Graph g;
+  double x = -1.5;
+  NodeId prev =
+      *g.AddNode({RobotId{0}, 0.0, SE2(x, 0, 0), ScanAt(world, SE2(x, 0, 0), 1), std::nullopt});
+  for (int i = 1; i <= 6; ++i) {
+    x += i == 4 || i == 1 ? 0.8 : i == 2 ? 0.55 : 0.5;
+    prev = *g.AddLinkedNode(
+        {RobotId{0}, 1.0 * i, SE2(x, 0, 0), ScanAt(world, SE2(x, 0, 0), 1 + i), {}}, prev,
+        SE2(0.5, 0, 0), cov);
+  }
+  NodeId other =
+      *g.AddNode({RobotId{1}, 0.0, SE2(0, 1, 0), ScanAt(world, SE2(0, 1, 0), 9), std::nullopt});
+  ASSERT_TRUE(
+      g.AddLinkedNode({RobotId{1}, 1.0, SE2(0.5, 1, 0), ScanAt(world, SE2(0.5, 1, 0), 10), {}},
+                      other, SE2(0.5, 0, 0), cov)
+          .ok());
+  const auto data = g.Snapshot();
+
+  LoopClosureOptions options;
+  options.proximity_consensus_nodes = 2;
+  const std::vector<TrackSegment> stretched = StretchedSegments(*data, options);
+  ASSERT_EQ(stretched.size(), 1u);
+  EXPECT_EQ(stretched[0].robot, RobotId{0});
+  EXPECT_EQ(stretched[0].first, 1u);  // link 3 -> 4, two nodes either side
+  EXPECT_EQ(stretched[0].last, 6u);
+  EXPECT_FALSE(stretched[0].Holds(NodeId{RobotId{0}, 0}));
+  EXPECT_TRUE(stretched[0].Holds(NodeId{RobotId{0}, 6}));
+  EXPECT_FALSE(stretched[0].Holds(NodeId{RobotId{1}, 1}));
+
+  options.audit_max_sigma = 20.0;  // 13 sigmas is within it
+  EXPECT_TRUE(StretchedSegments(*data, options).empty());
+  options.audit_max_sigma = 0.0;  // no audit
+  EXPECT_TRUE(StretchedSegments(*data, options).empty());
+  options.audit_max_sigma = 1.5;  // now the 2-sigma link too
+  EXPECT_EQ(StretchedSegments(*data, options).size(), 2u);
+}
+
+}  // namespace
+}  // namespace manifold::slam
