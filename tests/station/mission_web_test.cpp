@@ -142,8 +142,10 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
   const std::uint64_t go = viewer.Act(kToken, "goto", "Robot2", target);
   const double goal_at = sim.server().sim_time_s();
   bool going = false, reached = false;
+  std::string goal_end;  // how the goal ended, if it did ("operator goal ..."; it shows 5 s)
   for (int k = 0; k < 200 && next() && !reached; ++k) {
     const auto* r2 = last->Robot("Robot2");
+    if (r2->detail.find("operator goal") != std::string::npos) goal_end = r2->detail;
     if (r2->state == "going to goal") {
       going = true;
       ASSERT_TRUE(r2->goal.has_value());
@@ -156,7 +158,8 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
   }
   EXPECT_TRUE(going);
   EXPECT_TRUE(reached) << "Robot2: " << last->Robot("Robot2")->state << " ("
-                       << last->Robot("Robot2")->detail << ")";
+                       << last->Robot("Robot2")->detail
+                       << "); the goal's end: " << (goal_end.empty() ? "not seen" : goal_end);
   EXPECT_EQ(viewer.Reply(go).value_or("no reply"), "");
   const double resumed_at = sim.server().sim_time_s();
   const std::uint64_t resume = viewer.Act(kToken, "resume", "Robot1");
