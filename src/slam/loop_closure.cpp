@@ -61,6 +61,9 @@ std::map<LandmarkId, std::vector<Sighting>> EligibleSightings(const graph::Graph
   return out;
 }
 
+// Every robot's first node is where the server spawned it, known exactly: the refit holds it.
+bool HeldByRefit(const NodeId& n) { return n.index == 0; }
+
 bool IsClosure(graph::LinkKind kind) {
   return kind == graph::LinkKind::kLoopClosure || kind == graph::LinkKind::kLandmarkMerge ||
          kind == graph::LinkKind::kReloc;
@@ -133,7 +136,7 @@ Status Refit(graph::Graph& work, const LoopClosureOptions& options, LoopClosureR
     // and the refit starts from the current poses (drift is small, no initialisation needed).
     oo.initialization = optimization::Initialization::kNone;
     for (std::size_t k = 0; k < pg->node_ids.size(); ++k) {
-      if (pg->node_ids[k].index == 0) {
+      if (HeldByRefit(pg->node_ids[k])) {
         if (!oo.fixed_vertex_id) {
           oo.fixed_vertex_id = pg->graph.vertices[k].id;
         } else {
@@ -259,7 +262,7 @@ std::vector<TrackSegment> StretchedSegments(const graph::GraphData& refitted,
     // A link from a robot's first node, held at its known start by the refit: the start and the
     // first step disagree, and the closures may be what sets it right (maps/large seed 10 of
     // stop 24: a first link 9 deg off, which the closures at the crowded start mended).
-    if (l.from.index == 0 || l.to.index == 0) return;
+    if (HeldByRefit(l.from) || HeldByRefit(l.to)) return;
     if (WhitenedResidual(refitted, l, o) <= o.audit_max_sigma) return;
     const std::uint32_t lo = std::min(l.from.index, l.to.index);
     const std::uint32_t hi = std::max(l.from.index, l.to.index);

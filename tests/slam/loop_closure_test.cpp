@@ -283,12 +283,6 @@ TEST(LoopClosure, ProximityOnTheOwnRecentTrackIsGatedByThePathUncertainty) {
   EXPECT_NEAR(taken->graph->FindNode(last)->world_T_node.x() - 1.0, 0.0875, 0.01);
 }
 
-}  // namespace
-}  // namespace manifold::slam
-
-namespace manifold::slam {
-namespace {
-
 // A track whose estimate puts nodes 3 and 4 0.8 m apart where their link measured 0.5 m (good
 // to 2 cm: 13 sigmas with the 1 cm floor), and nodes 1 and 2 0.05 m off theirs (2 sigmas).
 // Only the first is stretched; its segment reaches proximity_consensus_nodes either side, on
