@@ -269,6 +269,14 @@ void MissionRun::ControlStep() {
     drive.right = d.command.wheels.right_radps;
     static_cast<void>(robots_[d.robot]->Send(drive));
   }
+  // How an operator's goal ended goes to the status too: the view shows it only for a while.
+  const auto& commands = control_->last_commands();
+  for (std::size_t i = 0; i < commands.size() && i < life_.size(); ++i) {
+    if (commands[i].note != life_[i].note && !commands[i].note.empty()) {
+      EmitStatus(robots_[i]->spawn().name + ": " + commands[i].note);
+    }
+    life_[i].note = commands[i].note;
+  }
   DropTags(*snapshot);
 }
 

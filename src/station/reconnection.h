@@ -22,6 +22,7 @@ struct RobotLife {
   double reconnect_at_s = 0.0;  // mission clock, when reconnect_pending
   int spawn_asks = 0;           // INITs sent again in this session (a refused spawn)
   int session = -1;             // the session spawn_asks counts for
+  std::string note;             // the planner's last note (an operator goal's end), said once
 };
 
 struct ReconnectPolicy {

@@ -142,24 +142,30 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
   const std::uint64_t go = viewer.Act(kToken, "goto", "Robot2", target);
   const double goal_at = sim.server().sim_time_s();
   bool going = false, reached = false;
-  std::string goal_end;  // how the goal ended, if it did ("operator goal ..."; it shows 5 s)
+  // How the goal ended: the mission's status says it once ("Robot2: operator goal reached",
+  // "... unreachable", "... given up"); the view shows it only for 5 s of simulated time, which a
+  // view at 2 Hz of wall time can miss on a loaded machine.
+  const auto goal_end = [&] {
+    const std::string text = lines.Get();
+    const std::size_t at = text.find("Robot2: operator goal");
+    return at == std::string::npos ? std::string("not seen")
+                                   : text.substr(at, text.find('\n', at) - at);
+  };
   for (int k = 0; k < 200 && next() && !reached; ++k) {
     const auto* r2 = last->Robot("Robot2");
-    if (r2->detail.find("operator goal") != std::string::npos) goal_end = r2->detail;
     if (r2->state == "going to goal") {
       going = true;
       ASSERT_TRUE(r2->goal.has_value());
       EXPECT_NEAR(r2->goal->x, target->x, 0.01);
       EXPECT_NEAR(r2->goal->y, target->y, 0.01);
     }
-    reached = going && r2->detail.find("operator goal reached") != std::string::npos;
+    reached = going && goal_end() == "Robot2: operator goal reached";
     EXPECT_EQ(last->Robot("Robot1")->state, "paused");
     if (last->clock_s > 70.0) break;
   }
   EXPECT_TRUE(going);
   EXPECT_TRUE(reached) << "Robot2: " << last->Robot("Robot2")->state << " ("
-                       << last->Robot("Robot2")->detail
-                       << "); the goal's end: " << (goal_end.empty() ? "not seen" : goal_end);
+                       << last->Robot("Robot2")->detail << "); the goal's end: " << goal_end();
   EXPECT_EQ(viewer.Reply(go).value_or("no reply"), "");
   const double resumed_at = sim.server().sim_time_s();
   const std::uint64_t resume = viewer.Act(kToken, "resume", "Robot1");
