@@ -326,7 +326,9 @@ TEST(Mission, ARobotWhoseStartIsTakenIsSpawnedOnceItIsFree) {
   // asks again after each stall_after_s of silence; Robot1 has driven off by then.
   const fs::path dir = testing::FreshTestDir("mission");
   Simulator sim(4.0, "");
-  MissionOptions o = Options(sim.port(), dir / "out", 2, 30.0);
+  // 60 s: time after the last ask (24 sim s) for Robot2's scans, should Robot1 be slow to leave
+  // the spot on a loaded machine (the test failed once beside the full suite with 30 s).
+  MissionOptions o = Options(sim.port(), dir / "out", 2, 60.0);
   o.config.robots = {{"Robot1", "USARBot.P2AT", "Start1", std::nullopt},
                      {"Robot2", "USARBot.P2AT", "Start1", std::nullopt}};
   o.config.stall_after_s = 2.0;  // wall: asks at 2, 4 and 6 s (8, 16, 24 sim s in Release)
