@@ -67,12 +67,12 @@ std::vector<const Node*> Nearby(const std::map<RobotId, std::vector<const Node*>
 }
 
 // The candidates whose drift brings them within reach, nearest first per robot.
-std::vector<Candidate> WithinDrift(const graph::GraphData& data, const Node& b,
+std::vector<Candidate> WithinDrift(const PathGraph& links, const Node& b,
                                    const std::vector<const Node*>& nearby,
                                    const ClosureSearchOptions& o, double radius_m) {
   std::vector<NodeId> targets;
   for (const Node* a : nearby) targets.push_back(a->id);
-  const auto paths = PathUncertainty(data, b.id, targets, o.drift);
+  const auto paths = links.Uncertainty(b.id, targets);
   std::vector<Candidate> out;
   for (const Node* a : nearby) {
     const SE2 a_T_b = Between(a->world_T_node, b.world_T_node);
@@ -177,6 +177,7 @@ std::vector<FoundClosure> SearchClosures(
     if (it == prepared->end()) it = prepared->emplace(n.id, matcher.Prepare(*n.scan)).first;
     return it->second;
   };
+  const PathGraph paths(data, o.drift);
   ScanToMapOptions match = o.match;
   match.window = {o.sigmas, o.min_window_m, o.max_window_m, o.min_window_rad, o.max_window_rad};
   std::vector<FoundClosure> out;
@@ -192,7 +193,7 @@ std::vector<FoundClosure> SearchClosures(
               : o.radius_m;
       const std::vector<const Node*> nearby = Nearby(by_robot, b, o, seen, radius_m);
       if (nearby.empty()) continue;
-      for (const Candidate& c : WithinDrift(data, b, nearby, o, radius_m)) {
+      for (const Candidate& c : WithinDrift(paths, b, nearby, o, radius_m)) {
         seen.insert(Ordered(c.a->id, b.id));
         ++stats->pairs;
         StepPrior prior;

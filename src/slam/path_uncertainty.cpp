@@ -16,14 +16,9 @@ namespace {
 
 using geometry::SE2;
 
-struct Step {
-  std::size_t link = 0;
-  bool forward = true;  // traversed from -> to
-};
-
 // The link's covariance, its translation no more uncertain than the ceiling (eigenvalues of the
 // x-y block clamped; its correlation with the rotation dropped where clamped), then floored.
-Eigen::Matrix3d Bounded(const graph::Link& link, const PathUncertaintyOptions& o) {
+Eigen::Matrix3d BoundedCovariance(const graph::Link& link, const PathUncertaintyOptions& o) {
   Eigen::Matrix3d c = link.covariance;
   if (o.ceiling_m > 0.0) {
     const double cap = o.ceiling_m + o.ceiling_per_m * link.from_T_to.translation().Norm();
@@ -41,10 +36,10 @@ Eigen::Matrix3d Bounded(const graph::Link& link, const PathUncertaintyOptions& o
   return c + Eigen::Matrix3d(floor.asDiagonal());
 }
 
-// The link as seen walking it: its delta and bounded covariance in the frame of where it starts.
-void Walk(const graph::Link& link, bool forward, const PathUncertaintyOptions& o, SE2* delta,
+// The link as seen walking it: its delta and bounded covariance `c` in the frame of where it
+// starts.
+void Walk(const graph::Link& link, const Eigen::Matrix3d& c, bool forward, SE2* delta,
           Eigen::Matrix3d* cov) {
-  const Eigen::Matrix3d c = Bounded(link, o);
   if (forward) {
     *delta = link.from_T_to;
     *cov = c;
@@ -56,20 +51,31 @@ void Walk(const graph::Link& link, bool forward, const PathUncertaintyOptions& o
 
 }  // namespace
 
-std::unordered_map<NodeId, Eigen::Matrix3d> PathUncertainty(const graph::GraphData& data,
-                                                            NodeId from,
-                                                            const std::vector<NodeId>& targets,
-                                                            const PathUncertaintyOptions& o) {
-  std::unordered_map<NodeId, std::vector<Step>> adjacent;
+PathGraph::PathGraph(const graph::GraphData& data, const PathUncertaintyOptions& o)
+    : data_(data), options_(o) {
   const auto& links = data.links();
   for (std::size_t k = 0; k < links.size(); ++k) {
-    adjacent[links[k].from].push_back({k, true});
-    adjacent[links[k].to].push_back({k, false});
+    adjacent_[links[k].from].push_back({k, true});
+    adjacent_[links[k].to].push_back({k, false});
   }
-  auto cost_of = [&](const graph::Link& l) {
-    const Eigen::Matrix3d c = Bounded(l, o);
-    return c(0, 0) + c(1, 1) + o.lever_m * o.lever_m * c(2, 2);
-  };
+  bounded_.resize(links.size());
+  cost_.resize(links.size());
+  known_.assign(links.size(), false);
+}
+
+const Eigen::Matrix3d& PathGraph::Bounded(std::size_t k) const {
+  if (!known_[k]) {
+    const Eigen::Matrix3d c = BoundedCovariance(data_.links()[k], options_);
+    bounded_[k] = c;
+    cost_[k] = c(0, 0) + c(1, 1) + options_.lever_m * options_.lever_m * c(2, 2);
+    known_[k] = true;
+  }
+  return bounded_[k];
+}
+
+std::unordered_map<NodeId, Eigen::Matrix3d> PathGraph::Uncertainty(
+    NodeId from, const std::vector<NodeId>& targets) const {
+  const auto& links = data_.links();
   std::unordered_set<NodeId> wanted(targets.begin(), targets.end());
   wanted.erase(from);
   std::unordered_map<NodeId, double> cost{{from, 0.0}};
@@ -83,10 +89,13 @@ std::unordered_map<NodeId, Eigen::Matrix3d> PathUncertainty(const graph::GraphDa
     queue.pop();
     if (!done.insert(node).second) continue;
     wanted.erase(node);
-    for (const Step& s : adjacent[node]) {
+    const auto adjacent = adjacent_.find(node);
+    if (adjacent == adjacent_.end()) continue;
+    for (const Step& s : adjacent->second) {
       const graph::Link& l = links[s.link];
       const NodeId next = s.forward ? l.to : l.from;
-      const double nc = c + cost_of(l);
+      Bounded(s.link);
+      const double nc = c + cost_[s.link];
       const auto it = cost.find(next);
       if (it != cost.end() && it->second <= nc) continue;
       cost[next] = nc;
@@ -112,13 +121,20 @@ std::unordered_map<NodeId, Eigen::Matrix3d> PathUncertainty(const graph::GraphDa
     for (auto it = path.rbegin(); it != path.rend(); ++it) {
       SE2 delta;
       Eigen::Matrix3d link_cov;
-      Walk(links[it->link], it->forward, o, &delta, &link_cov);
+      Walk(links[it->link], Bounded(it->link), it->forward, &delta, &link_cov);
       cov = geometry::ComposeCovariance(pose, cov, delta, link_cov);
       pose = pose * delta;
     }
     out[target] = cov;
   }
   return out;
+}
+
+std::unordered_map<NodeId, Eigen::Matrix3d> PathUncertainty(const graph::GraphData& data,
+                                                            NodeId from,
+                                                            const std::vector<NodeId>& targets,
+                                                            const PathUncertaintyOptions& o) {
+  return PathGraph(data, o).Uncertainty(from, targets);
 }
 
 }  // namespace manifold::slam

@@ -31,8 +31,35 @@ struct PathUncertaintyOptions {
   double ceiling_per_m = 0.2;
 };
 
-// Covariance of from_T_target in `from`'s frame for each target reachable from `from` through
-// links (targets not reachable are absent). Stops once every target is reached.
+// The links of a graph prepared for many path queries: who links to whom, and every link's
+// bounded covariance and path cost, each computed once, when a query first needs it (loop
+// closing asks from every node). Not for concurrent queries.
+class PathGraph {
+ public:
+  PathGraph(const graph::GraphData& data, const PathUncertaintyOptions& options = {});
+
+  // Covariance of from_T_target in `from`'s frame for each target reachable from `from` through
+  // links (targets not reachable are absent). Stops once every target is reached.
+  std::unordered_map<NodeId, Eigen::Matrix3d> Uncertainty(NodeId from,
+                                                          const std::vector<NodeId>& targets) const;
+
+ private:
+  struct Step {
+    std::size_t link = 0;
+    bool forward = true;  // traversed from -> to
+  };
+  // The link's bounded covariance (and its cost, in cost_).
+  const Eigen::Matrix3d& Bounded(std::size_t link) const;
+
+  const graph::GraphData& data_;
+  PathUncertaintyOptions options_;
+  std::unordered_map<NodeId, std::vector<Step>> adjacent_;
+  mutable std::vector<Eigen::Matrix3d> bounded_;  // per link, once known
+  mutable std::vector<double> cost_;              // per link, once known
+  mutable std::vector<bool> known_;
+};
+
+// PathGraph(data, options).Uncertainty(from, targets), for a single query.
 std::unordered_map<NodeId, Eigen::Matrix3d> PathUncertainty(
     const graph::GraphData& data, NodeId from, const std::vector<NodeId>& targets,
     const PathUncertaintyOptions& options = {});
