@@ -31,12 +31,12 @@ class LookupTable {
     for (const PreparedPoint& p : ref.points) Stamp(p.p, reach, sigma_m);
   }
 
-  float At(const Point2& q) const {
-    const int cx = static_cast<int>((q.x - origin_.x) / res_ + 0.5);
-    const int cy = static_cast<int>((q.y - origin_.y) / res_ + 0.5);
-    if (q.x < origin_.x || q.y < origin_.y || cx >= width_ || cy >= height_) return 0.0f;
-    return cells_[static_cast<std::size_t>(cy) * width_ + cx];
-  }
+  // The cell of q: x = (q.x - origin) / resolution rounded (and y); it may lie off the table.
+  int CellX(double qx) const { return static_cast<int>(std::floor((qx - origin_.x) / res_ + 0.5)); }
+  int CellY(double qy) const { return static_cast<int>(std::floor((qy - origin_.y) / res_ + 0.5)); }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const float* Row(int y) const { return cells_.data() + static_cast<std::size_t>(y) * width_; }
 
  private:
   void Stamp(const Point2& p, int reach, double sigma_m) {
@@ -69,25 +69,38 @@ SE2 CorrelativeMatcher::Search(const PreparedScan& reference, const PreparedScan
   const CorrelativeMatcherOptions& o = options_;
   if (reference.points.empty() || current.points.empty()) return initial_guess;
   const LookupTable table(reference, o.resolution_m, o.smoothing_sigma_m, o.linear_window_m);
-  std::vector<Point2> rotated;
-  rotated.reserve(current.points.size() / std::max(1, o.point_stride) + 1);
   const int nt = static_cast<int>(o.angular_window_rad / o.angular_step_rad);
   const int nl = static_cast<int>(o.linear_window_m / o.resolution_m);
+  const int side = 2 * nl + 1;
+  // Per rotation, every translation's score at once: each current point adds the table's row
+  // segment under it (translations step by one cell) to the scores, points in scan order, so
+  // that every pose sums the same values in the same order as scoring it alone would.
+  std::vector<double> scores(static_cast<std::size_t>(side) * side);
   double best_score = -1.0;
   SE2 best = initial_guess;
   for (int it = -nt; it <= nt; ++it) {
     const SE2 rot(0.0, 0.0, initial_guess.theta() + it * o.angular_step_rad);
-    rotated.clear();
+    std::fill(scores.begin(), scores.end(), 0.0);
     for (std::size_t k = 0; k < current.points.size(); k += std::max(1, o.point_stride)) {
-      rotated.push_back(rot.Rotate(current.points[k].p));
+      const Point2 q = rot.Rotate(current.points[k].p) + initial_guess.translation();
+      // Translation (ix, iy) puts the point in cell (cx + ix, cy + iy); off the table it adds
+      // nothing.
+      const int cx = table.CellX(q.x), cy = table.CellY(q.y);
+      const int ix0 = std::max(-nl, -cx), ix1 = std::min(nl, table.width() - 1 - cx);
+      for (int iy = std::max(-nl, -cy); iy <= std::min(nl, table.height() - 1 - cy); ++iy) {
+        const float* row = table.Row(cy + iy) + cx;
+        double* out = scores.data() + static_cast<std::size_t>(iy + nl) * side + nl;
+        for (int ix = ix0; ix <= ix1; ++ix) out[ix] += row[ix];
+      }
     }
     for (int iy = -nl; iy <= nl; ++iy) {
       for (int ix = -nl; ix <= nl; ++ix) {
-        const Point2 t{initial_guess.x() + ix * o.resolution_m,
-                       initial_guess.y() + iy * o.resolution_m};
-        double score = 0.0;
-        for (const Point2& p : rotated) score += table.At(p + t);
-        if (score > best_score) best_score = score, best = SE2(t.x, t.y, rot.theta());
+        const double score = scores[static_cast<std::size_t>(iy + nl) * side + ix + nl];
+        if (score > best_score) {
+          best_score = score;
+          best = SE2(initial_guess.x() + ix * o.resolution_m,
+                     initial_guess.y() + iy * o.resolution_m, rot.theta());
+        }
       }
     }
   }
