@@ -9,7 +9,7 @@ manifold_module(station
           reading_validator.cpp reconnection.cpp recent_poses.cpp replay.cpp replay_view.cpp
           landmark_runs.cpp online_closer.cpp report_export.cpp robot_tracks.cpp robot_session.cpp scan_source.cpp
           session_recorder.cpp sim_clock.cpp startup.cpp stream_decoder.cpp tag_drop.cpp
-          team_board.cpp team_mask.cpp view_builder.cpp watchdog.cpp
+          team_board.cpp team_mask.cpp team_mask_log.cpp view_builder.cpp watchdog.cpp
   DEPS manifold::common manifold::geometry manifold::scan manifold::grid manifold::graph
        manifold::optimization manifold::slam manifold::mapping manifold::exploration
        manifold::usarsim manifold::usarsim_client manifold::io manifold::config manifold::web

@@ -23,6 +23,7 @@
 #include "station/startup.h"
 #include "station/tag_drop.h"
 #include "station/team_board.h"
+#include "station/team_mask_log.h"
 #include "station/watchdog.h"
 #include "usarsim/messages.h"
 
@@ -329,7 +330,8 @@ Result<std::vector<config::MissionRobot>> MissionRun::OpenRecorder() {
   for (const auto& r : *provisional) names += (names.empty() ? "" : ",") + r.name;
   io::SessionMetadata metadata = {{"start_utc", FormatWallClockNow("%Y-%m-%dT%H:%M:%SZ", true)},
                                   {"server", Server()},
-                                  {"robots", names}};
+                                  {"robots", names},
+                                  {kTeamMasksKey, "recorded"}};  // team_mask_log.h
   for (const auto& m : options_.metadata) metadata.push_back(m);
   auto recorder =
       SessionRecorder::Create(options_.out_dir + "/session.log", metadata, options_.overwrite);

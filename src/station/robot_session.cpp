@@ -48,6 +48,12 @@ RobotSession::RobotSession(RobotId id, RobotSpawn spawn, RobotSessionOptions opt
       mapper_(id, spawn_.name, graph, slam, team),
       queue_(InputQueueOptions{options_.max_queued_events, options_.max_queued_bytes}) {
   options_.connection.label = spawn_.name;
+  if (recorder_ != nullptr && team != nullptr) {
+    // The positions each scan is masked with go into the session log, for an exact replay.
+    mapper_.RecordMasksWith([this](double time_s, const std::vector<geometry::Point2>& others) {
+      recorder_->RecordComment(FormatTeamMask(spawn_.name, time_s, others));
+    });
+  }
 }
 
 RobotSession::~RobotSession() { StopSession(); }

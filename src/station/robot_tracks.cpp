@@ -46,7 +46,14 @@ slam::ScanEvent RobotTracks::OnScan(const ScanInput& e) {
     } else if (last_odom_ && e.odom_T_robot) {
       guess = guess * (last_odom_->Inverse() * *e.odom_T_robot);
     }
-    scan = MaskTeammates(scan, guess, team_->Others(robot_, scan->timestamp_s, kTeamMaxDtS));
+    // Only the teammates in the laser's reach can be masked: the others are left out of the
+    // recording too.
+    const std::vector<geometry::Point2> others =
+        recorded_masks_ != nullptr
+            ? recorded_masks_->Take(name_, scan->timestamp_s)
+            : TeammatesInReach(*scan, guess, team_->Others(robot_, scan->timestamp_s, kTeamMaxDtS));
+    if (mask_sink_ && !others.empty()) mask_sink_(scan->timestamp_s, others);
+    scan = MaskTeammates(scan, guess, others);
   }
   const slam::ScanEvent event = slam_->AddScan(scan, e.odom_T_robot);
   last_scan_ = e.scan;

@@ -11,6 +11,7 @@
 // Single-threaded; the Graph is shared and thread-safe.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,7 @@
 #include "station/recent_poses.h"
 #include "station/stream_decoder.h"
 #include "station/team_board.h"
+#include "station/team_mask_log.h"
 
 namespace manifold::station {
 
@@ -58,6 +60,16 @@ class RobotTracks {
   // latest positions taken out (team_mask.h), and the robot's own position is published there.
   RobotTracks(RobotId robot, std::string name, graph::Graph* graph,
               const slam::SlamOptions& options, TeamBoard* team = nullptr);
+
+  // Live: `recorded` gets the teammate positions each scan is masked with (when there are
+  // any), for the session log (team_mask_log.h).
+  void RecordMasksWith(
+      std::function<void(double time_s, const std::vector<geometry::Point2>&)> recorded) {
+    mask_sink_ = std::move(recorded);
+  }
+  // Replay: mask each scan with the positions the live mission recorded for it, not with the
+  // team board's (which the log's order fills differently from the live threads).
+  void UseRecordedMasks(RecordedTeamMasks* masks) { recorded_masks_ = masks; }
 
   slam::ScanEvent OnScan(const ScanInput& scan);
   void OnSighting(const SightingInput& sighting);
@@ -108,6 +120,8 @@ class RobotTracks {
   graph::Graph* graph_;
   slam::SlamOptions options_;
   TeamBoard* team_;
+  std::function<void(double, const std::vector<geometry::Point2>&)> mask_sink_;
+  RecordedTeamMasks* recorded_masks_ = nullptr;
   std::unique_ptr<slam::RobotSlam> slam_;
   std::vector<std::unique_ptr<slam::RobotSlam>> finished_;  // earlier tracks
   std::shared_ptr<const scan::LaserScan> last_scan_;

@@ -24,16 +24,26 @@ std::vector<geometry::Point2> OthersAt(const std::vector<TeammatePositions>& tea
   return out;
 }
 
+std::vector<geometry::Point2> TeammatesInReach(const scan::LaserScan& scan,
+                                               const geometry::SE2& world_T_robot,
+                                               const std::vector<geometry::Point2>& others,
+                                               double radius_m) {
+  const geometry::Point2 laser = (world_T_robot * scan.robot_T_laser).translation();
+  const double reach = scan.range_max_m + radius_m;
+  std::vector<geometry::Point2> near;
+  for (const auto& o : others) {
+    if ((o - laser).Norm() < reach) near.push_back(o);
+  }
+  return near;
+}
+
 std::shared_ptr<const scan::LaserScan> MaskTeammates(
     const std::shared_ptr<const scan::LaserScan>& scan, const geometry::SE2& world_T_robot,
     const std::vector<geometry::Point2>& others, double radius_m) {
   if (!scan || others.empty()) return scan;
   const geometry::SE2 world_T_laser = world_T_robot * scan->robot_T_laser;
-  const double reach = scan->range_max_m + radius_m;
-  std::vector<geometry::Point2> near;
-  for (const auto& o : others) {
-    if ((o - world_T_laser.translation()).Norm() < reach) near.push_back(o);
-  }
+  const std::vector<geometry::Point2> near =
+      TeammatesInReach(*scan, world_T_robot, others, radius_m);
   if (near.empty()) return scan;
   std::shared_ptr<scan::LaserScan> masked;
   const double r2 = radius_m * radius_m;

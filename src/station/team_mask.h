@@ -27,6 +27,13 @@ struct TeammatePositions {
 std::vector<geometry::Point2> OthersAt(const std::vector<TeammatePositions>& team, RobotId self,
                                        double time_s, double max_dt_s = 0.3);
 
+// Those of `others` that can be within radius_m of one of the scan's beam ends (within its
+// maximum range of the laser, plus radius_m): the only ones MaskTeammates takes beams for.
+std::vector<geometry::Point2> TeammatesInReach(const scan::LaserScan& scan,
+                                               const geometry::SE2& world_T_robot,
+                                               const std::vector<geometry::Point2>& others,
+                                               double radius_m = 0.5);
+
 // The scan with the beams ending within radius_m of any of `others` (world frame) set to NaN;
 // the same pointer when nothing is masked.
 std::shared_ptr<const scan::LaserScan> MaskTeammates(

@@ -1,7 +1,8 @@
 manifold_test(station_replay_test SOURCES replay_test.cpp
               DEPS manifold::station manifold::test_support web_test_support)
 manifold_test(station_stream_test SOURCES stream_decoder_test.cpp reading_validator_test.cpp
-              live_map_test.cpp team_board_test.cpp team_mask_test.cpp recent_poses_test.cpp robot_tracks_test.cpp
+              live_map_test.cpp team_board_test.cpp team_mask_test.cpp team_mask_log_test.cpp
+              recent_poses_test.cpp robot_tracks_test.cpp
               laser_reask_test.cpp input_queue_test.cpp landmark_runs_test.cpp record_budget_test.cpp
               DEPS manifold::station manifold::test_support)
 # The mission's units, each on its own with fakes and a manual clock.
