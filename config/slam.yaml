@@ -110,7 +110,8 @@ loop_closure:               # before the outputs, on a copy of the graph (slam/l
   covariance_floor_rad: 0.003  # covariance is over-confident along its strong directions
   loss_scale: 3.0           # Cauchy scale (whitened units) on the closures; 0 = no robust loss
   audit_max_sigma: 5.0      # after the refit a closure this many sigmas off is dropped (0 = keep),
-                            # and so are the closures near a sequential link stretched this far
+                            # and so are the closures near a sequential link (or a run of
+                            # them) stretched this far
   online_every_nodes: -1    # also close loops and refit the graph the SLAM goes on from every
                             # this many new nodes of the whole graph, in live missions and
                             # replays alike; 0 = only before the outputs; -1 = every 25

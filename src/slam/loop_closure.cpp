@@ -257,17 +257,79 @@ std::vector<TrackSegment> StretchedSegments(const graph::GraphData& refitted,
   std::vector<TrackSegment> out;
   if (o.audit_max_sigma <= 0.0) return out;
   const auto reach = static_cast<std::uint32_t>(std::max(0, o.proximity_consensus_nodes));
+  // Each robot's sequential links by the index they start from; links from a robot's first
+  // node, held at its known start by the refit, are left out: the start and the first step
+  // disagree, and the closures may be what sets it right (maps/large seed 10 of stop 24: a
+  // first link 9 deg off, which the closures at the crowded start mended).
+  std::map<RobotId, std::map<std::uint32_t, const graph::Link*>> chains;
   refitted.links().ForEach([&](const graph::Link& l) {
     if (l.kind != graph::LinkKind::kOdometry || l.from.robot != l.to.robot) return;
-    // A link from a robot's first node, held at its known start by the refit: the start and the
-    // first step disagree, and the closures may be what sets it right (maps/large seed 10 of
-    // stop 24: a first link 9 deg off, which the closures at the crowded start mended).
     if (HeldByRefit(l.from) || HeldByRefit(l.to)) return;
-    if (WhitenedResidual(refitted, l, o) <= o.audit_max_sigma) return;
-    const std::uint32_t lo = std::min(l.from.index, l.to.index);
-    const std::uint32_t hi = std::max(l.from.index, l.to.index);
-    out.push_back({l.from.robot, lo > reach ? lo - reach : 0u, hi + reach});
+    if (l.to.index == l.from.index + 1) {
+      chains[l.from.robot][l.from.index] = &l;  // tested below, alone and in runs
+    } else if (WhitenedResidual(refitted, l, o) > o.audit_max_sigma) {
+      const std::uint32_t lo = std::min(l.from.index, l.to.index);
+      const std::uint32_t hi = std::max(l.from.index, l.to.index);
+      out.push_back({l.from.robot, lo > reach ? lo - reach : 0u, hi + reach});
+    }
   });
+  // A run of up to proximity_consensus_nodes consecutive links, their steps composed, none of
+  // them stretched alone: closures may squeeze a corridor's track by a little at each of
+  // several links, each within the bound and the run far beyond it (maps/large seed 6 of stop
+  // 26: four links along a corridor, each about 4.3 sigma, the run 1.6 m short, 8 sigma).
+  const Eigen::Vector3d floor(o.covariance_floor_m * o.covariance_floor_m,
+                              o.covariance_floor_m * o.covariance_floor_m,
+                              o.covariance_floor_rad * o.covariance_floor_rad);
+  std::vector<TrackSegment> runs;
+  for (const auto& [robot, chain] : chains) {
+    std::set<std::uint32_t> alone;  // the links stretched alone, by the index they start from
+    for (const auto& [index, link] : chain) {
+      if (WhitenedResidual(refitted, *link, o) <= o.audit_max_sigma) continue;
+      alone.insert(index);
+      out.push_back({robot, index > reach ? index - reach : 0u, index + 1 + reach});
+    }
+    for (auto start = chain.begin(); start != chain.end(); ++start) {
+      // Not within reach of the robot's first node: a run there is where closures mend a
+      // first link that the held start and the track disagree on (as above).
+      if (start->first <= reach) continue;
+      const graph::Node* from = refitted.FindNode(start->second->from);
+      if (from == nullptr) continue;
+      SE2 measured;
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      std::uint32_t next = start->first;
+      for (std::uint32_t k = 0; k < reach; ++k, ++next) {
+        const auto it = chain.find(next);
+        if (it == chain.end() || alone.count(next) > 0) break;
+        const graph::Link& l = *it->second;
+        cov = geometry::ComposeCovariance(measured, cov, l.from_T_to,
+                                          l.covariance + Eigen::Matrix3d(floor.asDiagonal()));
+        measured = measured * l.from_T_to;
+        const graph::Node* to = refitted.FindNode(l.to);
+        if (to == nullptr) break;
+        if (k == 0) continue;  // one link: its own test above
+        const Eigen::Vector3d r =
+            graph::EdgeResidual(from->world_T_node, to->world_T_node, measured);
+        const Eigen::Matrix3d c = geometry::InPoseFrame(measured, cov);
+        if (std::sqrt(std::max(0.0, r.dot(c.ldlt().solve(r)))) <= o.audit_max_sigma) continue;
+        const std::uint32_t lo = start->first, hi = l.to.index;
+        runs.push_back({robot, lo > reach ? lo - reach : 0u, hi + reach});
+        break;  // the longer runs from here hold this one
+      }
+    }
+  }
+  // Overlapping runs are one stretch of track.
+  std::sort(runs.begin(), runs.end(), [](const TrackSegment& a, const TrackSegment& b) {
+    return a.robot != b.robot ? a.robot < b.robot : a.first < b.first;
+  });
+  std::vector<TrackSegment> merged;
+  for (const TrackSegment& r : runs) {
+    if (!merged.empty() && merged.back().robot == r.robot && r.first <= merged.back().last) {
+      merged.back().last = std::max(merged.back().last, r.last);
+    } else {
+      merged.push_back(r);
+    }
+  }
+  out.insert(out.end(), merged.begin(), merged.end());
   return out;
 }
 

@@ -90,8 +90,9 @@ struct LoopClosureOptions {
   double loss_scale = 3.0;
   // After the refit, a closure whose whitened residual exceeds this disagrees with the others
   // and the tracks: it is dropped and the refit done again without it (0 = keep all). A
-  // sequential link stretched beyond it drops the closures near it on its track (those within
-  // proximity_consensus_nodes): closures that outvoted the track's own step.
+  // sequential link, or a run of up to proximity_consensus_nodes of them, stretched beyond it
+  // drops the closures near it on its track (those within proximity_consensus_nodes):
+  // closures that outvoted the track's own steps.
   double audit_max_sigma = 5.0;
   // Added to every link's covariance before the refit (standard deviations). WSM's own
   // covariance says a link is good to a millimetre along its strong directions while its real
@@ -134,10 +135,13 @@ struct TrackSegment {
 
 // The tracks around every sequential (odometry) link that the poses of `refitted` stretch
 // beyond options.audit_max_sigma (whitened, its covariance floored as in the refit): from
-// proximity_consensus_nodes before the link to as many after it. A refit stretches a track's
-// own measured step that far only when closures outvote it; CloseLoops drops the closures with
-// an end in such a segment and refits again. Links from a robot's first node (held at its
-// known start) are left out. Empty when audit_max_sigma is 0.
+// proximity_consensus_nodes before the link to as many after it. Also around every run of up
+// to proximity_consensus_nodes consecutive links, none stretched alone, whose composed step
+// (and composed covariance) is: closures that squeeze a track a little at each of several
+// links (overlapping runs give one segment). A refit stretches a track's own measured steps
+// that far only when closures outvote them; CloseLoops drops the closures with an end in such
+// a segment and refits again. Links from a robot's first node (held at its known start) are
+// left out. Empty when audit_max_sigma is 0.
 std::vector<TrackSegment> StretchedSegments(const graph::GraphData& refitted,
                                             const LoopClosureOptions& options);
 

@@ -328,5 +328,41 @@ TEST(LoopClosure, AStretchedSequentialLinkMarksTheTrackAroundIt) {
   EXPECT_EQ(StretchedSegments(*data, options).size(), 2u);
 }
 
+// A track squeezed a little at each of several links: nodes 4 -> 7 each 0.09 m short of their
+// 0.5 m links (4 sigmas with the floor, within audit_max_sigma alone), so a run of two is
+// 0.18 m short, 5.7 sigmas: stretched, the segment around the runs that are (4 -> 6, 5 -> 7:
+// one stretch). The same residuals alternating in sign (noise, not a squeeze) cancel in every
+// run and mark nothing. Nor does a squeeze within reach of the robot's held first node (1 -> 3),
+// where closures mend a first link the start and the track disagree on.
+TEST(LoopClosure, ATrackSqueezedAtSeveralLinksIsStretchedAsARun) {
+  const synth::World world = synth::RoomWithBoxes();
+  const Eigen::Matrix3d cov = Eigen::Vector3d(4e-4, 4e-4, 1e-5).asDiagonal();
+  auto track = [&](int first_squeezed, int last_squeezed, bool alternate) {
+    graph::Graph g;
+    double x = -2.5;
+    NodeId prev =
+        *g.AddNode({RobotId{0}, 0.0, SE2(x, 0, 0), ScanAt(world, SE2(x, 0, 0), 1), std::nullopt});
+    for (int i = 1; i <= 10; ++i) {
+      const bool squeezed = i >= first_squeezed && i <= last_squeezed;
+      const double short_m = alternate && (i - first_squeezed) % 2 == 1 ? -0.09 : 0.09;
+      x += 0.5 - (squeezed ? short_m : 0.0);
+      prev = *g.AddLinkedNode(
+          {RobotId{0}, 1.0 * i, SE2(x, 0, 0), ScanAt(world, SE2(x, 0, 0), 1 + i), {}}, prev,
+          SE2(0.5, 0, 0), cov);
+    }
+    return g.Snapshot();
+  };
+  LoopClosureOptions options;
+  options.proximity_consensus_nodes = 2;
+  const std::vector<TrackSegment> stretched = StretchedSegments(*track(5, 7, false), options);
+  ASSERT_EQ(stretched.size(), 1u);
+  EXPECT_EQ(stretched[0].first, 2u);  // run 4 -> 6 less two nodes
+  EXPECT_EQ(stretched[0].last, 9u);   // run 5 -> 7 plus two
+  EXPECT_TRUE(StretchedSegments(*track(5, 7, true), options).empty());
+  EXPECT_TRUE(StretchedSegments(*track(2, 3, false), options).empty());
+  options.proximity_consensus_nodes = 1;  // runs of one link only: each within the bound
+  EXPECT_TRUE(StretchedSegments(*track(5, 7, false), options).empty());
+}
+
 }  // namespace
 }  // namespace manifold::slam
