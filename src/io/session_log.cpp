@@ -211,6 +211,13 @@ Result<SessionLogReader> SessionLogReader::Open(const std::string& path) {
   return reader;
 }
 
+void SessionLogReader::ForEachComment(const std::function<void(std::string_view)>& comment) {
+  pending_.reset();  // a record
+  while (const auto line = lines_.Next()) {
+    if (line->size() >= 2 && line->substr(0, 2) == "# ") comment(line->substr(2));
+  }
+}
+
 std::optional<SessionRecord> SessionLogReader::Next() {
   while (true) {
     std::string_view line;

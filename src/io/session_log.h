@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -105,6 +106,10 @@ class SessionLogReader {
   // The next record; corrupt lines are skipped and reported in warnings(). nullopt at the end
   // (a read error is then the last warning).
   std::optional<SessionRecord> Next();
+
+  // The text (after "# ") of every comment line of the rest of the log, in order; records are
+  // skipped unparsed. For what the station noted beside the records (station/team_mask_log.h).
+  void ForEachComment(const std::function<void(std::string_view)>& comment);
 
   // 1-based file line of the record last returned by Next().
   std::size_t line_no() const { return line_no_; }

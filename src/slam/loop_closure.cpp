@@ -1,15 +1,15 @@
 #include "slam/loop_closure.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
-#include <cmath>
 
 #include "geometry/covariance.h"
 #include "graph/graph.h"
@@ -92,17 +92,22 @@ std::vector<bool> ClosureEdges(const graph::GraphData& data, graph::ComponentId 
 
 // Whitened residual norm of a link at the poses of `data` (its covariance floored as in the
 // refit).
+// Added to every link's covariance before the refit, and wherever a residual is weighed as the
+// refit weighs it (covariance_floor_*).
+Eigen::Matrix3d CovarianceFloor(const LoopClosureOptions& o) {
+  return Eigen::Vector3d(o.covariance_floor_m * o.covariance_floor_m,
+                         o.covariance_floor_m * o.covariance_floor_m,
+                         o.covariance_floor_rad * o.covariance_floor_rad)
+      .asDiagonal();
+}
+
 double WhitenedResidual(const graph::GraphData& data, const graph::Link& l,
                         const LoopClosureOptions& o) {
   const graph::Node* i = data.FindNode(l.from);
   const graph::Node* j = data.FindNode(l.to);
   if (i == nullptr || j == nullptr) return 0.0;
   const Eigen::Vector3d r = graph::EdgeResidual(i->world_T_node, j->world_T_node, l.from_T_to);
-  const Eigen::Vector3d floor(o.covariance_floor_m * o.covariance_floor_m,
-                              o.covariance_floor_m * o.covariance_floor_m,
-                              o.covariance_floor_rad * o.covariance_floor_rad);
-  const Eigen::Matrix3d cov =
-      geometry::InPoseFrame(l.from_T_to, l.covariance) + Eigen::Matrix3d(floor.asDiagonal());
+  const Eigen::Matrix3d cov = geometry::InPoseFrame(l.from_T_to, l.covariance) + CovarianceFloor(o);
   return std::sqrt(std::max(0.0, r.dot(cov.ldlt().solve(r))));
 }
 
@@ -113,9 +118,7 @@ Status Refit(graph::Graph& work, const LoopClosureOptions& options, LoopClosureR
   const auto linked = work.Snapshot();
   std::unordered_map<NodeId, SE2> poses;
   double chi2_before = 0.0, chi2_after = 0.0;
-  const Eigen::Vector3d floor(options.covariance_floor_m * options.covariance_floor_m,
-                              options.covariance_floor_m * options.covariance_floor_m,
-                              options.covariance_floor_rad * options.covariance_floor_rad);
+  const Eigen::Matrix3d floor = CovarianceFloor(options);
   for (const graph::Component& c : linked->components()) {
     bool has_loop = false;
     for (const graph::Link* l : linked->LinksOf(c.id)) {
@@ -125,10 +128,10 @@ Status Refit(graph::Graph& work, const LoopClosureOptions& options, LoopClosureR
     auto pg = graph::ToPoseGraph(*linked, c.id);
     if (!pg) return pg.error();
     const std::vector<bool> robust = ClosureEdges(*linked, c.id, *pg, trusted);
-    if (floor.sum() > 0.0) {
+    if (floor.trace() > 0.0) {
       for (auto& e : pg->graph.edges) {
         const Eigen::Matrix3d cov = e.information.inverse();
-        e.information = (cov + floor.asDiagonal().toDenseMatrix()).inverse();
+        e.information = (cov + floor).inverse();
       }
     }
     optimization::OptimizerOptions oo;
@@ -215,6 +218,45 @@ ClosureSearchOptions SearchOptionsOf(const LoopClosureOptions& o) {
 // unique landmark, whose correction was bounded by max_correction_m) are neither robust nor
 // audited: a lone true closure after real drift sits many sigmas of its own covariance from an
 // over-confident chain, and only another closure, not the chain, could say it is wrong.
+// One robot's sequential links, by the index they start from.
+using Chain = std::map<std::uint32_t, const graph::Link*>;
+
+// The segment of `robot`'s track from `reach` nodes before lo to `reach` after hi.
+TrackSegment Around(RobotId robot, std::uint32_t lo, std::uint32_t hi, std::uint32_t reach) {
+  return {robot, lo > reach ? lo - reach : 0u, hi + reach};
+}
+
+// The runs of 2 to `reach` consecutive links of `chain` from `start`, none in `alone`, whose
+// composed step (composed covariance, each link floored as in the refit) the poses stretch
+// beyond audit_max_sigma: the segment around the shortest such run, if any.
+std::optional<TrackSegment> StretchedRun(const graph::GraphData& refitted, RobotId robot,
+                                         const Chain& chain, Chain::const_iterator start,
+                                         const std::set<std::uint32_t>& alone,
+                                         const LoopClosureOptions& o, std::uint32_t reach) {
+  const graph::Node* from = refitted.FindNode(start->second->from);
+  if (from == nullptr) return std::nullopt;
+  SE2 measured;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  std::uint32_t next = start->first;
+  for (std::uint32_t k = 0; k < reach; ++k, ++next) {
+    const auto it = chain.find(next);
+    if (it == chain.end() || alone.count(next) > 0) return std::nullopt;
+    const graph::Link& l = *it->second;
+    cov =
+        geometry::ComposeCovariance(measured, cov, l.from_T_to, l.covariance + CovarianceFloor(o));
+    measured = measured * l.from_T_to;
+    const graph::Node* to = refitted.FindNode(l.to);
+    if (to == nullptr) return std::nullopt;
+    if (k == 0) continue;  // one link: its own test
+    const Eigen::Vector3d r = graph::EdgeResidual(from->world_T_node, to->world_T_node, measured);
+    const Eigen::Matrix3d c = geometry::InPoseFrame(measured, cov);
+    if (std::sqrt(std::max(0.0, r.dot(c.ldlt().solve(r)))) > o.audit_max_sigma) {
+      return Around(robot, start->first, l.to.index, reach);  // the longer runs hold this one
+    }
+  }
+  return std::nullopt;
+}
+
 Result<std::shared_ptr<const graph::GraphData>> RefitAudited(const graph::GraphData& data,
                                                             std::vector<graph::Link>* closures,
                                                             const LoopClosureOptions& options,
@@ -257,79 +299,48 @@ std::vector<TrackSegment> StretchedSegments(const graph::GraphData& refitted,
   std::vector<TrackSegment> out;
   if (o.audit_max_sigma <= 0.0) return out;
   const auto reach = static_cast<std::uint32_t>(std::max(0, o.proximity_consensus_nodes));
-  // Each robot's sequential links by the index they start from; links from a robot's first
-  // node, held at its known start by the refit, are left out: the start and the first step
-  // disagree, and the closures may be what sets it right (maps/large seed 10 of stop 24: a
-  // first link 9 deg off, which the closures at the crowded start mended).
-  std::map<RobotId, std::map<std::uint32_t, const graph::Link*>> chains;
+  // Links from a robot's first node, held at its known start by the refit, are left out: the
+  // start and the first step disagree, and the closures may be what sets it right (maps/large
+  // seed 10 of stop 24: a first link 9 deg off, which the closures at the crowded start mended).
+  std::map<RobotId, Chain> chains;
   refitted.links().ForEach([&](const graph::Link& l) {
     if (l.kind != graph::LinkKind::kOdometry || l.from.robot != l.to.robot) return;
     if (HeldByRefit(l.from) || HeldByRefit(l.to)) return;
     if (l.to.index == l.from.index + 1) {
       chains[l.from.robot][l.from.index] = &l;  // tested below, alone and in runs
     } else if (WhitenedResidual(refitted, l, o) > o.audit_max_sigma) {
-      const std::uint32_t lo = std::min(l.from.index, l.to.index);
-      const std::uint32_t hi = std::max(l.from.index, l.to.index);
-      out.push_back({l.from.robot, lo > reach ? lo - reach : 0u, hi + reach});
+      out.push_back(Around(l.from.robot, std::min(l.from.index, l.to.index),
+                           std::max(l.from.index, l.to.index), reach));
     }
   });
-  // A run of up to proximity_consensus_nodes consecutive links, their steps composed, none of
-  // them stretched alone: closures may squeeze a corridor's track by a little at each of
-  // several links, each within the bound and the run far beyond it (maps/large seed 6 of stop
-  // 26: four links along a corridor, each about 4.3 sigma, the run 1.6 m short, 8 sigma).
-  const Eigen::Vector3d floor(o.covariance_floor_m * o.covariance_floor_m,
-                              o.covariance_floor_m * o.covariance_floor_m,
-                              o.covariance_floor_rad * o.covariance_floor_rad);
-  std::vector<TrackSegment> runs;
+  // A run of up to proximity_consensus_nodes consecutive links, none of them stretched alone:
+  // closures may squeeze a corridor's track by a little at each of several links, each within
+  // the bound and the run far beyond it (maps/large seed 6 of stop 26: four links along a
+  // corridor, each about 4.3 sigma, the run 1.6 m short, 8 sigma). Overlapping runs are one
+  // segment.
   for (const auto& [robot, chain] : chains) {
-    std::set<std::uint32_t> alone;  // the links stretched alone, by the index they start from
+    std::set<std::uint32_t> alone;  // the links stretched alone
     for (const auto& [index, link] : chain) {
       if (WhitenedResidual(refitted, *link, o) <= o.audit_max_sigma) continue;
       alone.insert(index);
-      out.push_back({robot, index > reach ? index - reach : 0u, index + 1 + reach});
+      out.push_back(Around(robot, index, index + 1, reach));
     }
+    std::optional<TrackSegment> open;  // the runs' segment being merged, in index order
     for (auto start = chain.begin(); start != chain.end(); ++start) {
       // Not within reach of the robot's first node: a run there is where closures mend a
       // first link that the held start and the track disagree on (as above).
       if (start->first <= reach) continue;
-      const graph::Node* from = refitted.FindNode(start->second->from);
-      if (from == nullptr) continue;
-      SE2 measured;
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      std::uint32_t next = start->first;
-      for (std::uint32_t k = 0; k < reach; ++k, ++next) {
-        const auto it = chain.find(next);
-        if (it == chain.end() || alone.count(next) > 0) break;
-        const graph::Link& l = *it->second;
-        cov = geometry::ComposeCovariance(measured, cov, l.from_T_to,
-                                          l.covariance + Eigen::Matrix3d(floor.asDiagonal()));
-        measured = measured * l.from_T_to;
-        const graph::Node* to = refitted.FindNode(l.to);
-        if (to == nullptr) break;
-        if (k == 0) continue;  // one link: its own test above
-        const Eigen::Vector3d r =
-            graph::EdgeResidual(from->world_T_node, to->world_T_node, measured);
-        const Eigen::Matrix3d c = geometry::InPoseFrame(measured, cov);
-        if (std::sqrt(std::max(0.0, r.dot(c.ldlt().solve(r)))) <= o.audit_max_sigma) continue;
-        const std::uint32_t lo = start->first, hi = l.to.index;
-        runs.push_back({robot, lo > reach ? lo - reach : 0u, hi + reach});
-        break;  // the longer runs from here hold this one
+      const auto run = StretchedRun(refitted, robot, chain, start, alone, o, reach);
+      if (!run) continue;
+      if (open && run->first <= open->last) {
+        open->last = std::max(open->last, run->last);
+      } else {
+        if (open) out.push_back(*open);
+        open = run;
       }
     }
+    if (open) out.push_back(*open);
   }
-  // Overlapping runs are one stretch of track.
-  std::sort(runs.begin(), runs.end(), [](const TrackSegment& a, const TrackSegment& b) {
-    return a.robot != b.robot ? a.robot < b.robot : a.first < b.first;
-  });
-  std::vector<TrackSegment> merged;
-  for (const TrackSegment& r : runs) {
-    if (!merged.empty() && merged.back().robot == r.robot && r.first <= merged.back().last) {
-      merged.back().last = std::max(merged.back().last, r.last);
-    } else {
-      merged.push_back(r);
-    }
-  }
-  out.insert(out.end(), merged.begin(), merged.end());
   return out;
 }
 

@@ -59,18 +59,14 @@ PathGraph::PathGraph(const graph::GraphData& data, const PathUncertaintyOptions&
     adjacent_[links[k].to].push_back({k, false});
   }
   bounded_.resize(links.size());
-  cost_.resize(links.size());
-  known_.assign(links.size(), false);
 }
 
-const Eigen::Matrix3d& PathGraph::Bounded(std::size_t k) const {
-  if (!known_[k]) {
+const PathGraph::Bounded& PathGraph::Of(std::size_t k) const {
+  if (!bounded_[k]) {
     const Eigen::Matrix3d c = BoundedCovariance(data_.links()[k], options_);
-    bounded_[k] = c;
-    cost_[k] = c(0, 0) + c(1, 1) + options_.lever_m * options_.lever_m * c(2, 2);
-    known_[k] = true;
+    bounded_[k] = Bounded{c, c(0, 0) + c(1, 1) + options_.lever_m * options_.lever_m * c(2, 2)};
   }
-  return bounded_[k];
+  return *bounded_[k];
 }
 
 std::unordered_map<NodeId, Eigen::Matrix3d> PathGraph::Uncertainty(
@@ -94,8 +90,7 @@ std::unordered_map<NodeId, Eigen::Matrix3d> PathGraph::Uncertainty(
     for (const Step& s : adjacent->second) {
       const graph::Link& l = links[s.link];
       const NodeId next = s.forward ? l.to : l.from;
-      Bounded(s.link);
-      const double nc = c + cost_[s.link];
+      const double nc = c + Of(s.link).cost;
       const auto it = cost.find(next);
       if (it != cost.end() && it->second <= nc) continue;
       cost[next] = nc;
@@ -121,7 +116,7 @@ std::unordered_map<NodeId, Eigen::Matrix3d> PathGraph::Uncertainty(
     for (auto it = path.rbegin(); it != path.rend(); ++it) {
       SE2 delta;
       Eigen::Matrix3d link_cov;
-      Walk(links[it->link], Bounded(it->link), it->forward, &delta, &link_cov);
+      Walk(links[it->link], Of(it->link).covariance, it->forward, &delta, &link_cov);
       cov = geometry::ComposeCovariance(pose, cov, delta, link_cov);
       pose = pose * delta;
     }

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -48,15 +49,17 @@ class PathGraph {
     std::size_t link = 0;
     bool forward = true;  // traversed from -> to
   };
-  // The link's bounded covariance (and its cost, in cost_).
-  const Eigen::Matrix3d& Bounded(std::size_t link) const;
+  struct Bounded {
+    Eigen::Matrix3d covariance;
+    double cost = 0.0;  // the path cost of walking the link
+  };
+  // The link's, computed the first time it is asked for.
+  const Bounded& Of(std::size_t link) const;
 
   const graph::GraphData& data_;
   PathUncertaintyOptions options_;
   std::unordered_map<NodeId, std::vector<Step>> adjacent_;
-  mutable std::vector<Eigen::Matrix3d> bounded_;  // per link, once known
-  mutable std::vector<double> cost_;              // per link, once known
-  mutable std::vector<bool> known_;
+  mutable std::vector<std::optional<Bounded>> bounded_;  // per link
 };
 
 // PathGraph(data, options).Uncertainty(from, targets), for a single query.

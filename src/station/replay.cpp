@@ -129,15 +129,14 @@ Result<ReplayedGraph> ReplayToGraph(const std::string& log_path, const ReplayOpt
   graph::Graph graph;
   TeamBoard team;  // the log's order makes its masks the same every time (team_board.h)
   // A session log that recorded its live masks is masked with those (team_mask_log.h).
-  auto masks = RecordedTeamMasks::Read(log_path);
-  if (!masks) return masks.error();
+  RecordedTeamMasks masks = RecordedTeamMasks::Read(log_path);
   std::map<std::string, std::unique_ptr<RobotTracks>> robots;  // by name: deterministic
   std::uint32_t next_id = 0;
   auto tracks_of = [&](const std::string& name) -> RobotTracks& {
     auto& slot = robots[name];
     if (!slot) {
       slot = std::make_unique<RobotTracks>(RobotId{next_id++}, name, &graph, config.slam, &team);
-      if (masks->recorded()) slot->UseRecordedMasks(&*masks);
+      if (masks.recorded()) slot->UseRecordedMasks(&masks);
     }
     return *slot;
   };

@@ -1,7 +1,8 @@
 #include "station/team_mask_log.h"
 
 #include <charconv>
-#include <fstream>
+
+#include "io/session_log.h"
 
 namespace manifold::station {
 
@@ -24,7 +25,8 @@ std::string_view Word(std::string_view text, std::size_t& at) {
   return text.substr(begin, at - begin);
 }
 
-bool Number(std::string_view word, double& v) {
+template <typename T>
+bool Number(std::string_view word, T& v) {
   if (word.empty()) return false;
   const auto r = std::from_chars(word.data(), word.data() + word.size(), v);
   return r.ec == std::errc() && r.ptr == word.data() + word.size();
@@ -50,12 +52,11 @@ std::optional<TeamMaskRecord> ParseTeamMask(std::string_view text) {
   std::size_t at = kPrefix.size();
   TeamMaskRecord r;
   r.robot = std::string(Word(text, at));
-  double n = 0.0;
-  if (r.robot.empty() || !Number(Word(text, at), r.time_s) || !Number(Word(text, at), n) ||
-      n < 0.0 || n > 1000.0 || n != static_cast<double>(static_cast<int>(n))) {
+  std::size_t n = 0;
+  if (r.robot.empty() || !Number(Word(text, at), r.time_s) || !Number(Word(text, at), n)) {
     return std::nullopt;
   }
-  for (int i = 0; i < static_cast<int>(n); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     geometry::Point2 p;
     if (!Number(Word(text, at), p.x) || !Number(Word(text, at), p.y)) return std::nullopt;
     r.others.push_back(p);
@@ -64,23 +65,19 @@ std::optional<TeamMaskRecord> ParseTeamMask(std::string_view text) {
   return r;
 }
 
-Result<RecordedTeamMasks> RecordedTeamMasks::Read(const std::string& path) {
+RecordedTeamMasks RecordedTeamMasks::Read(const std::string& path) {
   RecordedTeamMasks out;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return out;  // not a file this can read: the scan source says what it is
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("# manifold-session", 0) != 0) return out;
-  const std::string flag = std::string("# ") + kTeamMasksKey + " recorded";
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] != '#') continue;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line == flag) {
-      out.recorded_ = true;
-    } else if (line.size() > 2 && line[1] == ' ') {
-      if (auto r = ParseTeamMask(std::string_view(line).substr(2))) out.Add(std::move(*r));
-    }
+  auto reader = io::SessionLogReader::Open(path);
+  if (!reader) return out;  // not a session log: the scan source says what it is
+  for (const auto& [key, value] : reader->metadata()) {
+    if (key == kTeamMasksKey && value == "recorded") out.recorded_ = true;
   }
-  if (in.bad()) return Error{"read error while looking for the recorded team masks", path};
+  if (!out.recorded_) return out;
+  // A read error part way ends the masks where it ends the replay's records (the scan source
+  // reports it).
+  reader->ForEachComment([&](std::string_view text) {
+    if (auto r = ParseTeamMask(text)) out.Add(std::move(*r));
+  });
   return out;
 }
 

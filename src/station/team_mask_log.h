@@ -18,7 +18,6 @@
 #include <string_view>
 #include <vector>
 
-#include "common/result.h"
 #include "geometry/se2.h"
 
 namespace manifold::station {
@@ -40,9 +39,10 @@ std::optional<TeamMaskRecord> ParseTeamMask(std::string_view comment_text);
 class RecordedTeamMasks {
  public:
   // The masks of a session log; none (recorded() false) for a log without "# team_masks
-  // recorded" (an older session log, a CARMEN log) or a path that is not a readable file (the
-  // scan source reports that). An Error for a read error part way.
-  static Result<RecordedTeamMasks> Read(const std::string& path);
+  // recorded" in its header (an older session log, a CARMEN log) or a path that is not a
+  // readable session log (the scan source reports that). Reads the log once more, beside the
+  // scan source: a scan's comment follows its record, by as long as the SLAM thread lagged.
+  static RecordedTeamMasks Read(const std::string& path);
   void Add(TeamMaskRecord record);
   void set_recorded(bool recorded) { recorded_ = recorded; }
 

@@ -11,6 +11,7 @@
 
 #include "station/outputs.h"
 #include "support/synthetic_world.h"
+#include "teammate_scene.h"
 
 namespace manifold::station {
 namespace {
@@ -194,19 +195,12 @@ TEST(RobotTracks, ARespawnOnTheSameServerClockKeepsOneTagPerId) {
 // out of its scans; without one A is dragged. (The live settings' filter of narrow blobs is
 // off here: the mask alone keeps A still.)
 TEST(RobotTracks, ATeammateDrivingOffDoesNotDragAStillRobotWithATeamBoard) {
-  synth::World corridor;
-  corridor.segments.push_back({{-100.0, -1.5}, {100.0, -1.5}});
-  corridor.segments.push_back({{-100.0, 1.5}, {100.0, 1.5}});
   const SE2 a_pose(0.0, -0.5, 0.0);
   auto b_pose = [](double t) { return SE2(1.0 + 0.5 * t, -0.5, 0.0); };
   auto scan_of = [&](const std::string& robot, const SE2& pose, const SE2& other, double t,
                      std::uint64_t seed) {
-    synth::World w = corridor;
-    w.AddBox(other.x() - 0.25, other.y() - 0.25, other.x() + 0.25, other.y() + 0.25);
-    auto scan = std::make_shared<scan::LaserScan>(synth::Cast(w, pose, synth::LaserSpec{}, seed));
-    scan->timestamp_s = t;
     const SE2 start = robot == "A" ? a_pose : b_pose(0.0);
-    return ScanInput{robot, scan, pose, start, false};
+    return ScanInput{robot, synth::ScanBesideTeammate(pose, other, t, seed), pose, start, false};
   };
   auto run = [&](TeamBoard* team) {
     graph::Graph graph;

@@ -10,7 +10,7 @@
 
 #include "station/robot_tracks.h"
 #include "support/files.h"
-#include "support/synthetic_world.h"
+#include "teammate_scene.h"
 
 namespace manifold::station {
 namespace {
@@ -62,28 +62,25 @@ TEST(TeamMaskLog, ALogSaysWhetherItRecordedItsMasks) {
                                        "\n"
                                        "# a comment\n")
           .string();
-  auto masks = RecordedTeamMasks::Read(recorded);
-  ASSERT_TRUE(masks.ok());
-  EXPECT_TRUE(masks->recorded());
-  EXPECT_EQ(masks->size(), 3u);
+  RecordedTeamMasks masks = RecordedTeamMasks::Read(recorded);
+  EXPECT_TRUE(masks.recorded());
+  EXPECT_EQ(masks.size(), 3u);
   // Two scans with the same stamp take the records in the log's order.
-  EXPECT_EQ(masks->Take("A", 1.0).at(0).x, 2.0);
-  EXPECT_EQ(masks->Take("A", 1.0).at(0).x, 4.0);
-  EXPECT_TRUE(masks->Take("A", 1.0).empty());
-  EXPECT_TRUE(masks->Take("B", 1.2).empty());
-  EXPECT_EQ(masks->Take("B", 1.5).at(0).y, 7.0);
+  EXPECT_EQ(masks.Take("A", 1.0).at(0).x, 2.0);
+  EXPECT_EQ(masks.Take("A", 1.0).at(0).x, 4.0);
+  EXPECT_TRUE(masks.Take("A", 1.0).empty());
+  EXPECT_TRUE(masks.Take("B", 1.2).empty());
+  EXPECT_EQ(masks.Take("B", 1.5).at(0).y, 7.0);
 
   const std::string older =
       manifold::testing::WriteText(dir / "older.log",
                                    "# manifold-session 1\n# robots A\n0.1 A < SEN {Time 1.0}\n")
           .string();
-  auto none = RecordedTeamMasks::Read(older);
-  ASSERT_TRUE(none.ok());
-  EXPECT_FALSE(none->recorded());
+  EXPECT_FALSE(RecordedTeamMasks::Read(older).recorded());
   const std::string carmen =
       manifold::testing::WriteText(dir / "x.log", "# team_masks recorded\nODOM 0 0 0\n").string();
-  EXPECT_FALSE(RecordedTeamMasks::Read(carmen)->recorded());
-  EXPECT_FALSE(RecordedTeamMasks::Read((dir / "absent.log").string())->recorded());
+  EXPECT_FALSE(RecordedTeamMasks::Read(carmen).recorded());
+  EXPECT_FALSE(RecordedTeamMasks::Read((dir / "absent.log").string()).recorded());
 }
 
 // RobotTracks' own test case (a teammate driving off along a corridor, in the still robot's
@@ -91,18 +88,11 @@ TEST(TeamMaskLog, ALogSaysWhetherItRecordedItsMasks) {
 // recorded; A alone, masked with the recordings, gives the very same poses. Alone without them
 // it is dragged along by B's body.
 TEST(TeamMaskLog, ARobotMaskedWithTheRecordingTracksExactlyAsLive) {
-  synth::World corridor;
-  corridor.segments.push_back({{-100.0, -1.5}, {100.0, -1.5}});
-  corridor.segments.push_back({{-100.0, 1.5}, {100.0, 1.5}});
   const SE2 a_pose(0.0, -0.5, 0.0);
   auto b_pose = [](double t) { return SE2(1.0 + 0.5 * t, -0.5, 0.0); };
   auto scan_of = [&](const SE2& pose, const SE2& other, const SE2& start, double t,
                      std::uint64_t seed) {
-    synth::World w = corridor;
-    w.AddBox(other.x() - 0.25, other.y() - 0.25, other.x() + 0.25, other.y() + 0.25);
-    auto scan = std::make_shared<scan::LaserScan>(synth::Cast(w, pose, synth::LaserSpec{}, seed));
-    scan->timestamp_s = t;
-    return ScanInput{"", scan, pose, start, false};
+    return ScanInput{"", synth::ScanBesideTeammate(pose, other, t, seed), pose, start, false};
   };
   slam::SlamOptions o;
   o.motion_prior = slam::MotionPrior::kOdometry;
