@@ -121,17 +121,6 @@ void OccupancyGrid::BeginBatch() {
   }
 }
 
-bool OccupancyGrid::UpdateOnce(CellIndex c, float delta) {
-  if (!Contains(c)) return false;
-  const std::size_t i = Linear(c);
-  if (batch_ != 0) {
-    if (stamps_[i] == batch_) return false;
-    stamps_[i] = batch_;
-  }
-  cells_[i] = std::clamp(cells_[i] + delta, options_.clamp_min, options_.clamp_max);
-  return true;
-}
-
 Status OccupancyGrid::EnsureContains(const Bounds& b) {
   if (!growable_) return OkStatus();
   if (!FiniteBounds(b)) return Error{"the bounds are not finite", "grid"};

@@ -9,6 +9,7 @@
 // empty and grows when scans are inserted; FromBounds() makes a fixed-size grid instead.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -98,8 +99,18 @@ class OccupancyGrid {
   // Starts a batch (one scan): in a batch UpdateOnce() changes each cell at most once, so a
   // cell hit by one beam is not erased by the neighbouring beams that graze it.
   void BeginBatch();
-  // Update() unless the cell was already updated in this batch; true when applied.
-  bool UpdateOnce(CellIndex c, float delta);
+  // Update() unless the cell was already updated in this batch; true when applied. Inline:
+  // it is the inner loop of ray insertion.
+  bool UpdateOnce(CellIndex c, float delta) {
+    if (!Contains(c)) return false;
+    const std::size_t i = Linear(c);
+    if (batch_ != 0) {
+      if (stamps_[i] == batch_) return false;
+      stamps_[i] = batch_;
+    }
+    cells_[i] = std::clamp(cells_[i] + delta, options_.clamp_min, options_.clamp_max);
+    return true;
+  }
 
   // Grows a growable grid (with margin) so it contains `bounds`; no-op for a fixed grid. An
   // Error, the grid unchanged, for non-finite bounds or a growth beyond max_cells.

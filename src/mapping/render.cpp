@@ -37,8 +37,12 @@ double ResolutionWithin(const grid::Bounds& bounds, double resolution_m, double 
 
 grid::OccupancyGrid RenderGrid(std::span<const PosedScan> scans, const grid::GridOptions& options,
                                double margin_m) {
-  grid::OccupancyGrid grid =
-      grid::OccupancyGrid::FromBounds(ScansBounds(scans, options, margin_m), options);
+  return RenderGrid(scans, ScansBounds(scans, options, margin_m), options);
+}
+
+grid::OccupancyGrid RenderGrid(std::span<const PosedScan> scans, const grid::Bounds& bounds,
+                               const grid::GridOptions& options) {
+  grid::OccupancyGrid grid = grid::OccupancyGrid::FromBounds(bounds, options);
   for (const PosedScan& s : scans) {
     // A fixed grid takes the part of each scan inside it: no error to handle.
     if (s.scan != nullptr) static_cast<void>(grid::InsertScan(grid, *s.scan, s.world_T_robot));

@@ -32,5 +32,9 @@ double ResolutionWithin(const grid::Bounds& bounds, double resolution_m, double 
 // are skipped.
 grid::OccupancyGrid RenderGrid(std::span<const PosedScan> scans,
                                const grid::GridOptions& options = {}, double margin_m = 1.0);
+// The same over `bounds`, the scans' ScansBounds() computed once by a caller that needs them
+// too.
+grid::OccupancyGrid RenderGrid(std::span<const PosedScan> scans, const grid::Bounds& bounds,
+                               const grid::GridOptions& options);
 
 }  // namespace manifold::mapping

@@ -109,14 +109,14 @@ grid::OccupancyGrid RenderMap(const graph::GraphData& data, const MapOptions& op
     if (s != n.scan) keep.push_back(std::move(s));
   });
   grid::GridOptions g = options.grid;
-  g.resolution_m = mapping::ResolutionWithin(mapping::ScansBounds(scans, g, options.margin_m),
-                                             g.resolution_m, options.max_cells);
+  const grid::Bounds bounds = mapping::ScansBounds(scans, g, options.margin_m);
+  g.resolution_m = mapping::ResolutionWithin(bounds, g.resolution_m, options.max_cells);
   // The resolution keeps the map within options.max_cells (map.max_megapixels, bounded by the
   // config): the grid may hold that many, so that FromBounds does not cut it to its own bound.
   if (options.max_cells > 0.0) {
     g.max_cells = std::max(g.max_cells, static_cast<std::size_t>(options.max_cells));
   }
-  return mapping::RenderGrid(scans, g, options.margin_m);
+  return mapping::RenderGrid(scans, bounds, g);
 }
 
 slam::LoopClosureOptions LoopClosureOptionsOf(const config::SlamConfig& config, bool shares_world_frame) {
