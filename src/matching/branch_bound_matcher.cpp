@@ -50,19 +50,26 @@ BranchBoundMatcher::BranchBoundMatcher(const std::vector<Point2>& reference, Poi
   for (int k = 0; k <= kTable; ++k) {
     table[k] = static_cast<float>(std::exp(-(max_d2 * k / kTable) * inv_two_var));
   }
+  const double to_index = kTable / max_d2;
+  std::vector<double> dx2(static_cast<std::size_t>(2 * reach + 1));  // per point: (x - p.x)^2
   for (const Point2& p : reference) {
     if (p.x < region_min.x - reach_m || p.y < region_min.y - reach_m ||
         p.x > region_max.x + reach_m || p.y > region_max.y + reach_m) {
       continue;
     }
     const int cx = Round((p.x - origin_.x) / res), cy = Round((p.y - origin_.y) / res);
+    const int x0 = std::max(0, cx - reach), x1 = std::min(width_ - 1, cx + reach);
+    for (int x = x0; x <= x1; ++x) {
+      const double dx = origin_.x + x * res - p.x;
+      dx2[x - x0] = dx * dx;
+    }
     for (int y = std::max(0, cy - reach); y <= std::min(height_ - 1, cy + reach); ++y) {
-      for (int x = std::max(0, cx - reach); x <= std::min(width_ - 1, cx + reach); ++x) {
-        const double dx = origin_.x + x * res - p.x, dy = origin_.y + y * res - p.y;
-        const int k = std::min(kTable, static_cast<int>((dx * dx + dy * dy) / max_d2 * kTable));
-        const float v = table[k];
-        float& cell = fine[static_cast<std::size_t>(y + pad_) * stride + x + pad_];
-        cell = std::max(cell, v);
+      const double dy = origin_.y + y * res - p.y;
+      const double dy2 = dy * dy;
+      float* row = fine.get() + static_cast<std::size_t>(y + pad_) * stride + pad_;
+      for (int x = x0; x <= x1; ++x) {
+        const int k = std::min(kTable, static_cast<int>((dx2[x - x0] + dy2) * to_index));
+        row[x] = std::max(row[x], table[k]);
       }
     }
   }
