@@ -84,36 +84,10 @@ Status InsertRay(OccupancyGrid& grid, geometry::Point2 from_world, geometry::Poi
   return OkStatus();
 }
 
-namespace {
-
-// The beams' unit vectors {cos, sin} of the last scan geometry this thread saw. A log's or a
-// robot's scans all share one, and two trigonometric calls per beam were the largest part of
-// rendering a map (the bounds pass and the insertion each classify every beam).
-const std::vector<geometry::Point2>& BeamDirections(const scan::LaserScan& scan) {
-  struct Table {
-    double angle_min = 0.0, increment = 0.0;
-    std::vector<geometry::Point2> directions;
-  };
-  thread_local Table table;
-  if (table.directions.size() != scan.ranges_m.size() || table.angle_min != scan.angle_min_rad ||
-      table.increment != scan.angle_increment_rad) {
-    table.angle_min = scan.angle_min_rad;
-    table.increment = scan.angle_increment_rad;
-    table.directions.resize(scan.ranges_m.size());
-    for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
-      const double a = scan.BeamAngle(i);
-      table.directions[i] = {std::cos(a), std::sin(a)};
-    }
-  }
-  return table.directions;
-}
-
-}  // namespace
-
 Beam ClassifyBeam(const scan::LaserScan& scan, std::size_t i, const GridOptions& o) {
   const double r = scan.ranges_m[i];
   const auto at = [&](double range) {
-    const geometry::Point2& d = BeamDirections(scan)[i];
+    const geometry::Point2& d = scan::BeamDirections(scan)[i];
     return geometry::Point2{range * d.x, range * d.y};
   };
   if (std::isnan(r) || r < 0.0 || r <= scan.range_min_m) return {};

@@ -18,15 +18,34 @@ bool Usable(const LaserScan& scan, std::size_t i, const PointFilterOptions& o) {
   return true;
 }
 
+const std::vector<geometry::Point2>& BeamDirections(const LaserScan& scan) {
+  struct Table {
+    double angle_min = 0.0, increment = 0.0;
+    std::vector<geometry::Point2> directions;
+  };
+  thread_local Table table;
+  if (table.directions.size() != scan.ranges_m.size() || table.angle_min != scan.angle_min_rad ||
+      table.increment != scan.angle_increment_rad) {
+    table.angle_min = scan.angle_min_rad;
+    table.increment = scan.angle_increment_rad;
+    table.directions.resize(scan.ranges_m.size());
+    for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+      const double a = scan.BeamAngle(i);
+      table.directions[i] = {std::cos(a), std::sin(a)};
+    }
+  }
+  return table.directions;
+}
+
 std::vector<ScanPoint> ToPoints(const LaserScan& scan, const PointFilterOptions& options,
                                 bool in_robot_frame) {
   std::vector<ScanPoint> out;
   out.reserve(scan.ranges_m.size());
+  const std::vector<geometry::Point2>& directions = BeamDirections(scan);
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     if (!Usable(scan, i, options)) continue;
-    const double a = scan.BeamAngle(i);
     const double r = scan.ranges_m[i];
-    geometry::Point2 p{r * std::cos(a), r * std::sin(a)};
+    geometry::Point2 p{r * directions[i].x, r * directions[i].y};
     if (in_robot_frame) p = scan.robot_T_laser * p;
     out.push_back({p, static_cast<std::uint32_t>(i)});
   }

@@ -41,6 +41,12 @@ struct PointFilterOptions {
   double max_usable_range_m = 0.0;
 };
 
+// The unit vectors {cos, sin} of the scan's beams in the laser frame. Kept per thread for the
+// last scan geometry (first angle, step, beam count) asked for: a log's or a robot's scans all
+// share one, so the trigonometry is done once instead of per beam of every scan. Valid until
+// the same thread asks for another geometry.
+const std::vector<geometry::Point2>& BeamDirections(const LaserScan& scan);
+
 // Valid beams as points in the frame chosen: the laser frame, or the robot frame when
 // `in_robot_frame` is true (applies robot_T_laser).
 std::vector<ScanPoint> ToPoints(const LaserScan& scan, const PointFilterOptions& options = {},
