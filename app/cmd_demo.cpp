@@ -124,21 +124,30 @@ manifold::Result<ReportScore> ScoreReport(const std::string& out, const std::str
     rows.push_back({"victims_in_view", std::to_string(ids.size())});
     rows.push_back({"victims_in_view_within_0_5m", std::to_string(close)});
   }
-  char buf[512];
+  // An error over no pairs is no figure: "none" on the screen, null in score.yaml (not 0).
+  using Kind = evaluation::KindScore;
+  const auto shown = [](const Kind& k, double m) {
+    return k.pairs.empty() ? std::string("none") : FixedDecimals(m, 3) + " m";
+  };
+  const auto yaml = [](const Kind& k, double m) {
+    return k.pairs.empty() ? std::string("null") : FixedDecimals(m, 4);
+  };
+  char buf[640];
   std::snprintf(buf, sizeof buf,
                 "report: %s/report/ (victims.txt, jury.tif, annotated.png, ...)\n"
-                "victims vs truth: %s %zu reported, %zu false; RMS %.3f m, max %.3f m\n"
-                "RFID tags vs truth: %zu reported, %zu found, %zu false; RMS %.3f m\n",
-                out.c_str(), in_view_text.c_str(), v.estimates, v.false_reports, v.rms_m, v.max_m,
-                lm->tags.estimates, lm->tags.found, lm->tags.false_reports, lm->tags.rms_m);
+                "victims vs truth: %s %zu reported, %zu false; RMS %s, max %s\n"
+                "RFID tags vs truth: %zu reported, %zu found, %zu false; RMS %s\n",
+                out.c_str(), in_view_text.c_str(), v.estimates, v.false_reports,
+                shown(v, v.rms_m).c_str(), shown(v, v.max_m).c_str(), lm->tags.estimates,
+                lm->tags.found, lm->tags.false_reports, shown(lm->tags, lm->tags.rms_m).c_str());
   rows.insert(rows.end(), {{"victims_reported", std::to_string(v.estimates)},
                            {"victims_false", std::to_string(v.false_reports)},
-                           {"victims_rms_m", FixedDecimals(v.rms_m, 4)},
-                           {"victims_max_m", FixedDecimals(v.max_m, 4)},
+                           {"victims_rms_m", yaml(v, v.rms_m)},
+                           {"victims_max_m", yaml(v, v.max_m)},
                            {"tags_reported", std::to_string(lm->tags.estimates)},
                            {"tags_found", std::to_string(lm->tags.found)},
                            {"tags_false", std::to_string(lm->tags.false_reports)},
-                           {"tags_rms_m", FixedDecimals(lm->tags.rms_m, 4)}});
+                           {"tags_rms_m", yaml(lm->tags, lm->tags.rms_m)}});
   rows.insert(rows.end(), cleared.yaml.begin(), cleared.yaml.end());
   return ReportScore{buf + cleared.text, io::FormatFlatYaml(rows)};
 }

@@ -23,9 +23,13 @@ for s in $(seq "$first" "$last"); do
   awk -v s="$s" -F': ' '
     /^precision:/ {p=$2} /^worst_trajectory_rmse_m:/ {w=$2} /^victims_rms_m:/ {v=$2}
     /^tags_rms_m:/ {t=$2} /^coverage:/ {c=$2}
-    END {printf "%-6s %9s %10s %11s %9s %8s\n", s, p, w, v, t, c}' "$dir/score.yaml"
+    END {if (v == "null") v = "-"; if (t == "null") t = "-"  # none found: no figure
+         printf "%-6s %9s %10s %11s %9s %8s\n", s, p, w, v, t, c}' "$dir/score.yaml"
 done | tee "$out.table"
-awk 'NR>0 && $2 ~ /^[0-9.]+$/ {n++; p+=$2; w+=$3; v+=$4; t+=$5; if (n==1 || $2<pmin) pmin=$2;
-     if ($3>wmax) wmax=$3; if ($4>vmax) vmax=$4; if ($5>tmax) tmax=$5}
-     END {if (n) {printf "mean   %9.4f %10.4f %11.4f %9.4f   (%d runs)\n", p/n, w/n, v/n, t/n, n;
-                  printf "worst  %9.4f %10.4f %11.4f %9.4f\n", pmin, wmax, vmax, tmax}}' "$out.table"
+# Landmark columns average over the runs that found some ("-" where none of the runs did).
+awk 'function f(x, k) {return k ? sprintf("%.4f", x) : "-"}
+     NR>0 && $2 ~ /^[0-9.]+$/ {n++; p+=$2; w+=$3; if (n==1 || $2<pmin) pmin=$2; if ($3>wmax) wmax=$3
+       if ($4 ~ /^[0-9.]+$/) {nv++; v+=$4; if ($4>vmax) vmax=$4}
+       if ($5 ~ /^[0-9.]+$/) {nt++; t+=$5; if ($5>tmax) tmax=$5}}
+     END {if (n) {printf "mean   %9.4f %10.4f %11s %9s   (%d runs)\n", p/n, w/n, f(nv ? v/nv : 0, nv), f(nt ? t/nt : 0, nt), n;
+                  printf "worst  %9.4f %10.4f %11s %9s\n", pmin, wmax, f(vmax, nv), f(tmax, nt)}}' "$out.table"

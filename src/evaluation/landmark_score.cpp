@@ -156,8 +156,14 @@ std::string FormatLandmarkScore(const LandmarkScore& score) {
   char buf[160];
   for (const auto& [name, s] :
        {std::pair{"victims", &score.victims}, std::pair{"tags", &score.tags}}) {
-    std::snprintf(buf, sizeof buf, "%-8s %6zu %9zu %6zu %7zu %6zu %7.3f %7.3f\n", name, s->truth,
-                  s->estimates, s->found, s->missed, s->false_reports, s->rms_m, s->max_m);
+    // Errors over no pairs are no figures: "-", not 0.
+    char rms[16] = "-", max[16] = "-";
+    if (!s->pairs.empty()) {
+      std::snprintf(rms, sizeof rms, "%.3f", s->rms_m);
+      std::snprintf(max, sizeof max, "%.3f", s->max_m);
+    }
+    std::snprintf(buf, sizeof buf, "%-8s %6zu %9zu %6zu %7zu %6zu %7s %7s\n", name, s->truth,
+                  s->estimates, s->found, s->missed, s->false_reports, rms, max);
     out += buf;
   }
   return out;

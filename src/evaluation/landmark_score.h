@@ -12,7 +12,8 @@
 //   does not know a team's numbers either): greedily the closest remaining (estimate, truth)
 //   pair, while closer than match_radius_m (2 m, the rules' radius of one victim).
 // found = pairs; missed = true landmarks without a pair; false = estimates without one. The RMS
-// and the largest error are over the pairs (0 without pairs).
+// and the largest error are over the pairs (0 without pairs, where FormatLandmarkScore shows
+// "-" and the demo's score.yaml null).
 #pragma once
 
 #include <cstddef>

@@ -93,13 +93,16 @@ TEST(LandmarkScore, VictimsByIdPairHoweverFar) {
   EXPECT_NEAR(p.victims.rms_m, 0.0, 1e-9);
 }
 
-TEST(LandmarkScore, NothingReportedScoresZeroAndTheTableSaysSo) {
+TEST(LandmarkScore, NothingReportedHasNoErrorFigureAndTheTableSaysSo) {
   const LandmarkScore s = ScoreLandmarks({}, Truth());
   EXPECT_EQ(s.victims.missed, 6u);
-  EXPECT_NEAR(s.victims.rms_m, 0.0, 1e-12);
+  EXPECT_TRUE(s.victims.pairs.empty());
   const std::string table = FormatLandmarkScore(s);
   EXPECT_NE(table.find("victims"), std::string::npos);
   EXPECT_NE(table.find("tags"), std::string::npos);
+  // No pair: the error columns say "-", not a perfect 0.000.
+  EXPECT_EQ(table.find("0.000"), std::string::npos) << table;
+  EXPECT_NE(table.find("      -       -"), std::string::npos) << table;
 }
 
 TEST(LandmarkScore, ReadsBothFiles) {
