@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace manifold::scan {
 namespace {
@@ -43,6 +45,26 @@ TEST(LaserScan, MountIsAppliedInRobotFrame) {
   s.robot_T_laser = geometry::SE2(0.2, 0.0, 0.0);
   const auto pts = ToPoints(s);
   EXPECT_NEAR(pts[1].p.x, 1.2, 1e-9);
+}
+
+TEST(LaserScan, BeamDirectionsFollowEachScansOwnGeometry) {
+  const LaserScan a = Fan({1.0f, 1.0f, 1.0f});  // -90, 0, +90 deg
+  ASSERT_EQ(BeamDirections(a).size(), 3u);
+  EXPECT_NEAR(BeamDirections(a)[0].y, -1.0, 1e-12);
+  EXPECT_NEAR(BeamDirections(a)[1].x, 1.0, 1e-12);
+  // Same beam count, another step: the table is not the last scan's.
+  LaserScan narrow = a;
+  narrow.angle_min_rad = -0.1;
+  narrow.angle_increment_rad = 0.1;
+  EXPECT_NEAR(BeamDirections(narrow)[2].x, std::cos(0.1), 1e-12);
+  EXPECT_NEAR(BeamDirections(narrow)[2].y, std::sin(0.1), 1e-12);
+  // Another count, then the first geometry again: each scan's points are its own.
+  const LaserScan b = Fan({2.0f, 2.0f, 2.0f, 2.0f, 2.0f});  // 45 deg apart
+  EXPECT_NEAR(ToPoints(b, {}, false)[1].p.x, 2.0 * std::cos(std::numbers::pi / 4), 1e-9);
+  const auto pts = ToPoints(a, {}, false);
+  ASSERT_EQ(pts.size(), 3u);
+  EXPECT_NEAR(pts[2].p.x, 0.0, 1e-9);
+  EXPECT_NEAR(pts[2].p.y, 1.0, 1e-9);
 }
 
 }  // namespace
