@@ -32,6 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using manifold::testing::MissionViewer;
+using manifold::testing::SeenRobot;
 using manifold::testing::SeenView;
 
 constexpr const char* kToken = "operator-test-token";
@@ -99,26 +100,32 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
     }
     return true;
   };
-  // The goal of the goto below: the point of Robot1's trail farthest from both robots, and how
-  // far. Not near either start spot: no laser may have seen the floor under a robot yet, and the
-  // planner rightly gives up a goal that its map shows unknown ("operator goal unreachable").
+  // The goal of the goto below, and how far it is from the nearer robot: the point of Robot2's
+  // own trail farthest from both robots, back along a way that keeps clear of Robot1. Robot1
+  // stands paused meanwhile, and a goal behind it is given up, rightly, once Robot2 has got
+  // stuck against it three times (twice in a clean-clone CI run, with Robot1 paused in the
+  // passage to a point of its own trail). Not near either start spot: no laser may have seen
+  // the floor under a robot yet, and the planner rightly gives up a goal that its map shows
+  // unknown ("operator goal unreachable").
   const auto goal_on_trail = [](const SeenView& v) {
     std::pair<std::optional<geometry::Point2>, double> out{std::nullopt, 0.0};
     const auto* r1 = v.Robot("Robot1");
     const auto* r2 = v.Robot("Robot2");
     if (r1 == nullptr || r2 == nullptr || !r1->pose || !r2->pose) return out;
-    for (const auto& p : r1->trail) {
-      const auto near_start = [&](const auto* r) {
-        return !r->trail.empty() && (p - r->trail.front()).Norm() < 1.5;
-      };
-      if (near_start(r1) || near_start(r2)) continue;
-      const double d =
-          std::min((p - r1->pose->translation()).Norm(), (p - r2->pose->translation()).Norm());
-      if (d > out.second) out = {p, d};
+    const geometry::Point2 at1 = r1->pose->translation(), at2 = r2->pose->translation();
+    const auto near_start = [](const SeenRobot* r, geometry::Point2 p) {
+      return !r->trail.empty() && (p - r->trail.front()).Norm() < 1.5;
+    };
+    // Newest first: the way back to a point is the part of the trail after it.
+    for (auto it = r2->trail.rbegin(); it != r2->trail.rend(); ++it) {
+      if ((*it - at1).Norm() < 1.0) break;  // farther back, the way passes Robot1
+      if (near_start(r1, *it) || near_start(r2, *it)) continue;
+      const double d = std::min((*it - at1).Norm(), (*it - at2).Norm());
+      if (d > out.second) out = {*it, d};
     }
     return out;
   };
-  // Both robots mapped for 8 simulated seconds, and Robot1 drove far enough for a goal (how far
+  // Both robots mapped for 8 simulated seconds, and Robot2 drove far enough for a goal (how far
   // it gets in 8 s depends on the machine's load).
   while (next() && !(last->clock_s > 8.0 && goal_on_trail(*last).second > 1.3) &&
          last->clock_s < 40.0) {
@@ -135,10 +142,10 @@ TEST(MissionWeb, AViewerFollowsTheMissionAndItsActionsReachTheRobots) {
   ASSERT_TRUE(last.has_value());
   EXPECT_EQ(viewer.Reply(pause).value_or("no reply"), "");
 
-  // While it stands, send Robot2 to a point Robot1 drove through, away from both.
+  // While it stands, send Robot2 back to a point it drove through, away from both.
   const auto [target, best] = goal_on_trail(*last);
   ASSERT_TRUE(target.has_value());
-  EXPECT_GT(best, 1.0) << "Robot1's trail should reach away from both robots";
+  EXPECT_GT(best, 1.0) << "Robot2's trail should reach away from both robots";
   const std::uint64_t go = viewer.Act(kToken, "goto", "Robot2", target);
   const double goal_at = sim.server().sim_time_s();
   bool going = false, reached = false;
