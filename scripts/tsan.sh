@@ -19,12 +19,6 @@ targets=()
 for t in "${tests[@]}"; do targets+=(--target "$(basename "$t")"); done
 cmake --build "$dir" -j "${MANIFOLD_JOBS:-$(nproc)}" "${targets[@]}"
 export MANIFOLD_TEST_SLOWDOWN="${MANIFOLD_TEST_SLOWDOWN:-4}"
-# CHOLMOD (Ceres' sparse Cholesky, in the loop-closing refit) may clear its work arrays in
-# OpenMP threads; libgomp is not instrumented, so ThreadSanitizer does not see their barriers
-# and reports the clearing as a race (in a clean-clone CI run: cholmod_clear_flag against a
-# libgomp worker, both under one autosave's refit). One OpenMP thread: what is tested here is
-# manifold's own threads.
-export OMP_NUM_THREADS=1
 export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:exitcode=66:suppressions=$root/scripts/tsan.supp}"
 cd "$root"  # the tests read maps/ relative to the source tree, like ctest runs them
 status=0
